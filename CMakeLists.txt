@@ -1,0 +1,44 @@
+# mimic: learning and reproducing gestures by imitation with HMM + GMR dynamical systems
+# (Calinon et al.). One host, plugins through a plain C ABI. See README.md.
+cmake_minimum_required(VERSION 3.25)
+project(mimic VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MIMIC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MIMIC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(MIMIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(MimicWarnings)
+include(MimicSanitizers)
+include(MimicDependencies)
+include(MimicPlugin)
+
+# Every plugin .so lands here, so the build tree is itself a plugin path.
+set(MIMIC_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/mimic/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(MIMIC_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/mimic/plugins)
+set(MIMIC_SHARED_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/data)
+
+add_subdirectory(interfaces)
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(hosts)
+
+if(MIMIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# Core libraries, static and position-independent so plugins and the host can both link them.
+# Includes are spelled from the repository root: #include "core/math/gaussian.hpp".
+function(mimic_core_library name)
+  cmake_parse_arguments(L "" "DIR" "LIBRARIES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${L_DIR}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${L_LIBRARIES} PRIVATE mimic_warnings)
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE ${L_LIBRARIES})
+  endif()
+endfunction()
+
+mimic_core_library(mimic_common DIR common LIBRARIES Eigen3::Eigen)
+mimic_core_library(mimic_math DIR math LIBRARIES mimic_common Eigen3::Eigen)
+mimic_core_library(mimic_data DIR data LIBRARIES mimic_math PkgConfig::MATIO)
+mimic_core_library(mimic_eval DIR eval LIBRARIES mimic_data mimic_math)
+mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json)
+mimic_core_library(mimic_runtime DIR runtime
+  LIBRARIES mimic_sdk mimic_eval mimic_data Boost::filesystem ${CMAKE_DL_LIBS} spdlog::spdlog
+            nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_compile_definitions(mimic_runtime PRIVATE
+  MIMIC_BUILD_PLUGIN_DIR="${MIMIC_BUILD_PLUGIN_DIR}"
+  MIMIC_INSTALL_PLUGIN_DIR="${MIMIC_INSTALL_PLUGIN_DIR}")

@@ -1,0 +1,28 @@
+// Atomic file replacement: write everything to a temporary file beside the target, then
+// rename it into place, so a reader never sees a half-written model, CSV or metrics file
+// (architecture notes: "written to a temporary file and renamed into place").
+//
+// The temporary file is "<name>.tmp.<pid>" in the target's folder (same file system, so
+// std::filesystem::rename is atomic on POSIX). On any failure the temporary file is removed
+// and mimic::Error (kind io) is thrown naming the target path; the target is then untouched.
+// No fsync is done: the guarantee is atomicity for concurrent readers, not durability
+// across a power loss.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string_view>
+
+namespace mimic {
+
+/// Replaces `path` with `contents` atomically. Throws mimic::Error (io) on failure.
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+/// Streaming variant: `writer` writes the contents to the stream it is given (opened in
+/// binary mode). If `writer` throws, the temporary file is removed and the exception
+/// propagates unchanged; if the stream ends up in a failed state, mimic::Error (io) is thrown.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& writer);
+
+}  // namespace mimic

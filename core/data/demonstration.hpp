@@ -1,0 +1,31 @@
+// Demonstrations: what a person showed, as positions and velocities over time (Sec. II).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace mimic {
+
+/// One demonstration of T samples in D dimensions.
+struct Demonstration {
+  Eigen::VectorXd t;         ///< T times (s), strictly increasing
+  Eigen::MatrixXd position;  ///< D x T, column k is sample k
+  Eigen::MatrixXd velocity;  ///< D x T
+  std::string label;         ///< where it came from, for messages: "GShape.mat demo 3"
+
+  int dim() const { return static_cast<int>(position.rows()); }
+  Eigen::Index length() const { return position.cols(); }
+};
+
+/// A set of demonstrations of one skill, all of the same dimension.
+struct DemoSet {
+  std::vector<Demonstration> demos;
+  std::string source;  ///< file or generator, for messages
+
+  int dim() const { return demos.empty() ? 0 : demos.front().dim(); }
+  std::size_t size() const { return demos.size(); }
+  bool empty() const { return demos.empty(); }
+};
+
+}  // namespace mimic

@@ -1,0 +1,40 @@
+// Options and report shared by the two EM fits of mimic: the GMM (fit_gmm) and the HMM
+// (Baum-Welch, fit_hmm), Sec. II.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace mimic::math {
+
+/// What an EM fit did. history[0] is the log-likelihood of the initial model, history[i] the
+/// one after EM iteration i, so history.size() == iterations + 1 and log_likelihood ==
+/// history.back() is the log-likelihood of the returned model.
+struct FitReport {
+  int iterations = 0;
+  double log_likelihood = 0;
+  std::vector<double> history;
+  bool converged = false;  ///< stopped on the tolerance, not on max_iterations
+};
+
+struct EmOptions {
+  int num_states = 4;
+  int max_iterations = 200;
+  /// Convergence is not tested before this many iterations.
+  int min_iterations = 5;
+  /// Stop when (LL_i - LL_{i-1}) / |LL_{i-1}| < tolerance (a decrease also stops).
+  double tolerance = 1e-4;
+  /// Ridge added to every covariance at every M-step: regularization * (mean per-dimension
+  /// variance of the data) + regularization_floor, see covariance_ridge().
+  double regularization = 1e-6;
+  double regularization_floor = 1e-9;
+  /// Seed of the k-means++ initialisation.
+  uint64_t seed = 1;
+  enum class Init { kmeans, kbins } init = Init::kmeans;
+  /// Called with (0, LL of the initial model), then after every iteration. Off the real-time
+  /// path; may throw (the exception propagates out of the fit).
+  std::function<void(int iteration, double log_likelihood)> on_iteration;
+};
+
+}  // namespace mimic::math

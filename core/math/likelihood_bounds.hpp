@@ -1,0 +1,40 @@
+// The bounds L_min and L_max of the adaptive stiffness, Eq. (4):
+//   L_max = max_i log N(μ_i^x; μ_i^x, Σ_i^x)            (the highest peak),
+//   L_min = min_{i, x ∈ W} log N(x; μ_i^x, Σ_i^x)       (the lowest value over the workspace W).
+// W is an axis-aligned box. log N is a concave quadratic in x, so its minimum over a
+// box lies at a vertex: for D <= kExactVertexLimit every vertex is visited (exact);
+// above, the Mahalanobis distance is bounded by λ_max(Σ⁻¹) times the squared
+// Euclidean distance to the farthest vertex (which has a closed form), giving a
+// lower bound on L_min (a conservative, slightly more negative value). Documented
+// choice: exact where cheap, a guaranteed bound elsewhere.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/math/gaussian.hpp"
+
+namespace mimic::math {
+
+/// An axis-aligned box; lower, upper: D.
+struct Box {
+  Eigen::VectorXd lower, upper;
+};
+
+inline constexpr int kExactVertexLimit = 12;
+
+/// The bounding box of the columns of `points` (D x N), widened on every side by
+/// `margin` times its extent in that dimension (and by at least `min_width`).
+Box bounding_box(const Eigen::MatrixXd& points, double margin, double min_width = 1e-9);
+
+struct LikelihoodBounds {
+  double min = 0.0;
+  double max = 0.0;
+  bool exact_min = true;  ///< false when L_min is the bound used for D > kExactVertexLimit
+};
+
+/// Eq. (4) bounds of a set of position-marginal densities over workspace W.
+LikelihoodBounds likelihood_bounds(const std::vector<GaussianDensity>& position_densities,
+                                   const Box& workspace);
+
+}  // namespace mimic::math

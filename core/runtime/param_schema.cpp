@@ -1,0 +1,183 @@
+#include "core/runtime/param_schema.hpp"
+
+#include <sstream>
+
+#include "core/common/error.hpp"
+
+namespace mimic {
+
+namespace {
+
+std::vector<std::string> split_types(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t bar = s.find('|', start);
+    out.push_back(s.substr(start, bar == std::string::npos ? std::string::npos : bar - start));
+    if (bar == std::string::npos) break;
+    start = bar + 1;
+  }
+  return out;
+}
+
+bool type_allowed(const ParamSpec& spec, const std::string& type) {
+  for (const std::string& t : spec.types) {
+    if (t == type) return true;
+    if (t == "float" && type == "integer") return true;  // 2000 is a fine float
+  }
+  return false;
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
+  return out;
+}
+
+std::string format_node(const toml::node& n) {
+  std::ostringstream s;
+  // Short floats for people (messages, describe); files keep full precision.
+  constexpr auto flags =
+      toml::toml_formatter::default_flags | toml::format_flags::relaxed_float_precision;
+  n.visit([&](const auto& v) { s << toml::toml_formatter(v, flags); });
+  return s.str();
+}
+
+}  // namespace
+
+std::string toml_type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::integer:
+      return "integer";
+    case toml::node_type::floating_point:
+      return "float";
+    case toml::node_type::boolean:
+      return "boolean";
+    case toml::node_type::string:
+      return "string";
+    case toml::node_type::array:
+      return "array";
+    case toml::node_type::table:
+      return "table";
+    default:
+      return "date/time";
+  }
+}
+
+std::string where(const toml::node& node, const std::string& file, const std::string& qualified_key,
+                  const toml::key* key) {
+  const auto& path = node.source().path;
+  if (path && path->rfind("--set", 0) == 0) return "--set " + qualified_key;
+  auto b = node.source().begin;
+  if (key && key->source().begin.line != 0) b = key->source().begin;
+  if (b.line == 0) return "--set " + qualified_key;
+  return file + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
+}
+
+ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& origin) {
+  ParamSchema schema;
+  toml::table doc;
+  try {
+    doc = toml::parse(toml_text, origin);
+  } catch (const toml::parse_error& e) {
+    throw Error(origin + ": parameter schema is not valid TOML: " + std::string(e.description()));
+  }
+  for (const auto& [key, node] : doc) {
+    const std::string name(key.str());
+    const toml::table* t = node.as_table();
+    if (!t) throw Error(origin + ": parameter schema entry '" + name + "' must be a table");
+    ParamSpec spec;
+    spec.name = name;
+    spec.types =
+        split_types(t->get_as<std::string>("type") ? t->get_as<std::string>("type")->get() : "");
+    for (const std::string& ty : spec.types)
+      if (ty != "integer" && ty != "float" && ty != "boolean" && ty != "string" && ty != "array" &&
+          ty != "table")
+        throw Error(origin + ": parameter '" + name + "' has unknown type '" + ty + "'");
+    if (auto v = (*t)["min"].value<double>()) spec.min = *v;
+    if (auto v = (*t)["max"].value<double>()) spec.max = *v;
+    if (const toml::array* c = (*t)["choices"].as_array())
+      for (const auto& e : *c)
+        if (auto s = e.value<std::string>()) spec.choices.push_back(*s);
+    spec.doc = (*t)["doc"].value_or(std::string());
+    const toml::node* def = t->get("default");
+    if (!def) throw Error(origin + ": parameter '" + name + "' has no default");
+    if (!type_allowed(spec, toml_type_name(*def)))
+      throw Error(origin + ": parameter '" + name + "' default is a " + toml_type_name(*def) +
+                  ", not " + join(spec.types, " or "));
+    schema.defaults_.insert_or_assign(name, *def);
+    schema.params_.push_back(std::move(spec));
+  }
+  return schema;
+}
+
+const ParamSpec* ParamSchema::find(std::string_view name) const {
+  for (const ParamSpec& p : params_)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+toml::table ParamSchema::resolve(const toml::table* section, const std::string& section_name,
+                                 const std::string& file,
+                                 const std::set<std::string>& extra_keys) const {
+  toml::table out = defaults_;
+  if (!section) return out;
+  for (const auto& [key, node] : *section) {
+    const std::string name(key.str());
+    if (extra_keys.count(name)) continue;
+    const std::string qualified = section_name + "." + name;
+    const std::string at = where(node, file, qualified, &key) + ": [" + section_name + "] " + name;
+    const ParamSpec* spec = find(name);
+    if (!spec) {
+      std::vector<std::string> known;
+      for (const auto& p : params_) known.push_back(p.name);
+      for (const auto& k : extra_keys) known.push_back(k);
+      throw Error(
+          at + ": unknown key (known keys: " + (known.empty() ? "none" : join(known, ", ")) + ")");
+    }
+    const std::string type = toml_type_name(node);
+    if (!type_allowed(*spec, type))
+      throw Error(at + ": expected " + join(spec->types, " or ") + ", got " + type + " " +
+                  format_node(node));
+    if (node.is_string() && !spec->choices.empty()) {
+      const std::string v = *node.value<std::string>();
+      bool ok = false;
+      for (const auto& c : spec->choices) ok = ok || c == v;
+      if (!ok) throw Error(at + ": \"" + v + "\" is not one of: " + join(spec->choices, ", "));
+    }
+    if (node.is_number()) {
+      const double v = *node.value<double>();
+      if (spec->min && v < *spec->min)
+        throw Error(at + ": " + format_node(node) + " is below the minimum " +
+                    format_node(toml::value<double>(*spec->min)));
+      if (spec->max && v > *spec->max)
+        throw Error(at + ": " + format_node(node) + " is above the maximum " +
+                    format_node(toml::value<double>(*spec->max)));
+    }
+    // Keep the user's value; integers given where only floats are allowed become floats.
+    bool integer_allowed = false;
+    for (const auto& t : spec->types) integer_allowed = integer_allowed || t == "integer";
+    if (node.is_integer() && !integer_allowed)
+      out.insert_or_assign(name, static_cast<double>(*node.value<int64_t>()));
+    else
+      out.insert_or_assign(name, node);
+  }
+  return out;
+}
+
+std::string ParamSchema::describe() const {
+  std::ostringstream s;
+  if (params_.empty()) s << "  (no parameters)\n";
+  for (const ParamSpec& p : params_) {
+    s << "  " << p.name << " = " << format_node(*defaults_.get(p.name)) << "\n";
+    s << "      type: " << join(p.types, " | ");
+    if (p.min) s << ", min " << *p.min;
+    if (p.max) s << ", max " << *p.max;
+    if (!p.choices.empty()) s << ", one of: " << join(p.choices, ", ");
+    s << "\n";
+    if (!p.doc.empty()) s << "      " << p.doc << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace mimic

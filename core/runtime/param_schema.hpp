@@ -1,0 +1,57 @@
+// Parameter schemas: the documented parameters of a plugin (its params_toml)
+// or of a host section of a pipeline, and the validation of a pipeline section
+// against them (unknown key, wrong type, out of range -> file:line message).
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace mimic {
+
+/// One documented parameter.
+struct ParamSpec {
+  std::string name;
+  std::vector<std::string> types;  ///< "integer", "float", "boolean", "string", "array", "table"
+  std::optional<double> min, max;
+  std::vector<std::string> choices;  ///< allowed strings (when a string is given)
+  std::string doc;
+};
+
+class ParamSchema {
+ public:
+  /// Parses a schema document (see mimic_plugin.params_toml); `origin` names it in errors.
+  static ParamSchema parse(std::string_view toml_text, const std::string& origin);
+
+  const std::vector<ParamSpec>& params() const { return params_; }
+  const ParamSpec* find(std::string_view name) const;
+  const toml::node* default_of(std::string_view name) const { return defaults_.get(name); }
+
+  /// Checks `section` (may be null = absent) of pipeline file `file` against the
+  /// schema and returns it with every default filled in. Keys in `extra_keys`
+  /// are left for the caller. Errors read "<file>:<line>:<col>: [<section>] <key>: ..."
+  /// (or "--set <section>.<key>: ..." for command-line overrides).
+  toml::table resolve(const toml::table* section, const std::string& section_name,
+                      const std::string& file, const std::set<std::string>& extra_keys = {}) const;
+
+  /// Text for `mimic describe`: one block per parameter.
+  std::string describe() const;
+
+ private:
+  std::vector<ParamSpec> params_;
+  toml::table defaults_;
+};
+
+/// "file:line:col" of a node (of its key when given), or "--set section.key" for a
+/// command-line override.
+std::string where(const toml::node& node, const std::string& file, const std::string& qualified_key,
+                  const toml::key* key = nullptr);
+
+/// The TOML type name of a node: integer, float, boolean, string, array, table.
+std::string toml_type_name(const toml::node& node);
+
+}  // namespace mimic

@@ -1,0 +1,189 @@
+#include "core/runtime/pipeline.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/common/error.hpp"
+#include "core/runtime/pipeline_schema.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::set<std::string> kSections = {"data",         "encoder",      "controller", "robot",
+                                         "reproduction", "perturbation", "output"};
+
+const toml::table* section_of(const toml::table& doc, const std::string& name,
+                              const std::string& origin) {
+  const toml::node* n = doc.get(name);
+  if (!n) return nullptr;
+  const toml::table* t = n->as_table();
+  if (!t) throw Error(where(*n, origin, name) + ": [" + name + "] must be a table");
+  return t;
+}
+
+std::string plugin_key(const toml::table* section, const std::string& name,
+                       const std::string& fallback, const std::string& origin) {
+  if (!section) return fallback;
+  const toml::node* n = section->get("plugin");
+  if (!n) return fallback;
+  if (!n->is_string())
+    throw Error(where(*n, origin, name + ".plugin") + ": [" + name +
+                "] plugin: expected a string (a plugin id or a path to a .so)");
+  return *n->value<std::string>();
+}
+
+toml::table resolve_plugin_section(const toml::table* section, const std::string& name,
+                                   const Plugin& plugin, const std::string& origin,
+                                   const std::set<std::string>& host_keys) {
+  const ParamSchema schema =
+      ParamSchema::parse(plugin.params_toml, plugin.describe() + " params_toml");
+  return schema.resolve(section, name, origin, host_keys);
+}
+
+}  // namespace
+
+toml::table parse_pipeline_text(std::string_view text, const std::string& origin) {
+  try {
+    return toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw Error(origin + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                ": invalid TOML: " + std::string(e.description()));
+  }
+}
+
+toml::table read_pipeline_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open the pipeline file", ErrorKind::io);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parse_pipeline_text(s.str(), file.string());
+}
+
+void apply_override(toml::table& doc, std::string_view assignment) {
+  const std::string a(assignment);
+  const auto eq = a.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw Error("--set " + a + ": expected section.key=value");
+  const std::string path = a.substr(0, eq);
+  const std::string value = a.substr(eq + 1);
+  toml::table parsed;
+  bool as_toml = true;
+  try {
+    parsed = toml::parse("v = " + value, "--set " + path);
+  } catch (const toml::parse_error&) {
+    as_toml = false;
+  }
+  // Walk/create the tables of "a.b.c".
+  toml::table* t = &doc;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    const std::string key =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (key.empty()) throw Error("--set " + a + ": empty key in '" + path + "'");
+    if (dot == std::string::npos) {
+      // Re-create the node so it has no source position: messages then say "--set ...".
+      if (as_toml) {
+        toml::node& v = *parsed.get("v");
+        v.visit([&](auto& x) { t->insert_or_assign(key, std::move(x)); });
+      } else {
+        t->insert_or_assign(key, value);
+      }
+      return;
+    }
+    toml::node* next = t->get(key);
+    if (!next) next = &t->insert_or_assign(key, toml::table{}).first->second;
+    if (!next->is_table()) throw Error("--set " + a + ": '" + key + "' is not a table");
+    t = next->as_table();
+    start = dot + 1;
+  }
+}
+
+Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
+                          const fs::path& base_dir, const std::string& default_name,
+                          const PluginRegistry& registry) {
+  Pipeline p;
+  p.origin = origin;
+  p.base_dir = base_dir;
+
+  // Top level: known sections and the top-level keys only.
+  toml::table top;
+  for (const auto& [key, node] : doc) {
+    const std::string k(key.str());
+    if (kSections.count(k)) continue;
+    if (node.is_table())
+      throw Error(
+          where(node, origin, k, &key) + ": unknown section [" + k +
+          "] (known: data, encoder, controller, robot, reproduction, perturbation, output)");
+    top.insert_or_assign(k, node);
+  }
+  p.top = top_level_schema().resolve(&top, "pipeline", origin);
+  p.name = p.top["name"].value_or(std::string());
+  if (p.name.empty()) p.name = default_name;
+  p.top.insert_or_assign("name", p.name);
+
+  p.data = data_schema().resolve(section_of(doc, "data", origin), "data", origin);
+  p.reproduction = reproduction_schema().resolve(section_of(doc, "reproduction", origin),
+                                                 "reproduction", origin);
+  p.perturbation = perturbation_schema().resolve(section_of(doc, "perturbation", origin),
+                                                 "perturbation", origin);
+  p.output = output_schema().resolve(section_of(doc, "output", origin), "output", origin);
+
+  const toml::table* enc = section_of(doc, "encoder", origin);
+  const toml::table* ctl = section_of(doc, "controller", origin);
+  const toml::table* rob = section_of(doc, "robot", origin);
+  p.encoder_plugin = plugin_key(enc, "encoder", "hmm", origin);
+  p.controller_plugin = plugin_key(ctl, "controller", "adaptive_pd", origin);
+  p.robot_plugin = plugin_key(rob, "robot", "point_mass", origin);
+  if (enc) {
+    if (const toml::node* m = enc->get("model")) {
+      if (!m->is_string())
+        throw Error(where(*m, origin, "encoder.model") +
+                    ": [encoder] model: expected a string (a model.json path)");
+      p.encoder_model = *m->value<std::string>();
+    }
+  }
+  p.encoder_lib = registry.find(MIMIC_KIND_ENCODER, p.encoder_plugin);
+  p.controller_lib = registry.find(MIMIC_KIND_CONTROLLER, p.controller_plugin);
+  p.robot_lib = registry.find(MIMIC_KIND_ROBOT, p.robot_plugin);
+  p.encoder = resolve_plugin_section(enc, "encoder", *p.encoder_lib, origin, {"plugin", "model"});
+  p.controller = resolve_plugin_section(ctl, "controller", *p.controller_lib, origin, {"plugin"});
+  p.robot = resolve_plugin_section(rob, "robot", *p.robot_lib, origin, {"plugin"});
+  return p;
+}
+
+std::string Pipeline::to_toml() const {
+  toml::table doc = top;
+  doc.insert_or_assign("data", data);
+  toml::table e = encoder;
+  e.insert_or_assign("plugin", encoder_plugin);
+  if (!encoder_model.empty()) e.insert_or_assign("model", encoder_model);
+  doc.insert_or_assign("encoder", e);
+  toml::table c = controller;
+  c.insert_or_assign("plugin", controller_plugin);
+  doc.insert_or_assign("controller", c);
+  toml::table r = robot;
+  r.insert_or_assign("plugin", robot_plugin);
+  doc.insert_or_assign("robot", r);
+  doc.insert_or_assign("reproduction", reproduction);
+  doc.insert_or_assign("perturbation", perturbation);
+  doc.insert_or_assign("output", output);
+  std::ostringstream s;
+  s << toml::toml_formatter(doc) << "\n";
+  return s.str();
+}
+
+fs::path resolve_data_path(const Pipeline& p, const std::string& path) {
+  const fs::path given(path);
+  if (given.is_absolute()) return given;
+  std::error_code ec;
+  if (!p.base_dir.empty() && fs::exists(p.base_dir / given, ec)) return p.base_dir / given;
+  return given;
+}
+
+}  // namespace mimic

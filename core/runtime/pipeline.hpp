@@ -1,0 +1,50 @@
+// Pipelines: a TOML file naming the data, the encoder, controller and robot
+// plugins, the reproduction, the perturbation and the outputs. Parsing gives
+// file:line errors; resolution checks every key against its schema (host
+// sections here, plugin sections against the plugin's params_toml) and fills
+// in every default, so the run folder can keep the fully resolved pipeline.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/runtime/param_schema.hpp"
+#include "core/runtime/plugin_registry.hpp"
+
+namespace mimic {
+
+struct Pipeline {
+  std::string name;
+  std::string origin;              ///< file path, or "<default pipeline>"
+  std::filesystem::path base_dir;  ///< relative data paths are tried here first
+  toml::table top, data, reproduction, perturbation, output;
+  toml::table encoder, controller, robot;                       ///< plugin parameters only
+  std::string encoder_plugin, controller_plugin, robot_plugin;  ///< id or path to a .so
+  std::string encoder_model;  ///< [encoder] model: a saved model to load instead of fitting
+  std::shared_ptr<const Plugin> encoder_lib, controller_lib, robot_lib;
+
+  /// The fully resolved pipeline as a TOML document.
+  std::string to_toml() const;
+};
+
+/// Parses pipeline text; a syntax error reads "<origin>:<line>:<col>: <what>".
+toml::table parse_pipeline_text(std::string_view text, const std::string& origin);
+/// Reads and parses a pipeline file (a missing file is an error naming it).
+toml::table read_pipeline_file(const std::filesystem::path& file);
+
+/// Applies "section.key=value" (value parsed as TOML, else taken as a string).
+void apply_override(toml::table& doc, std::string_view assignment);
+
+/// Validates the document and resolves every section and plugin.
+Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
+                          const std::filesystem::path& base_dir, const std::string& default_name,
+                          const PluginRegistry& registry);
+
+/// A data path of the pipeline: tried against base_dir, then as given.
+std::filesystem::path resolve_data_path(const Pipeline& p, const std::string& path);
+
+}  // namespace mimic

@@ -1,0 +1,156 @@
+#include "core/runtime/plots.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "core/common/atomic_file.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// Points of the 1-σ ellipse of a 2-D covariance around mean.
+void ellipse(std::ostream& out, const Eigen::Vector2d& mean, const Eigen::Matrix2d& cov) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+  const Eigen::Matrix2d scale =
+      es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  for (int k = 0; k <= 64; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 64.0;
+    const Eigen::Vector2d p = mean + scale * Eigen::Vector2d(std::cos(a), std::sin(a));
+    out << p(0) << ' ' << p(1) << '\n';
+  }
+  out << '\n';
+}
+
+}  // namespace
+
+bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+bool render_gnuplot(const fs::path& dir, const std::string& name) {
+  const std::string cmd = "cd " + shell_quote(dir.string()) + " && gnuplot " +
+                          shell_quote(name + ".gp") + " >/dev/null 2>" + shell_quote(name + ".log");
+  if (std::system(cmd.c_str()) != 0) {
+    spdlog::warn("gnuplot failed on {}; see {}", (dir / (name + ".gp")).string(),
+                 (dir / (name + ".log")).string());
+    std::error_code ec;
+    std::filesystem::remove(dir / (name + ".png.tmp"), ec);
+    return false;
+  }
+  std::error_code ec;
+  fs::rename(dir / (name + ".png.tmp"), dir / (name + ".png"), ec);
+  fs::remove(dir / (name + ".log"), ec);
+  return !ec;
+}
+
+void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
+                     const std::vector<Attempt>& attempts, const std::string& inspect_json) {
+  const fs::path dir = run_dir / "plots";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const int D = demos.dim();
+  const bool planar = D >= 2;
+
+  // Data: demos (one block each), reproductions (one block each), ellipses.
+  write_file_atomically(dir / "trajectories.dat", [&](std::ostream& out) {
+    out << "# index 0: demonstrations (t x1 x2), index 1: reproductions, index 2: 1-sigma "
+           "ellipses\n";
+    for (const auto& d : demos.demos) {
+      for (Eigen::Index k = 0; k < d.length(); ++k)
+        out << d.t(k) << ' ' << d.position(0, k) << ' ' << (planar ? d.position(1, k) : 0.0)
+            << '\n';
+      out << '\n';
+    }
+    out << '\n';
+    for (const auto& a : attempts) {
+      for (Eigen::Index k = 0; k < a.t.size(); ++k)
+        out << a.t(k) << ' ' << a.position(0, k) << ' ' << (planar ? a.position(1, k) : 0.0)
+            << '\n';
+      out << '\n';
+    }
+    out << '\n';
+    bool any = false;
+    if (planar) {
+      const auto j = nlohmann::json::parse(inspect_json, nullptr, false);
+      if (j.is_object() && j.contains("gaussians"))
+        for (const auto& g : j["gaussians"]) {
+          Eigen::Vector2d mu(g["mean"][0].get<double>(), g["mean"][1].get<double>());
+          Eigen::Matrix2d cov;
+          for (int r = 0; r < 2; ++r)
+            for (int c = 0; c < 2; ++c) cov(r, c) = g["covariance"][r][c].get<double>();
+          ellipse(out, mu, cov);
+          any = true;
+        }
+    }
+    if (!any) out << "nan nan\n";
+  });
+  std::ostringstream gp;
+  gp << "# Demonstrations (grey), reproductions (colour, dots = starts), Gaussians' 1-sigma "
+        "ellipses.\n"
+     << "set terminal pngcairo size 900,700 noenhanced\nset output 'trajectories.png.tmp'\n"
+     << "set key off\nset grid\n";
+  if (planar) {
+    gp << "set size ratio -1\nset xlabel 'x1'\nset ylabel 'x2'\n"
+       << "plot 'trajectories.dat' index 0 using 2:3 with lines lc rgb '#aaaaaa' lw 2, \\\n"
+       << "     '' index 2 using 1:2 with lines lc rgb '#2a9d8f' lw 1.5, \\\n"
+       << "     '' index 1 using 2:3:(column(-1)+1) with lines lc variable lw 2.5 title "
+          "'reproductions', \\\n"
+       << "     '' index 1 every ::0::0 using 2:3 with points pt 7 ps 1.5 lc rgb 'black'\n";
+  } else {
+    gp << "set xlabel 't (s)'\nset ylabel 'x1'\n"
+       << "plot 'trajectories.dat' index 0 using 1:2 with lines lc rgb '#aaaaaa' lw 2, \\\n"
+       << "     '' index 1 using 1:2 with lines lw 2.5\n";
+  }
+  write_file_atomically(dir / "trajectories.gp", gp.str());
+
+  // κP(t), L(t) and h(t) of every attempt.
+  write_file_atomically(dir / "gains.dat", [&](std::ostream& out) {
+    out << "# t kp log_likelihood h1..hK, one block per attempt\n";
+    for (const auto& a : attempts) {
+      for (Eigen::Index k = 0; k < a.t.size(); ++k) {
+        out << a.t(k) << ' ' << a.kp(k) << ' ' << a.log_likelihood(k);
+        for (Eigen::Index i = 0; i < a.weights.rows(); ++i) out << ' ' << a.weights(i, k);
+        out << '\n';
+      }
+      out << "\n\n";
+    }
+  });
+  const Eigen::Index K = attempts.empty() ? 0 : attempts.front().weights.rows();
+  std::ostringstream g2;
+  g2 << "# Stiffness kP(t) (Eq. 4), log-likelihood L(t) and activation weights h(t), attempt 1.\n"
+     << "set terminal pngcairo size 900,900 noenhanced\nset output 'gains.png.tmp'\n"
+     << "set multiplot layout 3,1\nset grid\nset key off\n"
+     << "set ylabel 'kP'\nplot 'gains.dat' index 0 using 1:2 with lines lw 2\n"
+     << "set ylabel 'L(x)'\nplot 'gains.dat' index 0 using 1:3 with lines lw 2\n"
+     << "set ylabel 'h_i'\nset xlabel 't (s)'\nset yrange [0:1.05]\n";
+  if (K > 0) {
+    g2 << "plot for [i=4:" << K + 3 << "] 'gains.dat' index 0 using 1:i with lines lw 2\n";
+  } else {
+    g2 << "plot 0 with lines\n";
+  }
+  g2 << "unset multiplot\n";
+  write_file_atomically(dir / "gains.gp", g2.str());
+
+  if (!gnuplot_available()) {
+    spdlog::warn("gnuplot not found: wrote the plot data and scripts to {} but no PNG",
+                 dir.string());
+    return;
+  }
+  render_gnuplot(dir, "trajectories");
+  render_gnuplot(dir, "gains");
+}
+
+}  // namespace mimic

@@ -1,0 +1,26 @@
+// Plots of a run, with gnuplot: for each figure the data (.dat), the script
+// (.gp) that made it and the PNG, in <run>/plots/, so a user can restyle it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/data/demonstration.hpp"
+#include "core/runtime/reproduction.hpp"
+
+namespace mimic {
+
+/// Is gnuplot on the PATH?
+bool gnuplot_available();
+
+/// Runs `gnuplot script` in `dir`; the script writes <name>.png.tmp, renamed to
+/// <name>.png on success. Returns false (with a warning) when gnuplot fails or is absent.
+bool render_gnuplot(const std::filesystem::path& dir, const std::string& name);
+
+/// Trajectories (demos, reproductions, 1-σ ellipses of the position marginal
+/// of the Gaussians in `inspect_json`), κP(t), log-likelihood L(t) and weights h(t).
+void write_run_plots(const std::filesystem::path& run_dir, const DemoSet& demos,
+                     const std::vector<Attempt>& attempts, const std::string& inspect_json);
+
+}  // namespace mimic

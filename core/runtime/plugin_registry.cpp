@@ -1,0 +1,105 @@
+#include "core/runtime/plugin_registry.hpp"
+
+#include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <cstdlib>
+
+#include "core/common/error.hpp"
+
+#ifndef MIMIC_BUILD_PLUGIN_DIR
+#define MIMIC_BUILD_PLUGIN_DIR ""
+#endif
+#ifndef MIMIC_INSTALL_PLUGIN_DIR
+#define MIMIC_INSTALL_PLUGIN_DIR ""
+#endif
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& plugin_dirs) {
+  std::vector<fs::path> candidates(plugin_dirs.begin(), plugin_dirs.end());
+  if (const char* env = std::getenv("MIMIC_PLUGIN_PATH")) {
+    std::string_view rest(env);
+    while (!rest.empty()) {
+      const auto colon = rest.find(':');
+      const std::string_view item = rest.substr(0, colon);
+      if (!item.empty()) candidates.emplace_back(std::string(item));
+      if (colon == std::string_view::npos) break;
+      rest.remove_prefix(colon + 1);
+    }
+  }
+  candidates.emplace_back(MIMIC_BUILD_PLUGIN_DIR);
+  // The install prefix, relative to the running executable (<prefix>/bin/mimic), then as
+  // configured.
+  std::error_code ec;
+  boost::dll::fs::error_code bec;
+  const fs::path exe(boost::dll::program_location(bec).string());
+  if (!bec) candidates.push_back(exe.parent_path().parent_path() / "lib" / "mimic" / "plugins");
+  candidates.emplace_back(MIMIC_INSTALL_PLUGIN_DIR);
+
+  std::vector<fs::path> out;
+  for (const fs::path& c : candidates) {
+    if (c.empty() || !fs::is_directory(c, ec)) continue;
+    const fs::path canonical = fs::weakly_canonical(c, ec);
+    if (std::find(out.begin(), out.end(), canonical) == out.end()) out.push_back(canonical);
+  }
+  return out;
+}
+
+PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path)
+    : search_path_(search_path) {
+  for (const fs::path& dir : search_path_) {
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("mimic_", 0) == 0 && entry.path().extension() == ".so")
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      try {
+        auto plugin = load_plugin(f);
+        auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
+          return p->kind == plugin->kind && p->id == plugin->id;
+        });
+        if (same != plugins_.end()) {
+          warnings_.push_back(plugin->describe() + " is shadowed by " + (*same)->path.string() +
+                              ", found earlier on the search path");
+          continue;
+        }
+        plugins_.push_back(std::move(plugin));
+      } catch (const std::exception& e) {
+        failures_.push_back({f, e.what()});
+      }
+    }
+  }
+}
+
+std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
+                                                   std::string_view id_or_path) const {
+  const std::string wanted(id_or_path);
+  if (wanted.size() > 3 && wanted.compare(wanted.size() - 3, 3, ".so") == 0) {
+    auto plugin = load_plugin(wanted);
+    if (plugin->kind != kind)
+      throw Error(wanted + ": is a " + kind_name(plugin->kind) + " plugin, expected a " +
+                  kind_name(kind) + " plugin");
+    return plugin;
+  }
+  for (const auto& p : plugins_)
+    if (p->kind == kind && p->id == wanted) return p;
+
+  std::string available;
+  for (const auto& p : plugins_)
+    if (p->kind == kind) available += (available.empty() ? "" : ", ") + p->id;
+  std::string message = "no " + kind_name(kind) + " plugin '" + wanted +
+                        "' found (available: " + (available.empty() ? "none" : available) +
+                        "; searched:";
+  for (const auto& d : search_path_) message += " " + d.string();
+  message += ")";
+  for (const auto& f : failures_) message += "\n  could not load " + f.message;
+  throw Error(message);
+}
+
+}  // namespace mimic

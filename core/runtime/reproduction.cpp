@@ -1,0 +1,118 @@
+#include "core/runtime/reproduction.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "core/common/error.hpp"
+#include "core/data/perturbation.hpp"
+
+namespace mimic {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void fail_step(const PluginInstance& who, const char* what, const mimic_error& err,
+               std::size_t attempt, int64_t step, mimic_status status) {
+  std::string message(err.message, strnlen(err.message, sizeof err.message));
+  if (message.empty()) message = "status " + std::to_string(status);
+  throw Error(who.plugin().describe() + ": " + what + " failed at attempt " +
+                  std::to_string(attempt + 1) + ", step " + std::to_string(step) + ": " + message,
+              status >= 1 && status <= 6 ? static_cast<ErrorKind>(status) : ErrorKind::internal);
+}
+
+}  // namespace
+
+std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
+                               RobotHandle& robot, const ReproductionOptions& o) {
+  if (o.steps < 1) throw Error("reproduction: steps must be >= 1");
+  if (!(o.dt > 0)) throw Error("reproduction: dt must be > 0");
+  std::vector<Attempt> attempts;
+  for (std::size_t a = 0; a < o.starts.size(); ++a) {
+    const ReproductionStart& start = o.starts[a];
+    const int D = static_cast<int>(start.position.size());
+    const int64_t T = o.steps;
+
+    encoder.reset(start.position, start.velocity, o.dt);
+    controller.reset(D, o.dt);
+    robot.reset(start.position, start.velocity);
+    const int K = std::max(0, std::min(o.max_weights, encoder.info().num_components));
+    std::optional<PerturbationForce> force;
+    if (o.perturbation.sigma > 0)
+      force.emplace(D, T, o.dt, o.perturbation.sigma, o.perturbation.seed + a,
+                    o.perturbation.keypoints);
+
+    Attempt out;
+    out.start = start;
+    out.t.resize(T);
+    out.position.resize(D, T);
+    out.velocity.resize(D, T);
+    out.target_position.setConstant(D, T, kNaN);
+    out.target_velocity.setConstant(D, T, kNaN);
+    out.kp.setConstant(T, kNaN);
+    out.log_likelihood.setConstant(T, kNaN);
+    out.weights.setConstant(K, T, kNaN);
+
+    // Buffers of the loop, all allocated here.
+    Eigen::VectorXd x(D), v(D), x_hat(D), v_hat(D), acc(D), h(std::max(K, 1));
+    mimic_state_buffer buffer{D, D, x.data(), v.data(), 0.0};
+    mimic_target target{};
+    target.struct_size = sizeof target;
+    target.dim = D;
+    target.position = x_hat.data();
+    target.velocity = v_hat.data();
+    target.weights = K > 0 ? h.data() : nullptr;
+    target.weights_capacity = K;
+    mimic_command command{sizeof(mimic_command), D, acc.data(), kNaN, kNaN};
+    mimic_error err;
+    err.message[0] = '\0';
+    std::chrono::steady_clock::duration retrieval{0};
+
+    for (int64_t k = 0; k < T; ++k) {
+      mimic_status s = robot.read_state(buffer, err);
+      if (s != MIMIC_OK) fail_step(robot, "read_state", err, a, k, s);
+      if (buffer.dim != D) {
+        mimic_error e{};
+        std::snprintf(e.message, sizeof e.message, "robot state has dimension %d, expected %d",
+                      buffer.dim, D);
+        fail_step(robot, "read_state", e, a, k, MIMIC_E_ARGUMENT);
+      }
+      const mimic_state now{D, x.data(), v.data(), buffer.t};
+      out.t(k) = static_cast<double>(k) * o.dt;
+      out.position.col(k) = x;
+      out.velocity.col(k) = v;
+
+      target.valid = 0;
+      target.num_weights = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      s = encoder.step(now, o.dt, target, err);
+      if (s != MIMIC_OK) fail_step(encoder, "step", err, a, k, s);
+      s = controller.step(now, target, o.dt, command, err);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (s != MIMIC_OK) fail_step(controller, "step", err, a, k, s);
+      retrieval += t1 - t0;
+
+      if (target.valid & MIMIC_TARGET_POSITION) out.target_position.col(k) = x_hat;
+      if (target.valid & MIMIC_TARGET_VELOCITY) out.target_velocity.col(k) = v_hat;
+      if (target.valid & MIMIC_TARGET_LOG_LIKELIHOOD) out.log_likelihood(k) = target.log_likelihood;
+      if ((target.valid & MIMIC_TARGET_WEIGHTS) && K > 0)
+        out.weights.col(k).head(std::min(K, target.num_weights)) =
+            h.head(std::min(K, target.num_weights));
+      out.kp(k) = command.kp;
+
+      if (force)
+        acc += Eigen::Map<const Eigen::VectorXd>(force->at(k), D);  // Sec. III-C: added to ẍ
+      s = robot.apply(acc.data(), D, o.dt, err);
+      if (s != MIMIC_OK) fail_step(robot, "apply", err, a, k, s);
+    }
+    out.retrieval_seconds =
+        std::chrono::duration<double>(retrieval).count() / static_cast<double>(T);
+    attempts.push_back(std::move(out));
+  }
+  return attempts;
+}
+
+}  // namespace mimic

@@ -1,0 +1,55 @@
+// The reproduction loop (architecture.md, "the shape"): every Δt,
+//   robot.read_state -> encoder.step -> controller.step (+ perturbation force,
+//   Sec. III-C) -> robot.apply (integrates over Δt).
+// Everything the loop records is preallocated before the first step; the
+// step itself allocates nothing.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "core/runtime/handles.hpp"
+
+namespace mimic {
+
+struct PerturbationSpec {
+  double sigma = 0.0;  ///< spread σ of the force; 0 = none
+  int keypoints = 4;
+  uint64_t seed = 1;  ///< attempt a (0-based) uses seed + a
+};
+
+struct ReproductionStart {
+  Eigen::VectorXd position;
+  Eigen::VectorXd velocity;  ///< empty = at rest
+  int demo = -1;             ///< 0-based demonstration it was taken from, -1 for an explicit start
+};
+
+struct ReproductionOptions {
+  double dt = 0.003;
+  int64_t steps = 0;
+  std::vector<ReproductionStart> starts;
+  PerturbationSpec perturbation;
+  int max_weights = 64;  ///< how many activation weights h_i to record per step
+};
+
+/// One reproduction attempt, T = steps samples (sample k is the state before step k).
+struct Attempt {
+  ReproductionStart start;
+  Eigen::VectorXd t;                ///< T
+  Eigen::MatrixXd position;         ///< D x T
+  Eigen::MatrixXd velocity;         ///< D x T
+  Eigen::MatrixXd target_position;  ///< D x T, x̂ (NaN where the encoder gave none)
+  Eigen::MatrixXd target_velocity;  ///< D x T, ẋ̂
+  Eigen::VectorXd kp;               ///< T, κP used by the controller (NaN if not meaningful)
+  Eigen::VectorXd log_likelihood;   ///< T, L(x) (NaN where the encoder gave none)
+  Eigen::MatrixXd weights;          ///< num_weights x T, activation weights h_i
+  double retrieval_seconds = 0.0;   ///< M5: mean time of encoder + controller step
+};
+
+/// Runs every start. Throws mimic::Error naming the plugin, the attempt and the
+/// step when a plugin's step fails.
+std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
+                               RobotHandle& robot, const ReproductionOptions& options);
+
+}  // namespace mimic

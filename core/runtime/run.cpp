@@ -1,0 +1,252 @@
+#include "core/runtime/run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/common/atomic_file.hpp"
+#include "core/common/error.hpp"
+#include "core/data/csv_loader.hpp"
+#include "core/data/validate.hpp"
+#include "core/eval/metrics.hpp"
+#include "core/runtime/data_source.hpp"
+#include "core/runtime/plots.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string section_toml(const toml::table& t) {
+  std::ostringstream s;
+  s << toml::toml_formatter(t);
+  return s.str();
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot open the model file", ErrorKind::io);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json vector_json(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+/// NaN is not JSON: write null instead.
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+void write_reproductions_csv(const fs::path& path, const std::vector<Attempt>& attempts, int D) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out.precision(17);
+    out << "attempt,step,t";
+    for (int d = 1; d <= D; ++d) out << ",x" << d;
+    for (int d = 1; d <= D; ++d) out << ",v" << d;
+    out << ",kp,log_likelihood\n";
+    auto num = [&](double v) {
+      if (std::isfinite(v)) out << v;  // empty field where unknown
+    };
+    for (std::size_t a = 0; a < attempts.size(); ++a) {
+      const Attempt& at = attempts[a];
+      for (Eigen::Index k = 0; k < at.t.size(); ++k) {
+        out << a + 1 << ',' << k << ',' << at.t(k);
+        for (int d = 0; d < D; ++d) out << ',' << at.position(d, k);
+        for (int d = 0; d < D; ++d) out << ',' << at.velocity(d, k);
+        out << ',';
+        num(at.kp(k));
+        out << ',';
+        num(at.log_likelihood(k));
+        out << '\n';
+      }
+    }
+  });
+}
+
+}  // namespace
+
+ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos) {
+  ReproductionOptions o;
+  const toml::table& r = p.reproduction;
+  const toml::node& dt = *r.get("dt");
+  o.dt = dt.is_string() ? median_sample_interval(demos) : *dt.value<double>();
+  const toml::node& steps = *r.get("steps");
+  if (steps.is_string()) {
+    Eigen::Index longest = 0;
+    for (const auto& d : demos.demos) longest = std::max(longest, d.length());
+    // As long as the longest demonstration, in time: T samples at the data's rate
+    // become duration / dt steps at the control rate.
+    const double duration = static_cast<double>(longest - 1) * median_sample_interval(demos);
+    o.steps = std::max<int64_t>(2, static_cast<int64_t>(std::llround(duration / o.dt)) + 1);
+  } else {
+    o.steps = *steps.value<int64_t>();
+  }
+  const int D = demos.dim();
+  const toml::node& starts = *r.get("starts");
+  const bool demo_velocity = *r["start_velocity"].value<std::string>() == "demos";
+  if (starts.is_string()) {
+    for (std::size_t m = 0; m < demos.size(); ++m) {
+      ReproductionStart s;
+      s.position = demos.demos[m].position.col(0);
+      if (demo_velocity) s.velocity = demos.demos[m].velocity.col(0);
+      s.demo = static_cast<int>(m);
+      o.starts.push_back(std::move(s));
+    }
+  } else {
+    const toml::array& list = *starts.as_array();
+    if (list.empty())
+      throw Error(where(starts, p.origin, "reproduction.starts") +
+                  ": [reproduction] starts: empty list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const toml::array* point = list[i].as_array();
+      const std::string at = where(list[i], p.origin, "reproduction.starts") +
+                             ": [reproduction] starts[" + std::to_string(i) + "]";
+      if (!point || static_cast<int>(point->size()) != D)
+        throw Error(at + ": expected a point of " + std::to_string(D) +
+                    " numbers (the data's dimension)");
+      ReproductionStart s;
+      s.position.resize(D);
+      for (int d = 0; d < D; ++d) {
+        auto v = (*point)[static_cast<std::size_t>(d)].value<double>();
+        if (!v || !std::isfinite(*v)) throw Error(at + ": expected finite numbers");
+        s.position(d) = *v;
+      }
+      o.starts.push_back(std::move(s));
+    }
+  }
+  o.perturbation.sigma = *p.perturbation["sigma"].value<double>();
+  o.perturbation.keypoints = static_cast<int>(*p.perturbation["keypoints"].value<int64_t>());
+  o.perturbation.seed = static_cast<uint64_t>(*p.perturbation["seed"].value<int64_t>());
+  return o;
+}
+
+RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
+  RunResult result;
+  result.dir = out_dir;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec)
+    throw Error(out_dir.string() + ": cannot create the run folder: " + ec.message(),
+                ErrorKind::io);
+
+  result.demos = load_demonstrations(p);
+  const DemoSet& demos = result.demos;
+  spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
+               demos.source.empty() ? *p.data["source"].value<std::string>() : demos.source);
+
+  EncoderHandle encoder(p.encoder_lib, section_toml(p.encoder));
+  if (p.encoder_model.empty()) {
+    auto last_report = std::chrono::steady_clock::now();
+    const auto t0 = std::chrono::steady_clock::now();
+    encoder.fit(demos, [&](const char* stage, int64_t done, int64_t total, double value) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report > std::chrono::milliseconds(500) || done == total) {
+        spdlog::info("{}: {} {}/{} (value {:.6g})", encoder.id(), stage, done, total, value);
+        last_report = now;
+      }
+    });
+    result.learning_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    spdlog::info("{}: learned in {:.4f} s (M4)", encoder.id(), result.learning_seconds);
+  } else {
+    const fs::path model = resolve_data_path(p, p.encoder_model);
+    encoder.load(read_file(model));
+    spdlog::info("{}: model loaded from {}", encoder.id(), model.string());
+  }
+  const mimic_encoder_info info = encoder.info();
+  check_dimension(demos, info.dim, "the encoder's model");
+
+  ControllerHandle controller(p.controller_lib, section_toml(p.controller));
+  RobotHandle robot(p.robot_lib, section_toml(p.robot));
+  const mimic_robot_info robot_info = robot.info();
+  if (robot_info.dim != 0 && robot_info.dim != demos.dim())
+    throw Error(p.robot_lib->describe() + ": command space has dimension " +
+                std::to_string(robot_info.dim) +
+                " but the data has D = " + std::to_string(demos.dim()));
+
+  const ReproductionOptions options = reproduction_options(p, demos);
+  spdlog::info("reproduction: {} attempt(s) of {} steps, dt = {:.6g} s", options.starts.size(),
+               options.steps, options.dt);
+  result.attempts = reproduce(encoder, controller, robot, options);
+
+  // Metrics M1..M5 (Sec. III-C).
+  std::vector<Eigen::MatrixXd> demo_positions;
+  for (const auto& d : demos.demos) demo_positions.push_back(d.position);
+  nlohmann::json m;
+  m["pipeline"] = p.name;
+  m["encoder"] = encoder.id();
+  m["controller"] = controller.id();
+  m["robot"] = robot.id();
+  m["M4"] = result.learning_seconds;
+  m["dt"] = options.dt;
+  m["steps"] = options.steps;
+  m["demos_M3"] = mean_demo_jerk(demo_positions, median_sample_interval(demos));
+  // The demonstrations' own spread: M1 and M2 of each demonstration against the others.
+  if (demo_positions.size() > 1) {
+    double spread1 = 0, spread2 = 0;
+    for (std::size_t i = 0; i < demo_positions.size(); ++i) {
+      std::vector<Eigen::MatrixXd> others;
+      for (std::size_t j = 0; j < demo_positions.size(); ++j)
+        if (j != i) others.push_back(demo_positions[j]);
+      spread1 += metric_m1(demo_positions[i], others);
+      spread2 += metric_m2(demo_positions[i], others);
+    }
+    m["demos_M1"] = spread1 / static_cast<double>(demo_positions.size());
+    m["demos_M2"] = spread2 / static_cast<double>(demo_positions.size());
+  }
+  nlohmann::json attempts = nlohmann::json::array();
+  double s1 = 0, s2 = 0, s3 = 0, s5 = 0;
+  for (const Attempt& a : result.attempts) {
+    nlohmann::json j;
+    j["start"] = vector_json(a.start.position);
+    j["demo"] = a.start.demo >= 0 ? nlohmann::json(a.start.demo + 1) : nlohmann::json();
+    const double m1 = metric_m1(a.position, demo_positions);
+    const double m2 = metric_m2(a.position, demo_positions);
+    const double m3 = metric_m3(a.position, options.dt);
+    j["M1"] = number_or_null(m1);
+    j["M2"] = number_or_null(m2);
+    j["M3"] = number_or_null(m3);
+    j["M5"] = a.retrieval_seconds;
+    s1 += m1;
+    s2 += m2;
+    s3 += m3;
+    s5 += a.retrieval_seconds;
+    attempts.push_back(j);
+  }
+  m["attempts"] = attempts;
+  const double n = static_cast<double>(std::max<std::size_t>(1, result.attempts.size()));
+  m["mean"] = {{"M1", number_or_null(s1 / n)},
+               {"M2", number_or_null(s2 / n)},
+               {"M3", number_or_null(s3 / n)},
+               {"M5", s5 / n}};
+  result.metrics_json = m.dump(2) + "\n";
+
+  // The run folder.
+  write_file_atomically(
+      out_dir / "pipeline.toml",
+      "# Fully resolved pipeline written by mimic (every default filled in).\n# Origin: " +
+          p.origin + "\n\n" + p.to_toml());
+  write_csv(out_dir / "demos.csv", demos);
+  write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
+  if (*p.output["save_model"].value<bool>())
+    write_file_atomically(out_dir / "model.json", encoder.save());
+  write_file_atomically(out_dir / "inspect.json", encoder.inspect());
+  write_file_atomically(out_dir / "metrics.json", result.metrics_json);
+  if (*p.output["plots"].value<bool>())
+    write_run_plots(out_dir, result.demos, result.attempts, encoder.inspect());
+  spdlog::info("mean M1 = {:.4g}, M2 = {:.4g}, M3 = {:.4g}, M5 = {:.3g} s", s1 / n, s2 / n, s3 / n,
+               s5 / n);
+  return result;
+}
+
+}  // namespace mimic

@@ -1,0 +1,45 @@
+// A plugin's configuration: the pipeline section the host resolved against the
+// plugin's parameter schema, handed over the ABI as a TOML document.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace mimic::sdk {
+
+/// Typed read access to a plugin's configuration. Every getter takes the
+/// documented default, so a plugin also works when created with an empty
+/// document (as in unit tests). A value of the wrong type is a mimic::Error
+/// naming `<section>.<key>` and the expected type.
+class Config {
+ public:
+  Config() = default;
+  /// Parses `toml_text`; `section` ("encoder", "controller", "robot") prefixes messages.
+  Config(std::string_view toml_text, std::string section);
+
+  bool has(std::string_view key) const;
+  bool is_string(std::string_view key) const;
+
+  int64_t get_int(std::string_view key, int64_t fallback) const;
+  /// Accepts integers too (2000 reads as 2000.0).
+  double get_double(std::string_view key, double fallback) const;
+  bool get_bool(std::string_view key, bool fallback) const;
+  std::string get_string(std::string_view key, std::string_view fallback) const;
+  /// An array of numbers; an empty vector when absent.
+  std::vector<double> get_doubles(std::string_view key) const;
+
+  /// Name as messages print it: "encoder.num_states".
+  std::string qualified(std::string_view key) const;
+  const toml::table& table() const { return table_; }
+
+ private:
+  const toml::node* find(std::string_view key) const;
+  toml::table table_;
+  std::string section_ = "config";
+};
+
+}  // namespace mimic::sdk

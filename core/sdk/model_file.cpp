@@ -1,0 +1,110 @@
+#include "core/sdk/model_file.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "core/common/error.hpp"
+
+namespace mimic::sdk {
+
+namespace {
+
+std::string fnv1a64(std::string_view s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+}  // namespace
+
+std::string write_model_file(const std::string& format, int version, const nlohmann::json& model) {
+  nlohmann::json file;
+  file["format"] = format;
+  file["version"] = version;
+  file["checksum"] = fnv1a64(model.dump());
+  file["model"] = model;
+  return file.dump(1) + "\n";
+}
+
+nlohmann::json read_model_file(std::string_view bytes, const std::string& format, int version) {
+  nlohmann::json file = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+  if (file.is_discarded())
+    throw Error("model file is not valid JSON (truncated or damaged?)", ErrorKind::io);
+  if (!file.is_object() || !file.contains("format") || !file["format"].is_string())
+    throw Error("model file has no \"format\" (expected \"" + format + "\")", ErrorKind::io);
+  if (file["format"] != format)
+    throw Error("model file format is '" + file["format"].get<std::string>() + "', expected '" +
+                    format + "'",
+                ErrorKind::io);
+  if (!file.contains("version") || !file["version"].is_number_integer())
+    throw Error("model file has no integer \"version\"", ErrorKind::io);
+  if (file["version"].get<int>() != version)
+    throw Error("model file is version " + std::to_string(file["version"].get<int>()) +
+                    ", this build reads " + format + " version " + std::to_string(version),
+                ErrorKind::io);
+  if (!file.contains("model") || !file["model"].is_object())
+    throw Error("model file has no \"model\"", ErrorKind::io);
+  if (!file.contains("checksum") || !file["checksum"].is_string() ||
+      file["checksum"] != fnv1a64(file["model"].dump()))
+    throw Error("model file checksum mismatch: the file was modified or damaged", ErrorKind::io);
+  return file["model"];
+}
+
+Eigen::VectorXd json_vector(const nlohmann::json& j, const char* name, Eigen::Index size) {
+  if (!j.contains(name) || !j[name].is_array())
+    throw Error(std::string("model: \"") + name + "\" must be an array");
+  const auto& a = j[name];
+  if (size >= 0 && static_cast<Eigen::Index>(a.size()) != size)
+    throw Error(std::string("model: \"") + name + "\" has " + std::to_string(a.size()) +
+                " values, expected " + std::to_string(size));
+  Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].is_number()) throw Error(std::string("model: \"") + name + "\" must hold numbers");
+    v(static_cast<Eigen::Index>(i)) = a[i].get<double>();
+    if (!std::isfinite(v(static_cast<Eigen::Index>(i))))
+      throw Error(std::string("model: \"") + name + "\" is not finite");
+  }
+  return v;
+}
+
+Eigen::MatrixXd json_matrix(const nlohmann::json& j, const char* name, Eigen::Index rows,
+                            Eigen::Index cols) {
+  if (!j.contains(name) || !j[name].is_array())
+    throw Error(std::string("model: \"") + name + "\" must be an array of rows");
+  const auto& a = j[name];
+  const auto r = static_cast<Eigen::Index>(a.size());
+  if (rows >= 0 && r != rows)
+    throw Error(std::string("model: \"") + name + "\" has " + std::to_string(r) +
+                " rows, expected " + std::to_string(rows));
+  Eigen::MatrixXd m;
+  for (Eigen::Index i = 0; i < r; ++i) {
+    nlohmann::json row = {{"row", a[static_cast<std::size_t>(i)]}};
+    const Eigen::VectorXd v = json_vector(row, "row", cols >= 0 ? cols : (i ? m.cols() : -1));
+    if (i == 0) m.resize(r, v.size());
+    if (v.size() != m.cols())
+      throw Error(std::string("model: \"") + name + "\" has rows of different lengths");
+    m.row(i) = v.transpose();
+  }
+  return m;
+}
+
+nlohmann::json to_json(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+nlohmann::json to_json(const Eigen::MatrixXd& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    a.push_back(to_json(Eigen::VectorXd(m.row(i).transpose())));
+  return a;
+}
+
+}  // namespace mimic::sdk

@@ -1,0 +1,29 @@
+// Versioned model files: {"format": "mimic.hmm", "version": 1, "checksum": "...",
+// "model": {...}}. The checksum (FNV-1a 64 of the model's canonical JSON) makes
+// a tampered or damaged file a clear error instead of a silently different model.
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace mimic::sdk {
+
+/// The file text for `model` (doubles written so they read back bit for bit).
+std::string write_model_file(const std::string& format, int version, const nlohmann::json& model);
+
+/// Parses a model file and checks its format, version and checksum; returns the
+/// "model" object. Errors name what is wrong ("not valid JSON (truncated?)",
+/// "format is 'mimic.dmp', expected 'mimic.hmm'", "version 2, this build reads 1",
+/// "checksum mismatch: the file was modified").
+nlohmann::json read_model_file(std::string_view bytes, const std::string& format, int version);
+
+/// Reading helpers that throw mimic::Error naming the member.
+Eigen::VectorXd json_vector(const nlohmann::json& j, const char* name, Eigen::Index size = -1);
+Eigen::MatrixXd json_matrix(const nlohmann::json& j, const char* name, Eigen::Index rows = -1,
+                            Eigen::Index cols = -1);
+nlohmann::json to_json(const Eigen::VectorXd& v);
+nlohmann::json to_json(const Eigen::MatrixXd& m);  ///< row-major list of rows
+
+}  // namespace mimic::sdk

@@ -1,0 +1,111 @@
+#include "commands.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "core/common/error.hpp"
+#include "core/runtime/param_schema.hpp"
+#include "core/runtime/pipeline.hpp"
+#include "core/runtime/pipeline_schema.hpp"
+#include "core/runtime/plugin_registry.hpp"
+#include "core/runtime/run.hpp"
+
+extern const char* const mimic_default_pipeline;
+
+namespace mimic::host {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+PluginRegistry scan(const std::vector<fs::path>& dirs) {
+  for (const auto& d : dirs)
+    if (!fs::is_directory(d)) throw Error("--plugin-dir " + d.string() + ": no such folder");
+  PluginRegistry r(plugin_search_path(dirs));
+  for (const auto& w : r.warnings()) spdlog::warn("{}", w);
+  return r;
+}
+
+}  // namespace
+
+int run(const RunArgs& args) {
+  PluginRegistry registry = scan(args.plugin_dirs);
+  for (const auto& f : registry.failures()) spdlog::warn("skipping {}", f.message);
+
+  toml::table doc;
+  std::string origin;
+  fs::path base_dir;
+  std::string default_name;
+  if (args.pipeline.empty()) {
+    origin = "<default pipeline>";
+    doc = parse_pipeline_text(mimic_default_pipeline, origin);
+    default_name = "default";
+    spdlog::info(
+        "no pipeline given: running the embedded default pipeline "
+        "(configs/pipelines/default.toml)");
+  } else {
+    origin = args.pipeline;
+    doc = read_pipeline_file(args.pipeline);
+    base_dir = fs::path(args.pipeline).parent_path();
+    default_name = fs::path(args.pipeline).stem().string();
+  }
+  for (const auto& o : args.overrides) apply_override(doc, o);
+  const Pipeline pipeline = resolve_pipeline(doc, origin, base_dir, default_name, registry);
+
+  fs::path out = args.out;
+  if (out.empty()) out = *pipeline.output["dir"].value<std::string>();
+  if (out.empty()) out = fs::path("runs") / pipeline.name;
+  spdlog::info("pipeline '{}': encoder {}, controller {}, robot {}", pipeline.name,
+               pipeline.encoder_lib->id, pipeline.controller_lib->id, pipeline.robot_lib->id);
+  const RunResult result = run_pipeline(pipeline, out);
+  std::printf("wrote %s\n", fs::absolute(result.dir).string().c_str());
+  return 0;
+}
+
+int plugins(const std::vector<fs::path>& dirs) {
+  PluginRegistry registry = scan(dirs);
+  std::printf("%-11s %-14s %-9s %-5s %s\n", "KIND", "ID", "VERSION", "ABI", "PATH");
+  for (const auto& p : registry.plugins())
+    std::printf("%-11s %-14s %-9s %u.%-3u %s\n", kind_name(p->kind).c_str(), p->id.c_str(),
+                p->version.c_str(), p->abi_major, p->abi_minor, p->path.string().c_str());
+  for (const auto& f : registry.failures()) std::printf("broken: %s\n", f.message.c_str());
+  std::printf("searched:");
+  for (const auto& d : registry.search_path()) std::printf(" %s", d.string().c_str());
+  std::printf("\n");
+  return 0;
+}
+
+int describe(const std::string& id, const std::vector<fs::path>& dirs) {
+  struct HostSection {
+    const char* name;
+    const ParamSchema& (*schema)();
+  };
+  static const HostSection host_sections[] = {{"data", data_schema},
+                                              {"reproduction", reproduction_schema},
+                                              {"perturbation", perturbation_schema},
+                                              {"output", output_schema}};
+  for (const auto& s : host_sections)
+    if (id == s.name) {
+      std::printf("[%s] (pipeline section of the host)\n%s", s.name, s.schema().describe().c_str());
+      return 0;
+    }
+  PluginRegistry registry = scan(dirs);
+  bool found = false;
+  for (const auto& p : registry.plugins()) {
+    if (p->id != id) continue;
+    found = true;
+    const ParamSchema schema = ParamSchema::parse(p->params_toml, p->describe());
+    std::printf("%s '%s' %s (ABI %u.%u)\n  %s\n  %s\n\n[%s] parameters (plugin = \"%s\"):\n%s\n",
+                kind_name(p->kind).c_str(), p->id.c_str(), p->version.c_str(), p->abi_major,
+                p->abi_minor, p->summary.c_str(), p->path.string().c_str(),
+                kind_name(p->kind).c_str(), p->id.c_str(), schema.describe().c_str());
+  }
+  if (!found)
+    throw Error("no plugin or pipeline section '" + id +
+                "' (try `mimic plugins`, or one of: data, reproduction, perturbation, output)");
+  return 0;
+}
+
+}  // namespace mimic::host

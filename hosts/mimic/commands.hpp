@@ -1,0 +1,22 @@
+// The host's commands. Each returns the process exit code; errors are thrown as
+// mimic::Error and printed by main as one line.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mimic::host {
+
+struct RunArgs {
+  std::string pipeline;  ///< empty = the embedded default pipeline
+  std::string out;       ///< empty = [output] dir, else runs/<name>
+  std::vector<std::filesystem::path> plugin_dirs;
+  std::vector<std::string> overrides;  ///< section.key=value
+};
+
+int run(const RunArgs& args);
+int plugins(const std::vector<std::filesystem::path>& plugin_dirs);
+int describe(const std::string& id, const std::vector<std::filesystem::path>& plugin_dirs);
+
+}  // namespace mimic::host

@@ -1,0 +1,60 @@
+// mimic: learn a time-independent model of demonstrated movements and replay
+// it on a robot (Calinon et al.). See README.md.
+#include <spdlog/cfg/env.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("mimic");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug
+
+  CLI::App app{"mimic: learning gestures by imitation with HMM, GMR and dynamical systems"};
+  app.require_subcommand(1);
+  app.fallthrough();  // --plugin-dir and -q may follow the subcommand too
+  std::vector<std::filesystem::path> plugin_dirs;
+  bool quiet = false;
+  app.add_option("--plugin-dir", plugin_dirs, "Folder searched for plugins first (repeatable)");
+  app.add_flag("-q,--quiet", quiet, "Only warnings and errors on stderr");
+
+  mimic::host::RunArgs run_args;
+  CLI::App* run =
+      app.add_subcommand("run", "Run a pipeline (the embedded default when no file is given)");
+  run->add_option("pipeline", run_args.pipeline, "Pipeline TOML file");
+  run->add_option("--out", run_args.out, "Run folder (default: [output] dir, else runs/<name>)");
+  run->add_option("--set", run_args.overrides, "Override a key: section.key=value (repeatable)");
+
+  CLI::App* plugins =
+      app.add_subcommand("plugins", "List every plugin found: kind, id, version, ABI, path");
+
+  std::string describe_id;
+  CLI::App* describe =
+      app.add_subcommand("describe", "Print a plugin's (or a pipeline section's) parameters");
+  describe
+      ->add_option("id", describe_id, "Plugin id, or data / reproduction / perturbation / output")
+      ->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (quiet) spdlog::set_level(spdlog::level::warn);
+  run_args.plugin_dirs = plugin_dirs;
+  try {
+    if (*run) return mimic::host::run(run_args);
+    if (*plugins) return mimic::host::plugins(plugin_dirs);
+    if (*describe) return mimic::host::describe(describe_id, plugin_dirs);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mimic: error: %s\n", e.what());
+    return 1;
+  }
+  return 2;
+}

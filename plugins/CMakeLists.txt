@@ -1,0 +1,10 @@
+# Every plugin folder with a CMakeLists.txt is one plugin.
+file(GLOB kinds LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(kind_dir ${kinds})
+  file(GLOB plugin_dirs LIST_DIRECTORIES true ${kind_dir}/*)
+  foreach(dir ${plugin_dirs})
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endforeach()

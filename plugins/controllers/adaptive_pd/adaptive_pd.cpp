@@ -1,0 +1,105 @@
+// The extended control model (Sec. II-B): a PD controller tracking the
+// encoder's desired position and velocity, Eq. (3),
+//   ẍ = (ẋ̂ - ẋ) κV + (x̂ - x) κP(x),
+// with κV = 1/Δt and κP(x) adapted to the likelihood of the current position
+// under the model, Eq. (4). Fixed gains are an option (the paper's DMP uses them).
+#include <cmath>
+#include <limits>
+
+#include "core/sdk/controller.hpp"
+#include "stiffness.hpp"
+
+namespace {
+
+constexpr char kParams[] = R"toml(
+[kp_max]
+type = "float"
+default = 2000.0
+min = 0.0
+doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically)"
+
+[gain]
+type = "string"
+default = "adaptive"
+choices = ["adaptive", "fixed"]
+doc = "adaptive: κP(x) from the encoder's log-likelihood, Eq. (4); fixed: κP = kp"
+
+[kp]
+type = "float"
+default = 0.0
+min = 0.0
+doc = "Stiffness κP used when gain = \"fixed\""
+
+[kv]
+type = "float|string"
+default = "inverse_dt"
+choices = ["inverse_dt"]
+min = 0.0
+doc = "Damping κV of Eq. (3); \"inverse_dt\" is the paper's κV = 1/Δt (Eq. 4)"
+)toml";
+
+class AdaptivePd final : public mimic::sdk::Controller {
+ public:
+  explicit AdaptivePd(const mimic::sdk::Config& c)
+      : kp_max_(c.get_double("kp_max", 2000.0)),
+        fixed_gain_(c.get_string("gain", "adaptive") == "fixed"),
+        kp_fixed_(c.get_double("kp", 0.0)),
+        kv_inverse_dt_(!c.has("kv") || c.is_string("kv")),
+        kv_fixed_(kv_inverse_dt_ ? 0.0 : c.get_double("kv", 0.0)) {
+    const std::string gain = c.get_string("gain", "adaptive");
+    if (gain != "adaptive" && gain != "fixed")
+      throw mimic::Error("controller.gain: expected \"adaptive\" or \"fixed\", got \"" + gain +
+                         "\"");
+    if (c.is_string("kv") && c.get_string("kv", "") != "inverse_dt")
+      throw mimic::Error("controller.kv: expected a number or \"inverse_dt\"");
+    if (kp_max_ < 0 || kp_fixed_ < 0 || kv_fixed_ < 0)
+      throw mimic::Error("controller: gains must be >= 0");
+  }
+
+  void reset(int dim, double) override { dim_ = dim; }
+
+  mimic_status step(const mimic_state& now, const mimic_target& target, double dt,
+                    mimic_command& out, mimic_error* err) noexcept override {
+    using mimic::sdk::fail;
+    if (now.dim != dim_ || target.dim != dim_ || out.dim != dim_)
+      return fail(err, MIMIC_E_ARGUMENT, "adaptive_pd", "step: dimension differs from reset");
+    if (!(target.valid & MIMIC_TARGET_VELOCITY))
+      return fail(err, MIMIC_E_ARGUMENT, "adaptive_pd",
+                  "step: the encoder gave no desired velocity");
+    const bool has_position = (target.valid & MIMIC_TARGET_POSITION) != 0;
+    const double kv = kv_inverse_dt_ ? 1.0 / dt : kv_fixed_;  // Eq. (4): κV = 1/Δt
+    double kp = kp_fixed_;
+    if (!fixed_gain_) {
+      if (!(target.valid & MIMIC_TARGET_LOG_LIKELIHOOD))
+        return fail(err, MIMIC_E_ARGUMENT, "adaptive_pd",
+                    "step: the encoder gives no log-likelihood; set controller.gain = \"fixed\"");
+      kp = mimic::adaptive_pd::adaptive_stiffness(
+          kp_max_, target.log_likelihood, target.log_likelihood_min, target.log_likelihood_max);
+    }
+    if (!has_position) kp = 0.0;
+    for (int d = 0; d < dim_; ++d) {
+      const double velocity_term = (target.velocity[d] - now.velocity[d]) * kv;  // ẍ^V of Eq. (3)
+      const double position_term = has_position ? (target.position[d] - now.position[d]) * kp : 0.0;
+      out.acceleration[d] = velocity_term + position_term;  // Eq. (3)
+    }
+    out.kp = kp;
+    out.kv = kv;
+    return MIMIC_OK;
+  }
+
+ private:
+  double kp_max_;
+  bool fixed_gain_;
+  double kp_fixed_;
+  bool kv_inverse_dt_;
+  double kv_fixed_;
+  int dim_ = 0;
+};
+
+}  // namespace
+
+MIMIC_EXPORT_CONTROLLER(
+    AdaptivePd, "adaptive_pd", "1.0.0",
+    "Extended model (Eq. 3): PD tracking of the target with likelihood-adaptive "
+    "stiffness (Eq. 4)",
+    kParams)

@@ -1,0 +1,177 @@
+#include "hmm_config.hpp"
+
+#include "core/common/error.hpp"
+
+namespace mimic::hmm {
+
+const char kParams[] = R"toml(
+[num_states]
+type = "integer|string"
+default = 4
+min = 1
+choices = ["bic"]
+doc = "Number of HMM states K, or \"bic\": fit every K in bic_range and keep the lowest BIC (Sec. V)"
+
+[bic_range]
+type = "array"
+default = [2, 8]
+doc = "[min, max] number of states tried when num_states = \"bic\""
+
+[init]
+type = "string"
+default = "kmeans"
+choices = ["kmeans", "kbins"]
+doc = "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), or k equal time bins per demonstration"
+
+[topology]
+type = "string"
+default = "ergodic"
+choices = ["ergodic", "left_right"]
+doc = "Transition structure: ergodic (any transition; handles cycles, Sec. IV) or left-right"
+
+[max_iterations]
+type = "integer"
+default = 200
+min = 1
+doc = "Maximum Baum-Welch iterations"
+
+[tolerance]
+type = "float"
+default = 1e-4
+min = 0.0
+doc = "Stop when the relative log-likelihood gain falls below this (after 5 iterations)"
+
+[seed]
+type = "integer"
+default = 1
+min = 0
+doc = "Seed of the k-means++ initialisation"
+
+[regularization]
+type = "float"
+default = 1e-6
+min = 0.0
+doc = "Ridge added to every covariance, relative to the data's mean variance (plus an absolute 1e-9)"
+
+[weights]
+type = "string"
+default = "forward"
+choices = ["forward", "spatial"]
+doc = "Weights h_i of GMR: the HMM forward variable (Sec. II-A), or spatial GMM responsibilities h_i ∝ π_i N(x)"
+
+[spatial_priors]
+type = "boolean"
+default = true
+doc = "Spatial weights (and the forward variable's underflow fallback) use the states' occupancies as π_i; false: h_i ∝ N(x) as printed in the paper"
+
+[target_position]
+type = "string"
+default = "weighted_centers"
+choices = ["gmr_on_velocity", "gmr_on_desired_velocity", "weighted_centers"]
+doc = "Desired position x̂: GMR of x given the current ẋ (Appendix A as printed), GMR of x given the desired ẋ̂, or Σ h_i μ_i^x"
+
+[likelihood]
+type = "string"
+default = "closest"
+choices = ["closest", "mixture"]
+doc = "L(x) of Eq. (4): max_i log N(x; μ_i^x, Σ_i^x) (the closest Gaussian), or log Σ_i π_i N(x; μ_i^x, Σ_i^x)"
+
+[workspace]
+type = "string"
+default = "demos"
+choices = ["demos", "box"]
+doc = "W of Eq. (4). demos: the demonstrated positions themselves, so L_min = min_n L(x_n) and κP reaches κP_max where the robot is less likely than any demonstrated sample (holds in any D); box: an axis-aligned box (workspace_lower/upper, or the demos' bounding box widened by workspace_margin), L_min at its worst vertex"
+
+[workspace_margin]
+type = "float"
+default = 0.25
+min = 0.0
+doc = "Workspace W of Eq. (4) when workspace_lower/upper are empty: the demos' bounding box widened by this fraction of its extent on each side"
+
+[workspace_lower]
+type = "array"
+default = []
+doc = "Lower corner of W (D values); empty = from the demonstrations"
+
+[workspace_upper]
+type = "array"
+default = []
+doc = "Upper corner of W (D values); empty = from the demonstrations"
+)toml";
+
+namespace {
+template <class E>
+E choice(const sdk::Config& c, const char* key,
+         std::initializer_list<std::pair<const char*, E>> options, const char* fallback) {
+  const std::string v = c.get_string(key, fallback);
+  std::string known;
+  for (const auto& [name, value] : options) {
+    if (v == name) return value;
+    known += (known.empty() ? "" : ", ") + std::string(name);
+  }
+  throw Error(c.qualified(key) + ": \"" + v + "\" is not one of: " + known);
+}
+}  // namespace
+
+HmmConfig parse_config(const sdk::Config& c) {
+  HmmConfig h;
+  if (c.is_string("num_states")) {
+    if (c.get_string("num_states", "") != "bic")
+      throw Error(c.qualified("num_states") + ": expected an integer >= 1 or \"bic\"");
+    h.num_states = 0;
+  } else {
+    const int64_t k = c.get_int("num_states", 4);
+    if (k < 1 || k > 1000)
+      throw Error(c.qualified("num_states") + ": expected 1..1000, got " + std::to_string(k));
+    h.num_states = static_cast<int>(k);
+  }
+  const std::vector<double> range =
+      c.has("bic_range") ? c.get_doubles("bic_range") : std::vector<double>{2, 8};
+  if (range.size() != 2 || range[0] < 1 || range[1] < range[0] ||
+      range[0] != static_cast<int>(range[0]) || range[1] != static_cast<int>(range[1]))
+    throw Error(c.qualified("bic_range") + ": expected [min, max] integers with 1 <= min <= max");
+  h.bic_min = static_cast<int>(range[0]);
+  h.bic_max = static_cast<int>(range[1]);
+
+  h.em.init = choice<math::EmOptions::Init>(
+      c, "init",
+      {{"kmeans", math::EmOptions::Init::kmeans}, {"kbins", math::EmOptions::Init::kbins}},
+      "kmeans");
+  h.em.topology = choice<math::Topology>(
+      c, "topology",
+      {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}},
+      "ergodic");
+  h.em.max_iterations = static_cast<int>(c.get_int("max_iterations", 200));
+  if (h.em.max_iterations < 1) throw Error(c.qualified("max_iterations") + ": expected >= 1");
+  h.em.tolerance = c.get_double("tolerance", 1e-4);
+  if (h.em.tolerance < 0) throw Error(c.qualified("tolerance") + ": expected >= 0");
+  const int64_t seed = c.get_int("seed", 1);
+  if (seed < 0) throw Error(c.qualified("seed") + ": expected >= 0");
+  h.em.seed = static_cast<uint64_t>(seed);
+  h.em.regularization = c.get_double("regularization", 1e-6);
+  if (h.em.regularization < 0) throw Error(c.qualified("regularization") + ": expected >= 0");
+
+  h.weights = choice<Weights>(
+      c, "weights", {{"forward", Weights::forward}, {"spatial", Weights::spatial}}, "forward");
+  h.spatial_priors = c.get_bool("spatial_priors", true);
+  h.target_position =
+      choice<TargetPosition>(c, "target_position",
+                             {{"gmr_on_velocity", TargetPosition::gmr_on_velocity},
+                              {"gmr_on_desired_velocity", TargetPosition::gmr_on_desired_velocity},
+                              {"weighted_centers", TargetPosition::weighted_centers}},
+                             "weighted_centers");
+  h.likelihood = choice<Likelihood>(
+      c, "likelihood", {{"closest", Likelihood::closest}, {"mixture", Likelihood::mixture}},
+      "closest");
+  h.workspace = choice<Workspace>(c, "workspace",
+                                  {{"demos", Workspace::demos}, {"box", Workspace::box}}, "demos");
+  h.workspace_margin = c.get_double("workspace_margin", 0.25);
+  if (h.workspace_margin < 0) throw Error(c.qualified("workspace_margin") + ": expected >= 0");
+  h.workspace_lower = c.get_doubles("workspace_lower");
+  h.workspace_upper = c.get_doubles("workspace_upper");
+  if (h.workspace_lower.size() != h.workspace_upper.size())
+    throw Error(c.qualified("workspace_lower") + " and workspace_upper must have the same length");
+  return h;
+}
+
+}  // namespace mimic::hmm

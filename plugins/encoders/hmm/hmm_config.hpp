@@ -1,0 +1,37 @@
+// Parameters of the `hmm` encoder (`mimic describe hmm`), Sec. II of the paper.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/math/hmm.hpp"
+#include "core/sdk/config.hpp"
+
+namespace mimic::hmm {
+
+extern const char kParams[];
+
+enum class Weights { forward, spatial };  ///< Sec. II-A
+/// x̂: GMR of x given the current ẋ (Appendix A as printed), given the desired ẋ̂, or Σ h_i μ_i^x.
+enum class TargetPosition { gmr_on_velocity, gmr_on_desired_velocity, weighted_centers };
+enum class Likelihood { closest, mixture };  ///< L(x) of Eq. (4)
+enum class Workspace { demos, box };         ///< W of Eq. (4)
+
+struct HmmConfig {
+  int num_states = 4;  ///< 0 = choose by BIC over bic_range
+  int bic_min = 2, bic_max = 8;
+  math::HmmOptions em;  ///< init, topology, iterations, tolerance, seed, regularization
+  Weights weights = Weights::forward;
+  bool spatial_priors = true;
+  TargetPosition target_position = TargetPosition::weighted_centers;
+  Likelihood likelihood = Likelihood::closest;
+  Workspace workspace = Workspace::demos;
+  double workspace_margin = 0.25;
+  std::vector<double> workspace_lower, workspace_upper;  ///< empty = from the demonstrations
+};
+
+/// Reads and checks the configuration; errors name the key.
+HmmConfig parse_config(const sdk::Config& c);
+
+}  // namespace mimic::hmm

@@ -1,0 +1,118 @@
+#include "hmm_fit.hpp"
+
+#include <limits>
+
+#include "core/common/error.hpp"
+#include "core/math/bic.hpp"
+#include "core/math/forward_backward.hpp"
+#include "core/math/gaussian.hpp"
+
+namespace mimic::hmm {
+
+std::vector<Eigen::MatrixXd> joint_sequences(const DemoSet& demos) {
+  std::vector<Eigen::MatrixXd> out;
+  for (const auto& d : demos.demos) {
+    Eigen::MatrixXd xi(2 * d.dim(), d.length());
+    xi.topRows(d.dim()) = d.position;
+    xi.bottomRows(d.dim()) = d.velocity;
+    out.push_back(std::move(xi));
+  }
+  return out;
+}
+
+namespace {
+
+struct Fitted {
+  math::Hmm hmm;
+  math::FitReport report;
+};
+
+Fitted fit_one(const std::vector<Eigen::MatrixXd>& sequences, const HmmConfig& config, int K,
+               const sdk::Progress& progress) {
+  math::HmmOptions o = config.em;
+  o.num_states = K;
+  o.on_iteration = [&](int iteration, double ll) {
+    progress.report("baum_welch", iteration, o.max_iterations, ll);
+  };
+  auto [hmm, report] = math::fit_hmm(sequences, o);
+  return {std::move(hmm), std::move(report)};
+}
+
+}  // namespace
+
+HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Progress& progress) {
+  if (demos.empty()) throw Error("no demonstrations");
+  const auto sequences = joint_sequences(demos);
+  int64_t N = 0;
+  for (const auto& s : sequences) N += s.cols();
+
+  HmmModel m;
+  m.dim = demos.dim();
+  m.num_samples = N;
+  Fitted best;
+  if (config.num_states > 0) {
+    best = fit_one(sequences, config, config.num_states, progress);
+  } else {
+    // Sec. V: BIC = -2 LL + n_p ln N, lowest wins.
+    double best_bic = std::numeric_limits<double>::infinity();
+    for (int K = config.bic_min; K <= config.bic_max; ++K) {
+      if (K > N) break;
+      Fitted f = fit_one(sequences, config, K, progress);
+      const double b =
+          math::bic(f.report.log_likelihood, math::hmm_num_parameters(K, 2 * m.dim), N);
+      m.bic.push_back({K, b, f.report.log_likelihood, f.report.iterations});
+      progress.report("bic", K - config.bic_min + 1, config.bic_max - config.bic_min + 1, b);
+      if (b < best_bic) {
+        best_bic = b;
+        best = std::move(f);
+      }
+    }
+    if (m.bic.empty())
+      throw Error("num_states = \"bic\": no K of bic_range fits " + std::to_string(N) + " samples");
+  }
+  m.hmm = std::move(best.hmm);
+  m.iterations = best.report.iterations;
+  m.log_likelihood = best.report.log_likelihood;
+
+  // Occupancy π_i = Σ_t γ_t(i) / N: the states' share of the data, the priors of spatial weights.
+  m.occupancy = Eigen::VectorXd::Zero(m.num_states());
+  for (const auto& s : sequences)
+    m.occupancy += math::hmm_forward_backward(m.hmm, s).gamma.rowwise().sum();
+  m.occupancy /= m.occupancy.sum();
+
+  // W of Eq. (4).
+  if (!config.workspace_lower.empty()) {
+    if (static_cast<int>(config.workspace_lower.size()) != m.dim)
+      throw Error("encoder.workspace_lower has " + std::to_string(config.workspace_lower.size()) +
+                  " values but the data has D = " + std::to_string(m.dim));
+    m.workspace.lower = Eigen::Map<const Eigen::VectorXd>(config.workspace_lower.data(), m.dim);
+    m.workspace.upper = Eigen::Map<const Eigen::VectorXd>(config.workspace_upper.data(), m.dim);
+  } else {
+    Eigen::MatrixXd all(m.dim, N);
+    Eigen::Index c = 0;
+    for (const auto& d : demos.demos) {
+      all.middleCols(c, d.length()) = d.position;
+      c += d.length();
+    }
+    m.workspace = math::bounding_box(all, config.workspace_margin);
+  }
+
+  // W = the demonstrations: the lowest L(x_n) over the training positions, for both readings of L.
+  std::vector<math::GaussianDensity> position;
+  for (const auto& g : m.hmm.states)
+    position.emplace_back(g.mean.head(m.dim), g.covariance.topLeftCorner(m.dim, m.dim));
+  const Eigen::VectorXd log_pi = m.occupancy.array().max(1e-300).log();
+  m.demos_min_closest = std::numeric_limits<double>::infinity();
+  m.demos_min_mixture = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd ws(m.dim), lb(m.num_states());
+  for (const auto& d : demos.demos)
+    for (Eigen::Index t = 0; t < d.length(); ++t) {
+      for (int i = 0; i < m.num_states(); ++i)
+        lb(i) = position[static_cast<std::size_t>(i)].log_density(d.position.col(t), ws);
+      m.demos_min_closest = std::min(m.demos_min_closest, lb.maxCoeff());
+      m.demos_min_mixture = std::min(m.demos_min_mixture, math::log_sum_exp(log_pi + lb));
+    }
+  return m;
+}
+
+}  // namespace mimic::hmm

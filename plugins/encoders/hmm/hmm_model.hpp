@@ -1,0 +1,46 @@
+// The learned model of the `hmm` encoder: a continuous HMM over ξ = [x; ẋ]
+// (Sec. II), the state occupancies, the workspace W of Eq. (4), and what the
+// fit did (iterations, log-likelihood, the BIC curve when K was selected).
+// Saved as versioned JSON: {"format": "mimic.hmm", "version": 1, ...}.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/math/hmm.hpp"
+#include "core/math/likelihood_bounds.hpp"
+
+namespace mimic::hmm {
+
+inline constexpr const char* kModelFormat = "mimic.hmm";
+inline constexpr int kModelVersion = 1;
+
+struct BicPoint {
+  int num_states = 0;
+  double bic = 0.0;
+  double log_likelihood = 0.0;
+  int iterations = 0;
+};
+
+struct HmmModel {
+  int dim = 0;                ///< D: the HMM's Gaussians are over 2D dimensions [x; ẋ]
+  math::Hmm hmm;              ///< Π, a_ij, μ_i, Σ_i
+  Eigen::VectorXd occupancy;  ///< K, the states' share of the training samples (Σ γ / N)
+  math::Box workspace;        ///< W of Eq. (4) as a box, D-dimensional
+  double demos_min_closest =
+      0.0;  ///< min over the training positions of max_i log N(x_n; μ_i^x, Σ_i^x)
+  double demos_min_mixture =
+      0.0;             ///< min over the training positions of log Σ_i π_i N(x_n; μ_i^x, Σ_i^x)
+  int iterations = 0;  ///< Baum-Welch iterations of the kept model
+  double log_likelihood = 0.0;  ///< of the training data under the kept model
+  int64_t num_samples = 0;
+  std::vector<BicPoint> bic;  ///< empty unless num_states = "bic"
+
+  int num_states() const { return static_cast<int>(hmm.states.size()); }
+};
+
+nlohmann::json model_to_json(const HmmModel& m);
+/// Checks every member (sizes, finiteness, stochastic Π and a_ij, SPD covariances).
+HmmModel model_from_json(const nlohmann::json& j);
+
+}  // namespace mimic::hmm

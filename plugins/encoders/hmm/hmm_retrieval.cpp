@@ -1,0 +1,159 @@
+#include "hmm_retrieval.hpp"
+
+#include <cmath>
+#include <numeric>
+
+#include "core/math/gaussian.hpp"
+#include "core/sdk/boundary.hpp"
+
+namespace mimic::hmm {
+
+namespace {
+
+std::vector<int> range(int from, int to) {
+  std::vector<int> v(static_cast<std::size_t>(to - from));
+  std::iota(v.begin(), v.end(), from);
+  return v;
+}
+
+bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
+
+}  // namespace
+
+Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
+    : D_(m.dim),
+      K_(m.num_states()),
+      config_(config),
+      velocity_given_position_(m.hmm.states, range(0, m.dim), range(m.dim, 2 * m.dim)),
+      position_given_velocity_(m.hmm.states, range(m.dim, 2 * m.dim), range(0, m.dim)),
+      filter_(m.hmm.prior, m.hmm.transition) {
+  log_pi_ = config.spatial_priors ? Eigen::VectorXd(m.occupancy.array().max(1e-300).log())
+                                  : Eigen::VectorXd::Zero(K_);
+  filter_.set_fallback_log_priors(log_pi_);
+  centres_.resize(D_, K_);
+  std::vector<math::GaussianDensity> densities;
+  for (int i = 0; i < K_; ++i) {
+    centres_.col(i) = m.hmm.states[static_cast<std::size_t>(i)].mean.head(D_);
+    position_covariances_.push_back(
+        m.hmm.states[static_cast<std::size_t>(i)].covariance.topLeftCorner(D_, D_));
+    densities.push_back(velocity_given_position_.input_density(i));
+  }
+  bounds_ = math::likelihood_bounds(densities, m.workspace);  // Eq. (4), W a box
+  if (config.workspace == Workspace::demos) {                 // W = the demonstrated positions
+    bounds_.min =
+        config.likelihood == Likelihood::closest ? m.demos_min_closest : m.demos_min_mixture;
+    bounds_.exact_min = true;
+  }
+  if (config.likelihood ==
+      Likelihood::mixture) {  // L_max of the mixture reading: its highest sampled peak
+    double best = -INFINITY;
+    Eigen::VectorXd ws(D_), lb(K_);
+    for (int j = 0; j < K_; ++j) {
+      for (int i = 0; i < K_; ++i)
+        lb(i) = densities[static_cast<std::size_t>(i)].log_density(centres_.col(j), ws);
+      best = std::max(best, math::log_sum_exp(log_pi_ + lb));
+    }
+    bounds_.max = best;
+  }
+  if (!(bounds_.max > bounds_.min))
+    bounds_.min = bounds_.max - 1.0;  // degenerate: avoid a zero range
+  ws_v_ = velocity_given_position_.make_workspace();
+  ws_x_ = position_given_velocity_.make_workspace();
+  x_.setZero(D_);
+  v_.setZero(D_);
+  log_b_.setZero(K_);
+  h_.setZero(K_);
+  x_hat_.setZero(D_);
+  v_hat_.setZero(D_);
+  cov_x_.setZero(D_, D_);
+  cov_v_.setZero(D_, D_);
+}
+
+void Retrieval::reset() noexcept {
+  filter_.reset();
+  fallbacks_ = 0;
+}
+
+mimic_status Retrieval::step(const mimic_state& now, mimic_target& out, mimic_error* err) noexcept {
+  using sdk::fail;
+  if (now.dim != D_ || out.dim != D_)
+    return fail(err, MIMIC_E_ARGUMENT, "hmm", "step: state dimension differs from the model's D");
+  for (int d = 0; d < D_; ++d) {
+    x_(d) = now.position[d];
+    v_(d) = now.velocity ? now.velocity[d] : 0.0;
+  }
+  if (!finite(x_) || !finite(v_))
+    return fail(err, MIMIC_E_NUMERIC, "hmm", "step: state is not finite");
+
+  // Weights h_i on the position marginal (Sec. II-A).
+  velocity_given_position_.input_log_densities(x_, log_b_, ws_v_);
+  if (config_.weights == Weights::forward) {
+    const auto update = filter_.update(log_b_);
+    if (update.used_fallback) ++fallbacks_;
+    h_ = filter_.h();
+  } else {
+    math::spatial_weights(log_pi_, log_b_, h_);
+  }
+
+  const bool want_cov_v = out.velocity_covariance != nullptr;
+  const bool want_cov_x = out.position_covariance != nullptr;
+  velocity_given_position_.predict(x_, h_, v_hat_, want_cov_v ? &cov_v_ : nullptr,
+                                   ws_v_);  // Eq. (1)
+  if (config_.target_position == TargetPosition::gmr_on_velocity) {
+    position_given_velocity_.predict(v_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr,
+                                     ws_x_);  // Appendix A
+  } else if (config_.target_position == TargetPosition::gmr_on_desired_velocity) {
+    position_given_velocity_.predict(v_hat_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr, ws_x_);
+  } else {
+    x_hat_.noalias() = centres_ * h_;  // Σ h_i μ_i^x
+    if (want_cov_x) {
+      cov_x_.setZero();
+      for (int i = 0; i < K_; ++i)
+        cov_x_ += h_(i) * position_covariances_[static_cast<std::size_t>(i)];
+    }
+  }
+
+  // L(x) of Eq. (4).
+  double L = log_b_.maxCoeff();
+  if (config_.likelihood == Likelihood::mixture) {
+    double m = -INFINITY;
+    for (int i = 0; i < K_; ++i) m = std::max(m, log_pi_(i) + log_b_(i));
+    double s = 0.0;
+    for (int i = 0; i < K_; ++i) s += std::exp(log_pi_(i) + log_b_(i) - m);
+    L = m + std::log(s);
+  }
+  if (std::isnan(L)) L = -INFINITY;  // far from every Gaussian: the adaptive gain saturates
+
+  if (!finite(x_hat_) || !finite(v_hat_) || !finite(h_))
+    return fail(err, MIMIC_E_NUMERIC, "hmm", "step: GMR produced a non-finite target");
+
+  out.valid = MIMIC_TARGET_LOG_LIKELIHOOD;
+  if (out.position) {
+    for (int d = 0; d < D_; ++d) out.position[d] = x_hat_(d);
+    out.valid |= MIMIC_TARGET_POSITION;
+  }
+  if (out.velocity) {
+    for (int d = 0; d < D_; ++d) out.velocity[d] = v_hat_(d);
+    out.valid |= MIMIC_TARGET_VELOCITY;
+  }
+  if (want_cov_x) {
+    Eigen::Map<Eigen::MatrixXd>(out.position_covariance, D_, D_) = cov_x_;
+    out.valid |= MIMIC_TARGET_POSITION_COVARIANCE;
+  }
+  if (want_cov_v) {
+    Eigen::Map<Eigen::MatrixXd>(out.velocity_covariance, D_, D_) = cov_v_;
+    out.valid |= MIMIC_TARGET_VELOCITY_COVARIANCE;
+  }
+  out.log_likelihood = std::max(L, -1e300);
+  out.log_likelihood_min = bounds_.min;
+  out.log_likelihood_max = bounds_.max;
+  if (out.weights && out.weights_capacity > 0) {
+    const int n = std::min(out.weights_capacity, K_);
+    for (int i = 0; i < n; ++i) out.weights[i] = h_(i);
+    out.num_weights = n;
+    out.valid |= MIMIC_TARGET_WEIGHTS;
+  }
+  return MIMIC_OK;
+}
+
+}  // namespace mimic::hmm

@@ -1,0 +1,80 @@
+// Dynamic Time Warping: identity, time stretching, hand-computed cases.
+#include "core/eval/dtw.hpp"
+
+#include <gtest/gtest.h>
+
+#include <utility>
+#include <vector>
+
+#include "core/common/error.hpp"
+
+namespace mimic {
+namespace {
+
+using Path = std::vector<std::pair<Eigen::Index, Eigen::Index>>;
+
+Eigen::MatrixXd row(std::initializer_list<double> values) {
+  Eigen::MatrixXd m(1, static_cast<Eigen::Index>(values.size()));
+  Eigen::Index k = 0;
+  for (double v : values) m(0, k++) = v;
+  return m;
+}
+
+TEST(Dtw, IdenticalSequencesCostZeroAlongTheDiagonal) {
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Random(3, 20);
+  const DtwResult r = dtw(a, a);
+  EXPECT_EQ(r.cost, 0.0);
+  ASSERT_EQ(r.path.size(), 20u);
+  for (Eigen::Index k = 0; k < 20; ++k) {
+    EXPECT_EQ(r.path[static_cast<std::size_t>(k)], std::make_pair(k, k));
+  }
+}
+
+TEST(Dtw, ATimeStretchedCopyCostsZero) {
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Random(2, 6);
+  Eigen::MatrixXd b(2, 12);
+  for (Eigen::Index k = 0; k < 6; ++k) b.col(2 * k) = b.col(2 * k + 1) = a.col(k);
+  const DtwResult r = dtw(a, b);
+  EXPECT_EQ(r.cost, 0.0);
+  ASSERT_EQ(r.path.size(), 12u);  // one pair per sample of b: (k, 2k), (k, 2k + 1)
+  for (Eigen::Index j = 0; j < 12; ++j) {
+    EXPECT_EQ(r.path[static_cast<std::size_t>(j)], std::make_pair(j / 2, j));
+  }
+  EXPECT_EQ(dtw(b, a).cost, 0.0);
+}
+
+TEST(Dtw, HandComputedOneDimensionalCase) {
+  // a = [0, 1, 2], b = [0, 2]. Local costs |a_i - b_j|: [[0, 2], [1, 1], [2, 0]].
+  // Cumulative: C00 = 0, C01 = 2, C10 = 1, C11 = 1 + min(2, 1, 0) = 1, C20 = 3,
+  // C21 = 0 + min(C11 = 1, C20 = 3, C10 = 1) = 1. The tie between C10 (diagonal) and C11 is
+  // broken toward the diagonal: path (0,0), (1,0), (2,1).
+  const DtwResult r = dtw(row({0, 1, 2}), row({0, 2}));
+  EXPECT_DOUBLE_EQ(r.cost, 1.0);
+  EXPECT_EQ(r.path, (Path{{0, 0}, {1, 0}, {2, 1}}));
+}
+
+TEST(Dtw, HandComputedCaseWithAUniquePath) {
+  // a = [0, 0, 1], b = [0, 1]: C = [[0, 1], [0, 1], [1, 0]] -> cost 0 through (1, 0).
+  const DtwResult r = dtw(row({0, 0, 1}), row({0, 1}));
+  EXPECT_EQ(r.cost, 0.0);
+  EXPECT_EQ(r.path, (Path{{0, 0}, {1, 0}, {2, 1}}));
+  // Against a single sample every sample of a is paired with it: 2 + 1 + 0.
+  const DtwResult one = dtw(row({1, 2, 3}), row({3}));
+  EXPECT_DOUBLE_EQ(one.cost, 3.0);
+  EXPECT_EQ(one.path, (Path{{0, 0}, {1, 0}, {2, 0}}));
+}
+
+TEST(Dtw, UsesTheEuclideanLocalCost) {
+  Eigen::MatrixXd a(2, 1), b(2, 1);
+  a << 0, 0;
+  b << 3, 4;
+  EXPECT_DOUBLE_EQ(dtw(a, b).cost, 5.0);
+}
+
+TEST(Dtw, RejectsMismatchedOrEmptySequences) {
+  EXPECT_THROW(dtw(Eigen::MatrixXd::Zero(2, 3), Eigen::MatrixXd::Zero(3, 3)), Error);
+  EXPECT_THROW(dtw(Eigen::MatrixXd::Zero(2, 0), Eigen::MatrixXd::Zero(2, 3)), Error);
+}
+
+}  // namespace
+}  // namespace mimic

@@ -1,0 +1,130 @@
+// Pipelines: every shipped file resolves; bad files give file:line:col messages.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/error.hpp"
+#include "core/runtime/pipeline.hpp"
+#include "plugins.hpp"
+
+namespace fs = std::filesystem;
+using mimic::Error;
+
+namespace {
+
+mimic::Pipeline resolve_text(const std::string& text,
+                             const std::vector<std::string>& overrides = {}) {
+  toml::table doc = mimic::parse_pipeline_text(text, "test.toml");
+  for (const auto& o : overrides) mimic::apply_override(doc, o);
+  return mimic::resolve_pipeline(doc, "test.toml", {}, "test", mimic::test::build_registry());
+}
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    resolve_text(text, overrides);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kHostOnly = "name = \"x\"\n[controller]\nplugin = \"adaptive_pd\"\n";
+
+}  // namespace
+
+TEST(Pipeline, EveryShippedPipelineParsesAndResolves) {
+  const fs::path dir = fs::path(MIMIC_SOURCE_DIR) / "configs" / "pipelines";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const toml::table doc = mimic::read_pipeline_file(entry.path());
+    const auto p =
+        mimic::resolve_pipeline(doc, entry.path().string(), dir, entry.path().stem().string(),
+                                mimic::test::build_registry());
+    EXPECT_FALSE(p.name.empty());
+    // The resolved pipeline is itself a valid pipeline that resolves to the same text.
+    const auto again = mimic::resolve_pipeline(mimic::parse_pipeline_text(p.to_toml(), "resolved"),
+                                               "resolved", dir, "x", mimic::test::build_registry());
+    EXPECT_EQ(again.to_toml(), p.to_toml());
+    ++count;
+  }
+  EXPECT_GE(count, 1);
+}
+
+TEST(Pipeline, MalformedTomlNamesFileLineAndColumn) {
+  try {
+    mimic::parse_pipeline_text("[data]\nsource = \"vite\"\ndims = = 3\n", "bad.toml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bad.toml:3:", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("invalid TOML"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Pipeline, MissingFileIsAnErrorNamingIt) {
+  try {
+    mimic::read_pipeline_file("/nonexistent/pipeline.toml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/pipeline.toml"), std::string::npos);
+  }
+}
+
+TEST(Pipeline, UnknownKeyNamesFileLineSectionAndKey) {
+  const std::string m = error_of(std::string(kHostOnly) + "[data]\nsource = \"vite\"\nsorce = 2\n");
+  EXPECT_NE(m.find("test.toml:6:1: [data] sorce: unknown key"), std::string::npos) << m;
+}
+
+TEST(Pipeline, UnknownKeyInAPluginSectionIsCheckedAgainstThePluginSchema) {
+  const std::string m = error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_maximum = 3.0\n");
+  EXPECT_NE(m.find("test.toml:3:1: [controller] kp_maximum: unknown key"), std::string::npos) << m;
+  EXPECT_NE(m.find("kp_max"), std::string::npos) << m;  // lists the known keys
+}
+
+TEST(Pipeline, WrongTypeNamesTheExpectedType) {
+  const std::string m = error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_max = \"high\"\n");
+  EXPECT_NE(m.find("test.toml:3:1: [controller] kp_max: expected float, got string"),
+            std::string::npos)
+      << m;
+}
+
+TEST(Pipeline, OutOfRangeAndBadChoiceAreErrors) {
+  EXPECT_NE(
+      error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_max = -1\n").find("below the minimum"),
+      std::string::npos);
+  EXPECT_NE(error_of("[data]\nsource = \"wav\"\n").find("is not one of: vite, csv, lasa, letters"),
+            std::string::npos);
+}
+
+TEST(Pipeline, UnknownSectionIsAnError) {
+  EXPECT_NE(error_of("[encodr]\nplugin = \"hmm\"\n").find("unknown section [encodr]"),
+            std::string::npos);
+}
+
+TEST(Pipeline, UnknownPluginIsAnErrorNamingTheAvailableOnes) {
+  const std::string m = error_of("[controller]\nplugin = \"pid\"\n");
+  EXPECT_NE(m.find("no controller plugin 'pid'"), std::string::npos) << m;
+}
+
+TEST(Pipeline, SetOverridesAnyKeyAndIsNamedInErrors) {
+  const auto p =
+      resolve_text(kHostOnly, {"controller.kp_max=150", "data.dims=5", "data.source=csv"});
+  EXPECT_DOUBLE_EQ(*p.controller["kp_max"].value<double>(), 150.0);
+  EXPECT_EQ(*p.data["dims"].value<int64_t>(), 5);
+  EXPECT_EQ(*p.data["source"].value<std::string>(),
+            "csv");  // unquoted strings are taken as strings
+  const std::string m = error_of(kHostOnly, {"data.dimz=5"});
+  EXPECT_NE(m.find("--set data.dimz: [data] dimz: unknown key"), std::string::npos) << m;
+  EXPECT_THROW(resolve_text(kHostOnly, {"nonsense"}), Error);
+}
+
+TEST(Pipeline, DefaultsAreFilledIn) {
+  const auto p = resolve_text(kHostOnly);
+  EXPECT_EQ(*p.data["source"].value<std::string>(), "vite");
+  EXPECT_EQ(*p.reproduction["steps"].value<std::string>(), "demos");
+  EXPECT_DOUBLE_EQ(*p.controller["kp_max"].value<double>(), 2000.0);
+  EXPECT_EQ(p.robot_plugin, "point_mass");
+  EXPECT_EQ(p.name, "x");
+}

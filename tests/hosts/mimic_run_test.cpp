@@ -1,0 +1,139 @@
+// End-to-end: the host binary on real pipelines, as a user runs it.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result mimic(const std::string& args) {
+  const std::string cmd = std::string(MIMIC_HOST_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("mimic_e2e_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
+  const fs::path out = scratch("default");
+  const Result r = mimic("run --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote " + fs::absolute(out).string()), std::string::npos) << r.output;
+  for (const char* f :
+       {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json", "model.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  for (const char* key : {"pipeline", "encoder", "controller", "robot", "M4", "attempts", "mean"})
+    EXPECT_TRUE(m.contains(key)) << key;
+  EXPECT_EQ(m["encoder"], "hmm");
+  EXPECT_EQ(m["controller"], "adaptive_pd");
+  EXPECT_EQ(m["robot"], "point_mass");
+  ASSERT_EQ(m["attempts"].size(), 3u);  // one per demonstration start
+  for (const auto& a : m["attempts"]) {
+    for (const char* key : {"start", "M1", "M2", "M3", "M5"}) EXPECT_TRUE(a.contains(key)) << key;
+    EXPECT_TRUE(a["M1"].is_number());
+    EXPECT_GT(a["M5"].get<double>(), 0.0);
+  }
+  for (const char* key : {"M1", "M2", "M3", "M5"}) EXPECT_TRUE(m["mean"][key].is_number()) << key;
+  // No temporary file is left behind.
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  // reproductions.csv: header and one row per attempt and step.
+  std::ifstream csv(out / "reproductions.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "attempt,step,t,x1,x2,v1,v2,kp,log_likelihood");
+  fs::remove_all(out);
+}
+
+TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
+  const fs::path a = scratch("fit"), b = scratch("replay");
+  ASSERT_EQ(mimic("run -q --out " + a.string()).code, 0);
+  const Result r =
+      mimic("run -q --out " + b.string() + " --set encoder.model=" + (a / "model.json").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(MimicRun, SetAppliesToTheDefaultPipeline) {
+  const fs::path out = scratch("set");
+  const Result r =
+      mimic("run -q --out " + out.string() + " --set data.dims=3 --set encoder.num_states=3");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string resolved = slurp(out / "pipeline.toml");
+  EXPECT_NE(resolved.find("dims = 3"), std::string::npos);
+  EXPECT_NE(resolved.find("num_states = 3"), std::string::npos);
+  std::ifstream csv(out / "reproductions.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "attempt,step,t,x1,x2,x3,v1,v2,v3,kp,log_likelihood");
+  fs::remove_all(out);
+}
+
+TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
+  const fs::path dir = scratch("bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml")
+      << "[data]\nsource = \"vite\"\n[encoder]\nnum_states = \"many\"\n";
+  for (const std::string& args :
+       {"run " + (dir / "bad.toml").string(), std::string("run /nonexistent.toml"),
+        std::string("run --set encoder.num_states=0"), std::string("describe nothing")}) {
+    const Result r = mimic(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.output.find("mimic: error: "), std::string::npos) << r.output;
+  }
+  EXPECT_NE(
+      mimic("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
+      std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(MimicPlugins, ListsTheSpinePluginsAndSurvivesBrokenOnes) {
+  const Result r = mimic(std::string("plugins --plugin-dir ") + MIMIC_FIXTURE_DIR);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* id : {"point_mass", "velocity", "adaptive_pd", "hmm"})
+    EXPECT_NE(r.output.find(id), std::string::npos) << id;
+  EXPECT_NE(r.output.find("broken:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ABI 99.3"), std::string::npos) << r.output;
+}
+
+TEST(MimicDescribe, PrintsParametersDefaultsAndMeaning) {
+  const Result r = mimic("describe hmm");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("num_states = 4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("forward variable"), std::string::npos) << r.output;
+  EXPECT_EQ(mimic("describe reproduction").code, 0);
+}

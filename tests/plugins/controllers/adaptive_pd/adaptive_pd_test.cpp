@@ -1,0 +1,133 @@
+// adaptive_pd, loaded through the loader: Eq. (3) and the adaptive gain of Eq. (4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "allocation_counter.hpp"
+#include "core/common/error.hpp"
+#include "core/runtime/handles.hpp"
+#include "plugins.hpp"
+
+namespace {
+
+struct Step {
+  double x[3] = {0.1, -0.2, 0.3}, v[3] = {0.5, 0.0, -0.1};
+  double x_hat[3] = {0.2, -0.1, 0.1}, v_hat[3] = {0.4, 0.2, 0.0}, acc[3] = {};
+  mimic_state now{3, x, v, 0.0};
+  mimic_target target{};
+  mimic_command command{sizeof(mimic_command), 3, acc, 0, 0};
+  mimic_error err{};
+  Step() {
+    target.struct_size = sizeof target;
+    target.dim = 3;
+    target.position = x_hat;
+    target.velocity = v_hat;
+    target.valid = MIMIC_TARGET_POSITION | MIMIC_TARGET_VELOCITY | MIMIC_TARGET_LOG_LIKELIHOOD;
+    target.log_likelihood_min = -10.0;
+    target.log_likelihood_max = 2.0;
+  }
+};
+
+mimic::ControllerHandle make(const std::string& config) {
+  return mimic::ControllerHandle(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "adaptive_pd"),
+                                 config);
+}
+
+double kp_at(double log_likelihood) {
+  auto c = make("kp_max = 2000.0");
+  c.reset(3, 0.01);
+  Step s;
+  s.target.log_likelihood = log_likelihood;
+  EXPECT_EQ(c.step(s.now, s.target, 0.01, s.command, s.err), MIMIC_OK) << s.err.message;
+  return s.command.kp;
+}
+
+}  // namespace
+
+TEST(AdaptivePd, StiffnessFollowsEq4AndIsClamped) {
+  EXPECT_DOUBLE_EQ(kp_at(2.0), 0.0);       // at L_max: follow the velocities
+  EXPECT_DOUBLE_EQ(kp_at(-10.0), 2000.0);  // at L_min: the full gain
+  EXPECT_DOUBLE_EQ(kp_at(-4.0), 1000.0);   // half way
+  EXPECT_DOUBLE_EQ(kp_at(5.0), 0.0);       // above L_max: clamped at 0
+  EXPECT_DOUBLE_EQ(kp_at(-50.0), 2000.0);  // below L_min: clamped at kp_max
+}
+
+TEST(AdaptivePd, CommandIsEq3WithKvOneOverDt) {
+  auto c = make("");
+  c.reset(3, 0.01);
+  Step s;
+  s.target.log_likelihood = -4.0;  // kp = 1000
+  ASSERT_EQ(c.step(s.now, s.target, 0.01, s.command, s.err), MIMIC_OK) << s.err.message;
+  EXPECT_DOUBLE_EQ(s.command.kv, 100.0);
+  for (int d = 0; d < 3; ++d)
+    EXPECT_NEAR(s.acc[d], (s.v_hat[d] - s.v[d]) * 100.0 + (s.x_hat[d] - s.x[d]) * 1000.0, 1e-9);
+}
+
+TEST(AdaptivePd, FixedGainsIgnoreTheLikelihood) {
+  auto c = make("gain = \"fixed\"\nkp = 25.0\nkv = 10.0");
+  c.reset(3, 0.01);
+  Step s;
+  s.target.valid &= ~MIMIC_TARGET_LOG_LIKELIHOOD;
+  ASSERT_EQ(c.step(s.now, s.target, 0.01, s.command, s.err), MIMIC_OK) << s.err.message;
+  for (int d = 0; d < 3; ++d)
+    EXPECT_NEAR(s.acc[d], (s.v_hat[d] - s.v[d]) * 10.0 + (s.x_hat[d] - s.x[d]) * 25.0, 1e-12);
+}
+
+TEST(AdaptivePd, AdaptiveGainWithoutALikelihoodIsAClearError) {
+  auto c = make("");
+  c.reset(3, 0.01);
+  Step s;
+  s.target.valid &= ~MIMIC_TARGET_LOG_LIKELIHOOD;
+  EXPECT_EQ(c.step(s.now, s.target, 0.01, s.command, s.err), MIMIC_E_ARGUMENT);
+  EXPECT_NE(std::string(s.err.message).find("gives no log-likelihood"), std::string::npos)
+      << s.err.message;
+}
+
+TEST(AdaptivePd, BadConfigurationIsRejectedAtCreate) {
+  EXPECT_THROW(make("gain = \"sometimes\""), mimic::Error);
+  EXPECT_THROW(make("kp_max = -3.0"), mimic::Error);
+  EXPECT_THROW(make("kv = \"fast\""), mimic::Error);
+}
+
+// Footnote 5: with κV = 1/Δt and κP = 0 the extended controller is the basic model.
+TEST(AdaptivePd, EqualsTheVelocityControllerWithKvOneOverDtAndKpZero) {
+  auto pd = make("gain = \"fixed\"\nkp = 0.0\nkv = \"inverse_dt\"");
+  mimic::ControllerHandle velocity(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "velocity"), "");
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (double dt : {0.003, 0.01, 0.1}) {
+    pd.reset(3, dt);
+    velocity.reset(3, dt);
+    for (int trial = 0; trial < 20; ++trial) {
+      Step a, b;
+      for (int d = 0; d < 3; ++d) {
+        a.x[d] = b.x[d] = n(rng);
+        a.v[d] = b.v[d] = n(rng);
+        a.x_hat[d] = b.x_hat[d] = n(rng);
+        a.v_hat[d] = b.v_hat[d] = n(rng);
+      }
+      ASSERT_EQ(pd.step(a.now, a.target, dt, a.command, a.err), MIMIC_OK);
+      ASSERT_EQ(velocity.step(b.now, b.target, dt, b.command, b.err), MIMIC_OK);
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.acc[d], b.acc[d], 1e-9 * (1 + std::abs(b.acc[d])));
+    }
+  }
+}
+
+TEST(AdaptivePd, StepAllocatesNothing) {
+  auto c = make("");
+  c.reset(3, 0.01);
+  Step s;
+  s.target.log_likelihood = -1.0;
+  mimic_status status = MIMIC_OK;
+  std::int64_t allocations = 0;
+  {
+    mimic::test::AllocationCounter counter;
+    for (int k = 0; k < 1000; ++k) status |= c.step(s.now, s.target, 0.01, s.command, s.err);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(status, MIMIC_OK);
+  if (!mimic::test::allocation_counting_available())
+    GTEST_SKIP() << "allocation counting is off in sanitizer builds";
+  EXPECT_EQ(allocations, 0);
+}

@@ -1,0 +1,33 @@
+// Tests load plugins exactly as the host does: through the registry over the
+// build tree's plugin folder.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "core/runtime/plugin_registry.hpp"
+
+namespace mimic::test {
+
+/// The registry of the build tree's plugins (scanned once).
+inline const PluginRegistry& build_registry() {
+  static const PluginRegistry registry({std::filesystem::path(MIMIC_BUILD_PLUGIN_DIR)});
+  return registry;
+}
+
+inline std::shared_ptr<const Plugin> find_plugin(mimic_kind kind, const std::string& id) {
+  return build_registry().find(kind, id);
+}
+
+/// ../shared/data (or $MIMIC_SHARED_DATA); empty when absent.
+inline std::filesystem::path shared_data_dir() {
+  if (const char* env = std::getenv("MIMIC_SHARED_DATA")) return env;
+  std::error_code ec;
+  const std::filesystem::path p(MIMIC_SHARED_DATA_DIR);
+  return std::filesystem::is_directory(p, ec) ? p : std::filesystem::path();
+}
+
+}  // namespace mimic::test
