@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "core/common/atomic_file.hpp"
+#include "core/math/forward_variable.hpp"
+#include "core/math/gmr.hpp"
 
 namespace mimic {
 
@@ -144,6 +146,62 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
   g2 << "unset multiplot\n";
   write_file_atomically(dir / "gains.gp", g2.str());
 
+  // Vector field of the basic model (Eq. 2) for D = 2: ẋ̂(x) with spatial weights on a grid
+  // (the forward variable depends on the path, so a field can only show the spatial reading).
+  bool field = false;
+  if (D == 2) {
+    const auto j = nlohmann::json::parse(inspect_json, nullptr, false);
+    if (j.is_object() && j.contains("gaussians") && !j["gaussians"].empty()) {
+      std::vector<math::Gaussian> states;
+      Eigen::VectorXd log_pi(static_cast<Eigen::Index>(j["gaussians"].size()));
+      for (const auto& g : j["gaussians"]) {
+        math::Gaussian s{Eigen::VectorXd(4), Eigen::MatrixXd(4, 4)};
+        for (int r = 0; r < 4; ++r) {
+          s.mean(r) = g["mean"][r].get<double>();
+          for (int c = 0; c < 4; ++c) s.covariance(r, c) = g["covariance"][r][c].get<double>();
+        }
+        log_pi(static_cast<Eigen::Index>(states.size())) =
+            std::log(std::max(g.value("weight", 1.0), 1e-300));
+        states.push_back(std::move(s));
+      }
+      const math::Gmr gmr(states, {0, 1}, {2, 3});
+      auto ws = gmr.make_workspace();
+      Eigen::MatrixXd all(2, 0);
+      for (const auto& d : demos.demos) {
+        all.conservativeResize(2, all.cols() + d.length());
+        all.rightCols(d.length()) = d.position;
+      }
+      const Eigen::Vector2d lo = all.rowwise().minCoeff(), hi = all.rowwise().maxCoeff();
+      const Eigen::Vector2d pad = 0.15 * (hi - lo);
+      const int n = 25;
+      const double arrow = 0.6 * (hi - lo).maxCoeff() / n;
+      write_file_atomically(dir / "field.dat", [&](std::ostream& out) {
+        out << "# x1 x2 dx1 dx2 (arrows scaled to a common length; speed in column 5)\n";
+        Eigen::VectorXd lb(gmr.num_components()), h(gmr.num_components()), v(2), x(2);
+        for (int a = 0; a < n; ++a)
+          for (int b = 0; b < n; ++b) {
+            x << lo(0) - pad(0) + (hi(0) - lo(0) + 2 * pad(0)) * a / (n - 1),
+                lo(1) - pad(1) + (hi(1) - lo(1) + 2 * pad(1)) * b / (n - 1);
+            gmr.input_log_densities(x, lb, ws);
+            math::spatial_weights(log_pi, lb, h);
+            gmr.predict(x, h, v, nullptr, ws);
+            const double speed = v.norm();
+            if (!(speed > 0) || !std::isfinite(speed)) continue;
+            out << x(0) << ' ' << x(1) << ' ' << arrow * v(0) / speed << ' ' << arrow * v(1) / speed
+                << ' ' << speed << '\n';
+          }
+      });
+      std::ostringstream g3;
+      g3 << "# Vector field of the basic model, Eq. (2), spatial weights; demonstrations in grey.\n"
+         << "set terminal pngcairo size 900,700 noenhanced\nset output 'field.png.tmp'\n"
+         << "set key off\nset size ratio -1\nset xlabel 'x1'\nset ylabel 'x2'\n"
+         << "plot 'field.dat' using 1:2:3:4 with vectors head size 0.008,20 lc rgb '#457b9d', \\\n"
+         << "     'trajectories.dat' index 0 using 2:3 with lines lc rgb '#999999' lw 2\n";
+      write_file_atomically(dir / "field.gp", g3.str());
+      field = true;
+    }
+  }
+
   if (!gnuplot_available()) {
     spdlog::warn("gnuplot not found: wrote the plot data and scripts to {} but no PNG",
                  dir.string());
@@ -151,6 +209,7 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
   }
   render_gnuplot(dir, "trajectories");
   render_gnuplot(dir, "gains");
+  if (field) render_gnuplot(dir, "field");
 }
 
 }  // namespace mimic

@@ -13,6 +13,7 @@
 #include "core/data/csv_loader.hpp"
 #include "core/data/validate.hpp"
 #include "core/eval/metrics.hpp"
+#include "core/runtime/analyze.hpp"
 #include "core/runtime/data_source.hpp"
 #include "core/runtime/plots.hpp"
 
@@ -240,7 +241,7 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
   if (*p.output["save_model"].value<bool>())
     write_file_atomically(out_dir / "model.json", encoder.save());
-  write_file_atomically(out_dir / "inspect.json", encoder.inspect());
+  write_file_atomically(out_dir / "inspect.json", encoder.inspect() + "\n");
   write_file_atomically(out_dir / "metrics.json", result.metrics_json);
   if (*p.output["plots"].value<bool>())
     write_run_plots(out_dir, result.demos, result.attempts, encoder.inspect());

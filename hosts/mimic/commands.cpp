@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/common/error.hpp"
+#include "core/runtime/analyze.hpp"
 #include "core/runtime/param_schema.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/pipeline_schema.hpp"
@@ -61,6 +62,22 @@ int run(const RunArgs& args) {
                pipeline.encoder_lib->id, pipeline.controller_lib->id, pipeline.robot_lib->id);
   const RunResult result = run_pipeline(pipeline, out);
   std::printf("wrote %s\n", fs::absolute(result.dir).string().c_str());
+  return 0;
+}
+
+int analyze(const fs::path& run_dir) {
+  const nlohmann::json report = analyze_run(run_dir);
+  std::printf("%-6s %-14s %-26s %-26s\n", "STATE", "BASIC", "EXTENDED kP=0 (c / d)",
+              "EXTENDED kP=max (c / d)");
+  auto verdict = [](bool ok) { return ok ? "stable" : "UNSTABLE"; };
+  for (const auto& st : report["states"]) {
+    const auto& e = st["extended"];
+    std::printf("%-6d %-14s %-8s / %-15s %-8s / %-15s\n", st["state"].get<int>(),
+                verdict(st["basic"]["stable"]), verdict(e[0]["continuous"]["stable"]),
+                verdict(e[0]["discrete"]["stable"]), verdict(e[1]["continuous"]["stable"]),
+                verdict(e[1]["discrete"]["stable"]));
+  }
+  std::printf("wrote %s\n", fs::absolute(run_dir / "stability.json").string().c_str());
   return 0;
 }
 

@@ -17,6 +17,7 @@ struct RunArgs {
 
 int run(const RunArgs& args);
 int plugins(const std::vector<std::filesystem::path>& plugin_dirs);
+int analyze(const std::filesystem::path& run_dir);
 int describe(const std::string& id, const std::vector<std::filesystem::path>& plugin_dirs);
 
 }  // namespace mimic::host

@@ -41,6 +41,11 @@ int main(int argc, char** argv) {
       ->add_option("id", describe_id, "Plugin id, or data / reproduction / perturbation / output")
       ->required();
 
+  std::string analyze_dir;
+  CLI::App* analyze = app.add_subcommand(
+      "analyze", "Stability of a run's model: poles and equilibria (stability.json)");
+  analyze->add_option("run_dir", analyze_dir, "Run folder written by `mimic run`")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,6 +56,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return mimic::host::run(run_args);
     if (*plugins) return mimic::host::plugins(plugin_dirs);
+    if (*analyze) return mimic::host::analyze(analyze_dir);
     if (*describe) return mimic::host::describe(describe_id, plugin_dirs);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mimic: error: %s\n", e.what());

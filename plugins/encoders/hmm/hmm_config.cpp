@@ -66,7 +66,7 @@ doc = "Spatial weights (and the forward variable's underflow fallback) use the s
 
 [target_position]
 type = "string"
-default = "weighted_centers"
+default = "gmr_on_desired_velocity"
 choices = ["gmr_on_velocity", "gmr_on_desired_velocity", "weighted_centers"]
 doc = "Desired position x̂: GMR of x given the current ẋ (Appendix A as printed), GMR of x given the desired ẋ̂, or Σ h_i μ_i^x"
 

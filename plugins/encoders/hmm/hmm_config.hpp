@@ -24,7 +24,7 @@ struct HmmConfig {
   math::HmmOptions em;  ///< init, topology, iterations, tolerance, seed, regularization
   Weights weights = Weights::forward;
   bool spatial_priors = true;
-  TargetPosition target_position = TargetPosition::weighted_centers;
+  TargetPosition target_position = TargetPosition::gmr_on_desired_velocity;
   Likelihood likelihood = Likelihood::closest;
   Workspace workspace = Workspace::demos;
   double workspace_margin = 0.25;

@@ -1,0 +1,215 @@
+// The hmm encoder, loaded through the loader: fit, real-time step, model files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "allocation_counter.hpp"
+#include "core/common/error.hpp"
+#include "core/data/vite.hpp"
+#include "core/runtime/handles.hpp"
+#include "plugins.hpp"
+
+namespace {
+
+mimic::EncoderHandle make(const std::string& config = "num_states = 4") {
+  return mimic::EncoderHandle(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "hmm"), config);
+}
+
+mimic::DemoSet vite(int dims, uint64_t seed = 1) {
+  mimic::ViteOptions o;
+  o.dims = dims;
+  o.seed = seed;
+  return mimic::generate_vite(o);
+}
+
+/// Buffers of one step, as the host's loop has them.
+struct StepBuffers {
+  explicit StepBuffers(int D, int K)
+      : x(D), v(D), x_hat(D), v_hat(D), cov_x(D * D), cov_v(D * D), h(static_cast<std::size_t>(K)) {
+    target.struct_size = sizeof target;
+    target.dim = D;
+    target.position = x_hat.data();
+    target.velocity = v_hat.data();
+    target.position_covariance = cov_x.data();
+    target.velocity_covariance = cov_v.data();
+    target.weights = h.data();
+    target.weights_capacity = K;
+    now = {D, x.data(), v.data(), 0.0};
+  }
+  Eigen::VectorXd x, v, x_hat, v_hat;
+  std::vector<double> cov_x, cov_v, h;
+  mimic_state now{};
+  mimic_target target{};
+  mimic_error err{};
+};
+
+}  // namespace
+
+TEST(HmmPlugin, FitsAndStepsGivingEveryOutput) {
+  auto enc = make();
+  const auto demos = vite(2);
+  enc.fit(demos);
+  const auto info = enc.info();
+  EXPECT_EQ(info.dim, 2);
+  EXPECT_EQ(info.num_components, 4);
+  enc.reset(demos.demos[0].position.col(0), demos.demos[0].velocity.col(0), 0.003);
+  StepBuffers b(2, 4);
+  b.x = demos.demos[0].position.col(0);
+  b.v.setZero();
+  ASSERT_EQ(enc.step(b.now, 0.003, b.target, b.err), MIMIC_OK) << b.err.message;
+  const uint32_t all = MIMIC_TARGET_POSITION | MIMIC_TARGET_VELOCITY |
+                       MIMIC_TARGET_POSITION_COVARIANCE | MIMIC_TARGET_VELOCITY_COVARIANCE |
+                       MIMIC_TARGET_LOG_LIKELIHOOD | MIMIC_TARGET_WEIGHTS;
+  EXPECT_EQ(b.target.valid, all);
+  EXPECT_EQ(b.target.num_weights, 4);
+  double sum = 0;
+  for (double w : b.h) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_LE(b.target.log_likelihood, b.target.log_likelihood_max);
+  EXPECT_LT(b.target.log_likelihood_min, b.target.log_likelihood_max);
+  // The desired velocity at the start points the way the demonstration went.
+  const Eigen::Vector2d demo_direction =
+      demos.demos[0].position.col(20) - demos.demos[0].position.col(0);
+  EXPECT_GT(b.v_hat.dot(demo_direction), 0.0);
+}
+
+TEST(HmmPlugin, StepFarFromEveryStateStaysFiniteAndNormalised) {
+  auto enc = make();
+  enc.fit(vite(2));
+  enc.reset(Eigen::Vector2d(0.5, 0.5), Eigen::VectorXd(), 0.003);
+  StepBuffers b(2, 4);
+  for (double far : {0.5, 50.0, 1e4, 1e8}) {
+    b.x << far, -far;
+    ASSERT_EQ(enc.step(b.now, 0.003, b.target, b.err), MIMIC_OK) << b.err.message;
+    EXPECT_TRUE(b.x_hat.allFinite() && b.v_hat.allFinite()) << far;
+    double sum = 0;
+    for (double w : b.h) sum += w;
+    EXPECT_NEAR(sum, 1.0, 1e-9) << far;
+    EXPECT_TRUE(std::isfinite(b.target.log_likelihood));
+  }
+}
+
+TEST(HmmPlugin, StepAllocatesNothing) {
+  for (const char* config : {"num_states = 4", "num_states = 3\nweights = \"spatial\"",
+                             "target_position = \"gmr_on_velocity\"\nlikelihood = \"mixture\""}) {
+    SCOPED_TRACE(config);
+    auto enc = make(config);
+    const auto demos = vite(7);
+    enc.fit(demos);
+    const int K = enc.info().num_components;
+    enc.reset(demos.demos[0].position.col(0), Eigen::VectorXd(), 0.003);
+    StepBuffers b(7, K);
+    mimic_status status = MIMIC_OK;
+    std::int64_t allocations = 0;
+    {
+      mimic::test::AllocationCounter counter;
+      for (Eigen::Index k = 0; k < demos.demos[0].length(); ++k) {
+        b.x = demos.demos[0].position.col(k);
+        b.v = demos.demos[0].velocity.col(k);
+        status |= enc.step(b.now, 0.003, b.target, b.err);
+      }
+      allocations = counter.count();
+    }
+    EXPECT_EQ(status, MIMIC_OK) << b.err.message;
+    if (!mimic::test::allocation_counting_available())
+      GTEST_SKIP() << "allocation counting is off in sanitizer builds";
+    EXPECT_EQ(allocations, 0);
+  }
+}
+
+TEST(HmmPlugin, ModelFileRoundTripsAndReproducesBitForBit) {
+  auto a = make();
+  const auto demos = vite(3);
+  a.fit(demos);
+  const std::string model = a.save();
+  auto b = make();
+  b.load(model);
+  EXPECT_EQ(b.save(), model);
+  StepBuffers sa(3, 4), sb(3, 4);
+  a.reset(demos.demos[1].position.col(0), Eigen::VectorXd(), 0.003);
+  b.reset(demos.demos[1].position.col(0), Eigen::VectorXd(), 0.003);
+  for (Eigen::Index k = 0; k < demos.demos[1].length(); ++k) {
+    sa.x = sb.x = demos.demos[1].position.col(k);
+    sa.v = sb.v = demos.demos[1].velocity.col(k);
+    ASSERT_EQ(a.step(sa.now, 0.003, sa.target, sa.err), MIMIC_OK);
+    ASSERT_EQ(b.step(sb.now, 0.003, sb.target, sb.err), MIMIC_OK);
+    ASSERT_EQ(sa.x_hat, sb.x_hat);  // bit for bit
+    ASSERT_EQ(sa.v_hat, sb.v_hat);
+    ASSERT_EQ(sa.target.log_likelihood, sb.target.log_likelihood);
+  }
+}
+
+TEST(HmmPlugin, BadModelFilesAreClearErrors) {
+  auto a = make();
+  a.fit(vite(2));
+  const std::string model = a.save();
+  auto error_of = [](const std::string& bytes) -> std::string {
+    auto enc = make();
+    try {
+      enc.load(bytes);
+    } catch (const mimic::Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of(model.substr(0, model.size() / 2)).find("not valid JSON"), std::string::npos);
+  auto j = nlohmann::json::parse(model);
+  j["model"]["states"][0]["mean"][0] = 123.0;  // tampered
+  EXPECT_NE(error_of(j.dump()).find("checksum mismatch"), std::string::npos);
+  j = nlohmann::json::parse(model);
+  j["version"] = 2;
+  EXPECT_NE(error_of(j.dump()).find("version 2"), std::string::npos);
+  j = nlohmann::json::parse(model);
+  j["format"] = "mimic.dmp";
+  EXPECT_NE(error_of(j.dump()).find("format is 'mimic.dmp'"), std::string::npos);
+  EXPECT_NE(error_of("").find("not valid JSON"), std::string::npos);
+}
+
+TEST(HmmPlugin, BadUseAndBadConfigurationAreClearErrors) {
+  auto enc = make();
+  EXPECT_THROW(enc.reset(Eigen::Vector2d::Zero(), Eigen::VectorXd(), 0.01),
+               mimic::Error);  // before fit
+  EXPECT_THROW(enc.info(), mimic::Error);
+  StepBuffers b(2, 4);
+  EXPECT_EQ(enc.step(b.now, 0.01, b.target, b.err), MIMIC_E_STATE);
+  EXPECT_THROW(make("num_states = \"several\""), mimic::Error);
+  EXPECT_THROW(make("num_states = 0"), mimic::Error);
+  EXPECT_THROW(make("weights = \"temporal\""), mimic::Error);
+  EXPECT_THROW(make("bic_range = [5, 2]"), mimic::Error);
+  // More states than samples.
+  mimic::DemoSet tiny;
+  mimic::Demonstration d;
+  d.t = Eigen::Vector3d(0, 1, 2);
+  d.position = Eigen::MatrixXd::Random(2, 3);
+  d.velocity = Eigen::MatrixXd::Random(2, 3);
+  tiny.demos.push_back(d);
+  auto big = make("num_states = 10");
+  EXPECT_THROW(big.fit(tiny), mimic::Error);
+}
+
+TEST(HmmPlugin, BicSelectsAndReportsItsCurve) {
+  auto enc = make("num_states = \"bic\"\nbic_range = [2, 5]");
+  enc.fit(vite(2));
+  const auto j = nlohmann::json::parse(enc.inspect());
+  ASSERT_EQ(j["bic"].size(), 4u);
+  double best = 1e300;
+  int best_k = 0;
+  for (const auto& p : j["bic"])
+    if (p["bic"].get<double>() < best) {
+      best = p["bic"].get<double>();
+      best_k = p["num_states"].get<int>();
+    }
+  EXPECT_EQ(enc.info().num_components, best_k);
+}
+
+// The counter sees allocations made inside the plugin (so a zero above means something).
+TEST(HmmPlugin, AllocationCounterSeesThePluginsAllocations) {
+  if (!mimic::test::allocation_counting_available())
+    GTEST_SKIP() << "allocation counting is off in sanitizer builds";
+  auto enc = make();
+  const auto demos = vite(2);
+  mimic::test::AllocationCounter counter;
+  enc.fit(demos);  // Eigen matrices inside the .so
+  EXPECT_GT(counter.count(), 0);
+}
