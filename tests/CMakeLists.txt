@@ -81,3 +81,7 @@ mimic_add_test_dir(mimic_host_tests hosts LIBRARIES mimic_runtime)
 if(TARGET mimic_host_tests)
   add_dependencies(mimic_host_tests mimic mimic_fixtures)
 endif()
+
+if(MIMIC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -99,6 +99,11 @@ default = "demos"
 choices = ["demos"]
 doc = "Start positions: \"demos\" = each demonstration's first sample, or a list of points [[x1, x2], ...]"
 
+[extra_starts]
+type = "array"
+default = []
+doc = "More start positions [[x1, x2], ...] (at rest) after those of starts, e.g. a start the demonstrations did not cover"
+
 [start_velocity]
 type = "string"
 default = "demos"

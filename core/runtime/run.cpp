@@ -103,15 +103,14 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
       s.demo = static_cast<int>(m);
       o.starts.push_back(std::move(s));
     }
-  } else {
-    const toml::array& list = *starts.as_array();
-    if (list.empty())
-      throw Error(where(starts, p.origin, "reproduction.starts") +
-                  ": [reproduction] starts: empty list");
+  }
+  // Explicit points: [reproduction] starts (when a list) and extra_starts, at rest.
+  auto add_points = [&](const toml::node& node, const char* key) {
+    const toml::array& list = *node.as_array();
     for (std::size_t i = 0; i < list.size(); ++i) {
       const toml::array* point = list[i].as_array();
-      const std::string at = where(list[i], p.origin, "reproduction.starts") +
-                             ": [reproduction] starts[" + std::to_string(i) + "]";
+      const std::string at = where(list[i], p.origin, std::string("reproduction.") + key) +
+                             ": [reproduction] " + key + "[" + std::to_string(i) + "]";
       if (!point || static_cast<int>(point->size()) != D)
         throw Error(at + ": expected a point of " + std::to_string(D) +
                     " numbers (the data's dimension)");
@@ -124,7 +123,12 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
       }
       o.starts.push_back(std::move(s));
     }
-  }
+  };
+  if (!starts.is_string()) add_points(starts, "starts");
+  add_points(*r.get("extra_starts"), "extra_starts");
+  if (o.starts.empty())
+    throw Error(where(starts, p.origin, "reproduction.starts") +
+                ": [reproduction] starts: no start positions");
   o.perturbation.sigma = *p.perturbation["sigma"].value<double>();
   o.perturbation.keypoints = static_cast<int>(*p.perturbation["keypoints"].value<int64_t>());
   o.perturbation.seed = static_cast<uint64_t>(*p.perturbation["seed"].value<int64_t>());

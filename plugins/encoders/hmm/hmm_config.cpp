@@ -78,9 +78,9 @@ doc = "L(x) of Eq. (4): max_i log N(x; μ_i^x, Σ_i^x) (the closest Gaussian), o
 
 [workspace]
 type = "string"
-default = "demos"
-choices = ["demos", "box"]
-doc = "W of Eq. (4). demos: the demonstrated positions themselves, so L_min = min_n L(x_n) and κP reaches κP_max where the robot is less likely than any demonstrated sample (holds in any D); box: an axis-aligned box (workspace_lower/upper, or the demos' bounding box widened by workspace_margin), L_min at its worst vertex"
+default = "box"
+choices = ["box", "demos"]
+doc = "W of Eq. (4). box (the paper): an axis-aligned box (workspace_lower/upper, or the demos' bounding box widened by workspace_margin), L_min at its worst vertex, so κP is near 0 on the demonstrations; demos: W = the demonstrated positions, L_min = min_n L(x_n), so κP reaches κP_max wherever the robot is less likely than every demonstrated sample (stiffer, helps in high D)"
 
 [workspace_margin]
 type = "float"
@@ -164,7 +164,7 @@ HmmConfig parse_config(const sdk::Config& c) {
       c, "likelihood", {{"closest", Likelihood::closest}, {"mixture", Likelihood::mixture}},
       "closest");
   h.workspace = choice<Workspace>(c, "workspace",
-                                  {{"demos", Workspace::demos}, {"box", Workspace::box}}, "demos");
+                                  {{"demos", Workspace::demos}, {"box", Workspace::box}}, "box");
   h.workspace_margin = c.get_double("workspace_margin", 0.25);
   if (h.workspace_margin < 0) throw Error(c.qualified("workspace_margin") + ": expected >= 0");
   h.workspace_lower = c.get_doubles("workspace_lower");

@@ -26,7 +26,7 @@ struct HmmConfig {
   bool spatial_priors = true;
   TargetPosition target_position = TargetPosition::gmr_on_desired_velocity;
   Likelihood likelihood = Likelihood::closest;
-  Workspace workspace = Workspace::demos;
+  Workspace workspace = Workspace::box;
   double workspace_margin = 0.25;
   std::vector<double> workspace_lower, workspace_upper;  ///< empty = from the demonstrations
 };

@@ -1,0 +1,107 @@
+// Benchmarks of the paper's M4 (learning time) and M5 (time of one retrieval
+// iteration) for the hmm encoder with the adaptive PD controller, through the
+// same loader and ABI the host uses. Speed targets live here, not in unit tests:
+//   M5, K = 4, D = 7: under 1 µs per encoder + controller step;
+//   M4, K = 4, D = 7, 3 demos of 201 samples: under 20 ms;
+//   learning linear in the number of samples (1e3 .. 1e6) and polynomial in D (2 .. 28).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "core/data/vite.hpp"
+#include "core/runtime/handles.hpp"
+#include "core/runtime/plugin_registry.hpp"
+
+namespace {
+
+const mimic::PluginRegistry& registry() {
+  static const mimic::PluginRegistry r({std::filesystem::path(MIMIC_BUILD_PLUGIN_DIR)});
+  return r;
+}
+
+mimic::DemoSet vite(int dims, int demos, uint64_t seed = 1) {
+  mimic::ViteOptions o;
+  o.dims = dims;
+  o.demos = demos;
+  o.seed = seed;
+  return mimic::generate_vite(o);
+}
+
+std::string hmm_config(int K, const std::string& extra = "") {
+  return "num_states = " + std::to_string(K) + "\n" + extra;
+}
+
+// M5: one HMM-GMR step plus one adaptive PD step.
+void BM_RetrievalStep(benchmark::State& state) {
+  const int K = static_cast<int>(state.range(0));
+  const int D = static_cast<int>(state.range(1));
+  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, "hmm"), hmm_config(K));
+  mimic::ControllerHandle controller(registry().find(MIMIC_KIND_CONTROLLER, "adaptive_pd"), "");
+  const auto demos = vite(D, 3);
+  encoder.fit(demos);
+  const auto& demo = demos.demos[0];
+  encoder.reset(demo.position.col(0), Eigen::VectorXd(), 0.003);
+  controller.reset(D, 0.003);
+  Eigen::VectorXd x_hat(D), v_hat(D), acc(D), h(K);
+  mimic_target target{};
+  target.struct_size = sizeof target;
+  target.dim = D;
+  target.position = x_hat.data();
+  target.velocity = v_hat.data();
+  target.weights = h.data();
+  target.weights_capacity = K;
+  mimic_command command{sizeof command, D, acc.data(), 0, 0};
+  mimic_error err{};
+  Eigen::Index k = 0;
+  for (auto _ : state) {
+    const mimic_state now{D, demo.position.col(k).data(), demo.velocity.col(k).data(), 0.0};
+    benchmark::DoNotOptimize(encoder.step(now, 0.003, target, err));
+    benchmark::DoNotOptimize(controller.step(now, target, 0.003, command, err));
+    if (++k == demo.length()) k = 0;
+  }
+  state.SetLabel("K=" + std::to_string(K) + " D=" + std::to_string(D));
+}
+BENCHMARK(BM_RetrievalStep)->Args({4, 7})->Args({10, 14})->Args({4, 2});
+
+// M4: learning on 3 demonstrations of the paper's length (201 samples each).
+void BM_Learning(benchmark::State& state) {
+  const int K = static_cast<int>(state.range(0));
+  const int D = static_cast<int>(state.range(1));
+  const auto demos = vite(D, 3);
+  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, "hmm"), hmm_config(K));
+  for (auto _ : state) encoder.fit(demos);
+  state.SetLabel("K=" + std::to_string(K) + " D=" + std::to_string(D) + " N=603");
+}
+BENCHMARK(BM_Learning)->Args({4, 7})->Unit(benchmark::kMillisecond);
+
+// Scaling of learning with the number of samples N (fixed 10 Baum-Welch iterations,
+// so the time per iteration is measured): expected linear in N.
+void BM_LearningSamples(benchmark::State& state) {
+  const int64_t N = state.range(0);
+  const int demos = static_cast<int>(std::max<int64_t>(1, N / 201));
+  const auto data = vite(7, demos);
+  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, "hmm"),
+                               hmm_config(4, "max_iterations = 10\ntolerance = 0.0\n"));
+  for (auto _ : state) encoder.fit(data);
+  state.SetComplexityN(static_cast<int64_t>(demos) * 201);
+}
+BENCHMARK(BM_LearningSamples)
+    ->RangeMultiplier(10)
+    ->Range(1000, 1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+
+// Scaling of learning with the dimension D (N = 603, 10 iterations).
+void BM_LearningDimension(benchmark::State& state) {
+  const int D = static_cast<int>(state.range(0));
+  const auto data = vite(D, 3);
+  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, "hmm"),
+                               hmm_config(4, "max_iterations = 10\ntolerance = 0.0\n"));
+  for (auto _ : state) encoder.fit(data);
+  state.SetComplexityN(D);
+}
+BENCHMARK(BM_LearningDimension)->DenseRange(2, 28, 2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
