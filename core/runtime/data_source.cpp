@@ -72,6 +72,23 @@ DemoSet load_demonstrations(const Pipeline& p) {
         }
         set = std::move(picked);
       }
+      const auto every = static_cast<Eigen::Index>(*d["subsample"].value<int64_t>());
+      if (every > 1)
+        for (Demonstration& demo : set.demos) {
+          const Eigen::Index n =
+              (demo.length() + every - 1) / every;  // keeps samples 0, k, 2k, ...
+          Demonstration kept;
+          kept.label = demo.label;
+          kept.t.resize(n);
+          kept.position.resize(demo.dim(), n);
+          kept.velocity.resize(demo.dim(), n);
+          for (Eigen::Index i = 0; i < n; ++i) {
+            kept.t(i) = demo.t(i * every);
+            kept.position.col(i) = demo.position.col(i * every);
+            kept.velocity.col(i) = demo.velocity.col(i * every);
+          }
+          demo = std::move(kept);
+        }
     } else {
       MatOptions o;
       o.demos = selection(d, p.origin);

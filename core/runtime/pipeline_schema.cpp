@@ -39,7 +39,7 @@ doc = "vite: number of demonstrations (\"all\" = the paper's 3); files: a 1-base
 type = "integer"
 default = 1
 min = 1
-doc = "Keep every n-th sample (files)"
+doc = "Keep every n-th sample of each demonstration (csv, lasa, letters)"
 
 [velocity]
 type = "string"

@@ -202,6 +202,29 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
     }
   }
 
+  // Model selection: the BIC curve (Sec. V), when the encoder chose K by BIC.
+  bool bic = false;
+  {
+    const auto j = nlohmann::json::parse(inspect_json, nullptr, false);
+    if (j.is_object() && j.contains("bic") && j["bic"].is_array() && !j["bic"].empty()) {
+      write_file_atomically(run_dir / "bic.csv", [&](std::ostream& out) {
+        out.precision(17);
+        out << "num_states,bic,log_likelihood,iterations\n";
+        for (const auto& p : j["bic"])
+          out << p.value("num_states", 0) << ',' << p.value("bic", 0.0) << ','
+              << p.value("log_likelihood", 0.0) << ',' << p.value("iterations", 0) << '\n';
+      });
+      write_file_atomically(
+          dir / "bic.gp",
+          "# BIC = -2 LL + n_p ln N for each number of states; the lowest is kept.\n"
+          "set terminal pngcairo size 700,500 noenhanced\nset output 'bic.png.tmp'\n"
+          "set datafile separator ','\nset key off\nset grid\n"
+          "set xlabel 'number of states K'\nset ylabel 'BIC'\n"
+          "plot '../bic.csv' skip 1 using 1:2 with linespoints pt 7 lw 2\n");
+      bic = true;
+    }
+  }
+
   if (!gnuplot_available()) {
     spdlog::warn("gnuplot not found: wrote the plot data and scripts to {} but no PNG",
                  dir.string());
@@ -210,6 +233,7 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
   render_gnuplot(dir, "trajectories");
   render_gnuplot(dir, "gains");
   if (field) render_gnuplot(dir, "field");
+  if (bic) render_gnuplot(dir, "bic");
 }
 
 }  // namespace mimic

@@ -98,7 +98,7 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
                         "; searched:";
   for (const auto& d : search_path_) message += " " + d.string();
   message += ")";
-  for (const auto& f : failures_) message += "\n  could not load " + f.message;
+  for (const auto& f : failures_) message += "; could not load " + f.message;
   throw Error(message);
 }
 

@@ -1,6 +1,7 @@
 // End-to-end: the host binary on real pipelines, as a user runs it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -119,6 +120,34 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
       mimic("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
       std::string::npos);
   fs::remove_all(dir);
+}
+
+TEST(MimicRun, SurvivesAPluginThatThrowsInCreateOrFailsInStep) {
+  const fs::path out = scratch("broken");
+  const std::string fixtures(MIMIC_FIXTURE_DIR);
+  fs::create_directories(out);
+  std::ofstream(out / "throws.toml")
+      << "[encoder]\nplugin = \"" << fixtures << "/mimic_encoder_throws_in_create.so\"\n";
+  Result r = mimic("run -q --out " + out.string() + " " + (out / "throws.toml").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("throws_in_create: create: deliberate failure in create"),
+            std::string::npos)
+      << r.output;
+  r = mimic("run -q --out " + out.string() + " --set controller.plugin=" + fixtures +
+            "/mimic_controller_step_error.so");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find(
+                "step failed at attempt 1, step 0: step_error: step: deliberate numeric failure"),
+            std::string::npos)
+      << r.output;
+  std::ofstream(out / "major.toml")
+      << "[encoder]\nplugin = \"" << fixtures << "/mimic_encoder_wrong_major.so\"\n";
+  r = mimic("run -q --out " + out.string() + " " + (out / "major.toml").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("ABI 99.3"), std::string::npos) << r.output;
+  // Each error is one line.
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  fs::remove_all(out);
 }
 
 TEST(MimicPlugins, ListsTheSpinePluginsAndSurvivesBrokenOnes) {
