@@ -32,13 +32,13 @@ nlohmann::json read_json(const fs::path& p) {
 
 }  // namespace
 
-StabilitySettings stability_settings(const toml::table& doc, double dt) {
+StabilitySettings stability_settings(const toml::table& doc, double dt, const std::string& controller_id) {
   StabilitySettings s;
   s.dt = dt;
   s.kv = 1.0 / dt;
   s.kp_max = 0.0;
   const toml::table* c = doc["controller"].as_table();
-  if (c && (*c)["plugin"].value_or(std::string()) == "adaptive_pd") {
+  if (c && controller_id == "adaptive_pd") {
     const bool fixed = (*c)["gain"].value_or(std::string("adaptive")) == "fixed";
     s.kp_max = fixed ? (*c)["kp"].value_or(0.0) : (*c)["kp_max"].value_or(2000.0);
     if (auto kv = (*c)["kv"].value<double>()) s.kv = *kv;
@@ -89,7 +89,10 @@ nlohmann::json analyze_run(const fs::path& run_dir) {
   const nlohmann::json metrics = read_json(run_dir / "metrics.json");
   const nlohmann::json inspect = read_json(run_dir / "inspect.json");
   if (!metrics.contains("dt")) throw Error((run_dir / "metrics.json").string() + ": no \"dt\"");
-  const StabilitySettings s = stability_settings(doc, metrics["dt"].get<double>());
+  if (!metrics.contains("controller") || !metrics["controller"].is_string())
+    throw Error((run_dir / "metrics.json").string() + ": no \"controller\"");
+  const StabilitySettings s =
+      stability_settings(doc, metrics["dt"].get<double>(), metrics["controller"].get<std::string>());
   nlohmann::json report = stability_report(inspect, s);
   const bool plots = doc["output"]["plots"].value_or(true);
   write_stability(run_dir, report, plots);

@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/data/csv_loader.hpp"
+#include "core/data/differentiation.hpp"
 #include "core/data/mat_loader.hpp"
 #include "core/data/validate.hpp"
 #include "core/data/vite.hpp"
@@ -21,12 +22,13 @@ std::vector<int> selection(const toml::table& data, const std::string& origin) {
   std::vector<int> out;
   if (n.is_string()) return out;
   if (auto count = n.value_exact<int64_t>()) {
-    for (int i = 1; i <= *count; ++i) out.push_back(i);
+    if (*count > 1000000) throw Error(where(n, origin, "data.demos") + ": [data] demos: at most 1000000");
+    for (int64_t i = 1; i <= *count; ++i) out.push_back(static_cast<int>(i));
     return out;
   }
   for (const toml::node& e : *n.as_array()) {
     auto v = e.value_exact<int64_t>();
-    if (!v || *v < 1)
+    if (!v || *v < 1 || *v > 1000000)
       throw Error(where(e, origin, "data.demos") +
                   ": [data] demos: expected 1-based demonstration numbers");
     out.push_back(static_cast<int>(*v));
@@ -48,7 +50,11 @@ DemoSet load_demonstrations(const Pipeline& p) {
     if (demos.is_array())
       throw Error(where(demos, p.origin, "data.demos") +
                   ": [data] demos: for source = \"vite\" give a number of demonstrations");
-    if (auto n = demos.value_exact<int64_t>()) o.demos = static_cast<int>(*n);
+    if (auto n = demos.value_exact<int64_t>()) {
+      if (*n > 100000)
+        throw Error(where(demos, p.origin, "data.demos") + ": [data] demos: at most 100000 for vite");
+      o.demos = static_cast<int>(*n);
+    }
     o.keypoints = static_cast<int>(*d["keypoints"].value<int64_t>());
     o.noise = *d["noise"].value<double>();
     o.seed = static_cast<uint64_t>(*d["seed"].value<int64_t>());
@@ -72,6 +78,8 @@ DemoSet load_demonstrations(const Pipeline& p) {
         }
         set = std::move(picked);
       }
+      if (*d["velocity"].value<std::string>() == "central_differences")
+        for (Demonstration& demo : set.demos) demo.velocity = central_differences(demo.position, demo.t);
       const auto every = static_cast<Eigen::Index>(*d["subsample"].value<int64_t>());
       if (every > 1)
         for (Demonstration& demo : set.demos) {

@@ -1,6 +1,7 @@
 #include "core/runtime/handles.hpp"
 
 #include <cstring>
+#include <exception>
 #include <vector>
 
 #include "core/common/error.hpp"
@@ -58,16 +59,25 @@ void EncoderHandle::fit(const DemoSet& demos, const ProgressFn& progress) {
     views.push_back({d.length(), d.t.data(), d.position.data(), d.velocity.data()});
   mimic_demo_set set{sizeof(mimic_demo_set), demos.dim(), static_cast<int64_t>(views.size()),
                      views.data()};
+  // The callback never lets an exception into the plugin: it is kept and rethrown after fit.
   struct Context {
     const ProgressFn* fn;
-  } context{&progress};
+    std::exception_ptr error;
+  } context{&progress, nullptr};
   mimic_progress p{&context,
                    [](void* c, const char* stage, int64_t done, int64_t total, double value) {
-                     const auto* ctx = static_cast<Context*>(c);
-                     if (*ctx->fn) (*ctx->fn)(stage ? stage : "", done, total, value);
+                     auto* ctx = static_cast<Context*>(c);
+                     if (!*ctx->fn || ctx->error) return;
+                     try {
+                       (*ctx->fn)(stage ? stage : "", done, total, value);
+                     } catch (...) {
+                       ctx->error = std::current_exception();
+                     }
                    }};
   mimic_error err = empty_error();
-  check(api_->fit(self_, &set, &p, &err), err, "fit");
+  const mimic_status status = api_->fit(self_, &set, &p, &err);
+  if (context.error) std::rethrow_exception(context.error);
+  check(status, err, "fit");
 }
 
 void EncoderHandle::reset(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
@@ -79,9 +89,14 @@ void EncoderHandle::reset(const Eigen::VectorXd& position, const Eigen::VectorXd
 }
 
 namespace {
-int32_t append_to_string(void* context, const char* bytes, size_t size) {
-  static_cast<std::string*>(context)->append(bytes, size);
-  return 0;
+/// A mimic_writer callback: never throws into the plugin, reports failure as non-zero.
+int32_t append_to_string(void* context, const char* bytes, size_t size) noexcept {
+  try {
+    static_cast<std::string*>(context)->append(bytes, size);
+    return 0;
+  } catch (...) {
+    return 1;
+  }
 }
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "core/runtime/param_schema.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "core/common/error.hpp"
@@ -70,7 +71,7 @@ std::string where(const toml::node& node, const std::string& file, const std::st
   if (path && path->rfind("--set", 0) == 0) return "--set " + qualified_key;
   auto b = node.source().begin;
   if (key && key->source().begin.line != 0) b = key->source().begin;
-  if (b.line == 0) return "--set " + qualified_key;
+  if (b.line == 0) return file;  // a node copied without its position: name the file only
   return file + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
 }
 
@@ -147,6 +148,7 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
     }
     if (node.is_number()) {
       const double v = *node.value<double>();
+      if (!std::isfinite(v)) throw Error(at + ": expected a finite number, got " + format_node(node));
       if (spec->min && v < *spec->min)
         throw Error(at + ": " + format_node(node) + " is below the minimum " +
                     format_node(toml::value<double>(*spec->min)));

@@ -71,12 +71,15 @@ void apply_override(toml::table& doc, std::string_view assignment) {
     throw Error("--set " + a + ": expected section.key=value");
   const std::string path = a.substr(0, eq);
   const std::string value = a.substr(eq + 1);
+  // The value as TOML, else as a string; parsed with the source "--set <key>" so that
+  // messages about it name the override.
   toml::table parsed;
-  bool as_toml = true;
   try {
     parsed = toml::parse("v = " + value, "--set " + path);
   } catch (const toml::parse_error&) {
-    as_toml = false;
+    std::ostringstream quoted;
+    quoted << toml::value<std::string>(value);
+    parsed = toml::parse("v = " + quoted.str(), "--set " + path);
   }
   // Walk/create the tables of "a.b.c".
   toml::table* t = &doc;
@@ -87,13 +90,9 @@ void apply_override(toml::table& doc, std::string_view assignment) {
         path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (key.empty()) throw Error("--set " + a + ": empty key in '" + path + "'");
     if (dot == std::string::npos) {
-      // Re-create the node so it has no source position: messages then say "--set ...".
-      if (as_toml) {
-        toml::node& v = *parsed.get("v");
-        v.visit([&](auto& x) { t->insert_or_assign(key, std::move(x)); });
-      } else {
-        t->insert_or_assign(key, value);
-      }
+      // Moved out of `parsed`, the node keeps its source "--set <key>" for messages.
+      toml::node& v = *parsed.get("v");
+      v.visit([&](auto& x) { t->insert_or_assign(key, std::move(x)); });
       return;
     }
     toml::node* next = t->get(key);

@@ -39,6 +39,7 @@ doc = "vite: number of demonstrations (\"all\" = the paper's 3); files: a 1-base
 type = "integer"
 default = 1
 min = 1
+max = 1000000
 doc = "Keep every n-th sample of each demonstration (csv, lasa, letters)"
 
 [velocity]
@@ -51,12 +52,14 @@ doc = "auto: the file's velocities where it has them, central differences otherw
 type = "integer"
 default = 2
 min = 1
+max = 10000
 doc = "vite: dimension D of the generated data"
 
 [keypoints]
 type = "integer"
 default = 4
 min = 2
+max = 10000
 doc = "vite: number of keypoints X drawn from U(0,1)^D"
 
 [noise]
@@ -122,6 +125,7 @@ doc = "Spread σ of the perturbation force (Sec. III-C); 0 disables it"
 type = "integer"
 default = 4
 min = 1
+max = 10000
 doc = "Random instants along the motion, joined by a cubic spline"
 
 [seed]

@@ -10,8 +10,12 @@ namespace mimic {
 
 namespace {
 
-// The sizes of the version-1.0 structs: a plugin may be newer (larger), never smaller.
+// The sizes of the version-1.0 structs, frozen as "up to the last member of 1.0": a plugin of
+// a later minor has larger structs and still loads; a smaller one is malformed.
 constexpr uint32_t kMinPluginSize = offsetof(mimic_plugin, api) + sizeof(void*);
+constexpr uint32_t kEncoderApiSize10 = offsetof(mimic_encoder_api, info) + sizeof(void*);
+constexpr uint32_t kControllerApiSize10 = offsetof(mimic_controller_api, step) + sizeof(void*);
+constexpr uint32_t kRobotApiSize10 = offsetof(mimic_robot_api, inverse_kinematics) + sizeof(void*);
 
 std::string version_string(uint32_t major, uint32_t minor) {
   return std::to_string(major) + "." + std::to_string(minor);
@@ -32,7 +36,7 @@ void check_api(const Plugin& p) {
   switch (p.kind) {
     case MIMIC_KIND_ENCODER: {
       const auto* a = static_cast<const mimic_encoder_api*>(p.descriptor->api);
-      need(a->struct_size >= sizeof(mimic_encoder_api), "the fields of ABI 1.0 (struct too small)");
+      need(a->struct_size >= kEncoderApiSize10, "the fields of ABI 1.0 (struct too small)");
       need(a->create && a->destroy && a->fit && a->reset && a->step && a->save && a->load &&
                a->inspect && a->info,
            "a required function (create, destroy, fit, reset, step, save, load, inspect, info)");
@@ -40,7 +44,7 @@ void check_api(const Plugin& p) {
     }
     case MIMIC_KIND_CONTROLLER: {
       const auto* a = static_cast<const mimic_controller_api*>(p.descriptor->api);
-      need(a->struct_size >= sizeof(mimic_controller_api),
+      need(a->struct_size >= kControllerApiSize10,
            "the fields of ABI 1.0 (struct too small)");
       need(a->create && a->destroy && a->reset && a->step,
            "a required function (create, destroy, reset, step)");
@@ -48,7 +52,7 @@ void check_api(const Plugin& p) {
     }
     case MIMIC_KIND_ROBOT: {
       const auto* a = static_cast<const mimic_robot_api*>(p.descriptor->api);
-      need(a->struct_size >= offsetof(mimic_robot_api, forward_kinematics),
+      need(a->struct_size >= kRobotApiSize10,
            "the fields of ABI 1.0 (struct too small)");
       need(a->create && a->destroy && a->info && a->limits && a->reset && a->read_state && a->apply,
            "a required function (create, destroy, info, limits, reset, read_state, apply)");

@@ -9,6 +9,9 @@
 #ifndef MIMIC_BUILD_PLUGIN_DIR
 #define MIMIC_BUILD_PLUGIN_DIR ""
 #endif
+#ifndef MIMIC_BUILD_DIR
+#define MIMIC_BUILD_DIR ""
+#endif
 #ifndef MIMIC_INSTALL_PLUGIN_DIR
 #define MIMIC_INSTALL_PLUGIN_DIR ""
 #endif

@@ -1,5 +1,6 @@
 #include "core/runtime/reproduction.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -98,9 +99,10 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
       if (target.valid & MIMIC_TARGET_POSITION) out.target_position.col(k) = x_hat;
       if (target.valid & MIMIC_TARGET_VELOCITY) out.target_velocity.col(k) = v_hat;
       if (target.valid & MIMIC_TARGET_LOG_LIKELIHOOD) out.log_likelihood(k) = target.log_likelihood;
-      if ((target.valid & MIMIC_TARGET_WEIGHTS) && K > 0)
-        out.weights.col(k).head(std::min(K, target.num_weights)) =
-            h.head(std::min(K, target.num_weights));
+      if ((target.valid & MIMIC_TARGET_WEIGHTS) && K > 0) {
+        const int n = std::clamp(target.num_weights, 0, K);  // never trust a plugin's count
+        out.weights.col(k).head(n) = h.head(n);
+      }
       out.kp(k) = command.kp;
 
       if (force)

@@ -245,10 +245,29 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
   if (*p.output["save_model"].value<bool>())
     write_file_atomically(out_dir / "model.json", encoder.save());
-  write_file_atomically(out_dir / "inspect.json", encoder.inspect() + "\n");
+  const std::string inspect = encoder.inspect();
+  write_file_atomically(out_dir / "inspect.json", inspect + "\n");
   write_file_atomically(out_dir / "metrics.json", result.metrics_json);
-  if (*p.output["plots"].value<bool>())
-    write_run_plots(out_dir, result.demos, result.attempts, encoder.inspect());
+  const bool plots = *p.output["plots"].value<bool>();
+  if (plots) {
+    try {
+      write_run_plots(out_dir, result.demos, result.attempts, inspect);
+    } catch (const std::exception& e) {
+      spdlog::warn("plots: skipped after an error (check {}'s inspect output): {}", encoder.id(),
+                   e.what());
+    }
+  }
+  // Stability of the model's linear systems (Sec. II-A, Appendix A): stability.json.
+  const nlohmann::json inspect_json = nlohmann::json::parse(inspect, nullptr, false);
+  if (!inspect_json.is_discarded()) {
+    try {
+      const toml::table resolved = parse_pipeline_text(p.to_toml(), p.origin);
+      const StabilitySettings settings = stability_settings(resolved, options.dt, controller.id());
+      write_stability(out_dir, stability_report(inspect_json, settings), plots);
+    } catch (const std::exception& e) {
+      spdlog::warn("stability analysis: skipped ({}'s inspect output): {}", encoder.id(), e.what());
+    }
+  }
   spdlog::info("mean M1 = {:.4g}, M2 = {:.4g}, M3 = {:.4g}, M5 = {:.3g} s", s1 / n, s2 / n, s3 / n,
                s5 / n);
   return result;

@@ -2,7 +2,9 @@
 // `guarded`, which catches everything and turns it into a status and a message.
 #pragma once
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <new>
 #include <string_view>
@@ -60,6 +62,16 @@ mimic_status guarded(mimic_error* err, const char* plugin, const char* operation
     set_error(err, prefix, "unknown exception");
     return MIMIC_E_INTERNAL;
   }
+}
+
+/// Copies `src` into a caller-owned struct that starts with `uint32_t struct_size`, writing
+/// no more than the caller's struct_size bytes (a caller built against an older minor has a
+/// shorter struct) and keeping the caller's size.
+template <class S>
+void copy_sized(S* dst, const S& src) noexcept {
+  const uint32_t size = dst->struct_size;
+  std::memcpy(static_cast<void*>(dst), &src, std::min<std::size_t>(size, sizeof(S)));
+  dst->struct_size = size;
 }
 
 /// Writes all of `bytes` to a host-provided writer; throws Error(io) on failure.

@@ -1,14 +1,30 @@
 #include "core/sdk/config.hpp"
 
+#include <cmath>
+
 #include "core/common/error.hpp"
 
 namespace mimic::sdk {
 
-Config::Config(std::string_view toml_text, std::string section) : section_(std::move(section)) {
+Config::Config(std::string_view toml_text, std::string section, std::string_view schema_toml)
+    : section_(std::move(section)) {
   try {
     table_ = toml::parse(toml_text);
   } catch (const toml::parse_error& e) {
     throw Error(section_ + ": configuration is not valid TOML: " + std::string(e.description()));
+  }
+  if (schema_toml.empty()) return;
+  toml::table schema;
+  try {
+    schema = toml::parse(schema_toml);
+  } catch (const toml::parse_error& e) {
+    throw Error(section_ + ": the plugin's parameter schema is not valid TOML: " + std::string(e.description()),
+                ErrorKind::internal);
+  }
+  for (const auto& [key, node] : schema) {
+    const toml::table* spec = node.as_table();
+    if (!spec || table_.contains(key.str())) continue;
+    if (const toml::node* def = spec->get("default")) table_.insert(key, *def);
   }
 }
 
@@ -35,9 +51,16 @@ int64_t Config::get_int(std::string_view key, int64_t fallback) const {
 double Config::get_double(std::string_view key, double fallback) const {
   const toml::node* n = find(key);
   if (!n) return fallback;
-  if (auto v = n->value_exact<double>()) return *v;
-  if (auto v = n->value_exact<int64_t>()) return static_cast<double>(*v);
-  throw Error(qualified(key) + ": expected a number");
+  double v = 0.0;
+  if (auto d = n->value_exact<double>()) {
+    v = *d;
+  } else if (auto i = n->value_exact<int64_t>()) {
+    v = static_cast<double>(*i);
+  } else {
+    throw Error(qualified(key) + ": expected a number");
+  }
+  if (!std::isfinite(v)) throw Error(qualified(key) + ": expected a finite number");
+  return v;
 }
 
 bool Config::get_bool(std::string_view key, bool fallback) const {
@@ -61,10 +84,10 @@ std::vector<double> Config::get_doubles(std::string_view key) const {
   const toml::array* a = n->as_array();
   if (!a) throw Error(qualified(key) + ": expected an array of numbers");
   for (const toml::node& e : *a) {
-    if (auto v = e.value<double>()) {
+    if (auto v = e.value<double>(); v && std::isfinite(*v)) {
       out.push_back(*v);
     } else {
-      throw Error(qualified(key) + ": expected an array of numbers");
+      throw Error(qualified(key) + ": expected an array of finite numbers");
     }
   }
   return out;

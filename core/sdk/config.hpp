@@ -19,13 +19,15 @@ class Config {
  public:
   Config() = default;
   /// Parses `toml_text`; `section` ("encoder", "controller", "robot") prefixes messages.
-  Config(std::string_view toml_text, std::string section);
+  /// Keys absent from `toml_text` take their default from `schema_toml` (the plugin's
+  /// params_toml), so a plugin behaves the same whether or not the host resolved its section.
+  Config(std::string_view toml_text, std::string section, std::string_view schema_toml = {});
 
   bool has(std::string_view key) const;
   bool is_string(std::string_view key) const;
 
   int64_t get_int(std::string_view key, int64_t fallback) const;
-  /// Accepts integers too (2000 reads as 2000.0).
+  /// Accepts integers too (2000 reads as 2000.0); NaN and ±inf are errors.
   double get_double(std::string_view key, double fallback) const;
   bool get_bool(std::string_view key, bool fallback) const;
   std::string get_string(std::string_view key, std::string_view fallback) const;

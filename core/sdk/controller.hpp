@@ -22,17 +22,22 @@ class Controller {
 
 template <class T, const char* Id>
 struct ControllerExport {
-  static T* self(void* p) { return static_cast<T*>(p); }
-  static mimic_controller_api make() {
+  static inline const char* params = "";  ///< the plugin's params_toml, set by make()
+  static T* self(void* p) {
+    if (!p) throw Error("null instance");
+    return static_cast<T*>(p);
+  }
+  static mimic_controller_api make(const char* params_toml) {
+    params = params_toml ? params_toml : "";
     mimic_controller_api api{};
     api.struct_size = sizeof(mimic_controller_api);
     api.create = [](const char* config, void** out, mimic_error* err) {
       return guarded(err, Id, "create", [&] {
         if (!out) throw Error("no output pointer");
-        *out = new T(Config(config ? config : "", "controller"));
+        *out = new T(Config(config ? config : "", "controller", params));
       });
     };
-    api.destroy = [](void* p) { delete self(p); };
+    api.destroy = [](void* p) { delete static_cast<T*>(p); };
     api.reset = [](void* p, int32_t dim, double dt, mimic_error* err) {
       return guarded(err, Id, "reset", [&] {
         if (!p) throw Error("null argument");
@@ -62,7 +67,7 @@ struct ControllerExport {
   }                                                                       \
   MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {         \
     static const mimic_controller_api api =                               \
-        ::mimic::sdk::ControllerExport<Class, kMimicPluginId>::make();    \
+        ::mimic::sdk::ControllerExport<Class, kMimicPluginId>::make(params_toml);    \
     static const mimic_plugin plugin = {MIMIC_ABI_MAJOR,                  \
                                         MIMIC_ABI_MINOR,                  \
                                         sizeof(mimic_plugin),             \

@@ -51,17 +51,22 @@ DemoSet to_demo_set(const mimic_demo_set& view);
 
 template <class T, const char* Id>
 struct EncoderExport {
-  static T* self(void* p) { return static_cast<T*>(p); }
-  static mimic_encoder_api make() {
+  static inline const char* params = "";  ///< the plugin's params_toml, set by make()
+  static T* self(void* p) {
+    if (!p) throw Error("null instance");
+    return static_cast<T*>(p);
+  }
+  static mimic_encoder_api make(const char* params_toml) {
+    params = params_toml ? params_toml : "";
     mimic_encoder_api api{};
     api.struct_size = sizeof(mimic_encoder_api);
     api.create = [](const char* config, void** out, mimic_error* err) {
       return guarded(err, Id, "create", [&] {
         if (!out) throw Error("no output pointer");
-        *out = new T(Config(config ? config : "", "encoder"));
+        *out = new T(Config(config ? config : "", "encoder", params));
       });
     };
-    api.destroy = [](void* p) { delete self(p); };
+    api.destroy = [](void* p) { delete static_cast<T*>(p); };
     api.fit = [](void* p, const mimic_demo_set* demos, const mimic_progress* progress,
                  mimic_error* err) {
       return guarded(err, Id, "fit", [&] {
@@ -98,9 +103,8 @@ struct EncoderExport {
     api.info = [](void* p, mimic_encoder_info* info, mimic_error* err) {
       return guarded(err, Id, "info", [&] {
         if (!info) throw Error("null argument");
-        const uint32_t size = info->struct_size;
-        *info = self(p)->info();
-        info->struct_size = size;
+        if (info->struct_size < sizeof(uint32_t)) throw Error("info struct_size not set");
+        copy_sized(info, self(p)->info());
       });
     };
     return api;
@@ -116,7 +120,7 @@ struct EncoderExport {
   }                                                                    \
   MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {      \
     static const mimic_encoder_api api =                               \
-        ::mimic::sdk::EncoderExport<Class, kMimicPluginId>::make();    \
+        ::mimic::sdk::EncoderExport<Class, kMimicPluginId>::make(params_toml);    \
     static const mimic_plugin plugin = {MIMIC_ABI_MAJOR,               \
                                         MIMIC_ABI_MINOR,               \
                                         sizeof(mimic_plugin),          \

@@ -1,9 +1,11 @@
 // Writing a robot plugin in C++: derive from mimic::sdk::Robot, give the class a
 // constructor taking `const mimic::sdk::Config&`, and export it with
 //   MIMIC_EXPORT_ROBOT(MyRobot, "my_id", "1.0.0", "summary", kParamsToml)
-// Kinematics are optional: override them and they are exported; the defaults
-// report MIMIC_E_UNSUPPORTED.
+// Kinematics are optional: declare them in the class and they are exported;
+// otherwise the api table's entries are NULL.
 #pragma once
+
+#include <type_traits>
 
 #include "core/sdk/boundary.hpp"
 #include "core/sdk/config.hpp"
@@ -37,23 +39,28 @@ class Robot {
 
 template <class T, const char* Id>
 struct RobotExport {
-  static T* self(void* p) { return static_cast<T*>(p); }
-  static mimic_robot_api make() {
+  using KinematicsFn = void (Robot::*)(const double*, double*) const;
+  static inline const char* params = "";  ///< the plugin's params_toml, set by make()
+  static T* self(void* p) {
+    if (!p) throw Error("null instance");
+    return static_cast<T*>(p);
+  }
+  static mimic_robot_api make(const char* params_toml) {
+    params = params_toml ? params_toml : "";
     mimic_robot_api api{};
     api.struct_size = sizeof(mimic_robot_api);
     api.create = [](const char* config, void** out, mimic_error* err) {
       return guarded(err, Id, "create", [&] {
         if (!out) throw Error("no output pointer");
-        *out = new T(Config(config ? config : "", "robot"));
+        *out = new T(Config(config ? config : "", "robot", params));
       });
     };
-    api.destroy = [](void* p) { delete self(p); };
+    api.destroy = [](void* p) { delete static_cast<T*>(p); };
     api.info = [](void* p, mimic_robot_info* info, mimic_error* err) {
       return guarded(err, Id, "info", [&] {
         if (!p || !info) throw Error("null argument");
-        const uint32_t size = info->struct_size;
-        *info = self(p)->info();
-        info->struct_size = size;
+        if (info->struct_size < sizeof(uint32_t)) throw Error("info struct_size not set");
+        copy_sized(info, self(p)->info());
       });
     };
     api.limits = [](void* p, double* lower, double* upper, int32_t dim, mimic_error* err) {
@@ -81,15 +88,19 @@ struct RobotExport {
         return self(p)->apply(acceleration, dim, dt, err);
       });
     };
-    api.forward_kinematics = [](void* p, const double* q, double* pose, mimic_error* err) {
-      return guarded(err, Id, "forward_kinematics", [&] { self(p)->forward_kinematics(q, pose); });
-    };
-    api.jacobian = [](void* p, const double* q, double* j, mimic_error* err) {
-      return guarded(err, Id, "jacobian", [&] { self(p)->jacobian(q, j); });
-    };
-    api.inverse_kinematics = [](void* p, const double* pose, double* q, mimic_error* err) {
-      return guarded(err, Id, "inverse_kinematics", [&] { self(p)->inverse_kinematics(pose, q); });
-    };
+    // Kinematics are exported only when T declares them (NULL otherwise, as robot.h says).
+    if constexpr (!std::is_same_v<decltype(&T::forward_kinematics), KinematicsFn>)
+      api.forward_kinematics = [](void* p, const double* q, double* pose, mimic_error* err) {
+        return guarded(err, Id, "forward_kinematics", [&] { self(p)->forward_kinematics(q, pose); });
+      };
+    if constexpr (!std::is_same_v<decltype(&T::jacobian), KinematicsFn>)
+      api.jacobian = [](void* p, const double* q, double* j, mimic_error* err) {
+        return guarded(err, Id, "jacobian", [&] { self(p)->jacobian(q, j); });
+      };
+    if constexpr (!std::is_same_v<decltype(&T::inverse_kinematics), KinematicsFn>)
+      api.inverse_kinematics = [](void* p, const double* pose, double* q, mimic_error* err) {
+        return guarded(err, Id, "inverse_kinematics", [&] { self(p)->inverse_kinematics(pose, q); });
+      };
     return api;
   }
 };
@@ -102,7 +113,7 @@ struct RobotExport {
   constexpr char kMimicPluginId[] = id;                                                          \
   }                                                                                              \
   MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {                                \
-    static const mimic_robot_api api = ::mimic::sdk::RobotExport<Class, kMimicPluginId>::make(); \
+    static const mimic_robot_api api = ::mimic::sdk::RobotExport<Class, kMimicPluginId>::make(params_toml); \
     static const mimic_plugin plugin = {MIMIC_ABI_MAJOR,  MIMIC_ABI_MINOR, sizeof(mimic_plugin), \
                                         MIMIC_KIND_ROBOT, kMimicPluginId,  version,              \
                                         summary,          params_toml,     &api};                \

@@ -51,8 +51,9 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   const Result r = mimic("run --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("wrote " + fs::absolute(out).string()), std::string::npos) << r.output;
-  for (const char* f :
-       {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json", "model.json"})
+  for (const char* f : {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json", "model.json",
+                        "inspect.json", "stability.json", "plots/trajectories.png", "plots/gains.png",
+                        "plots/field.png", "plots/poles.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
   for (const char* key : {"pipeline", "encoder", "controller", "robot", "M4", "attempts", "mean"})
@@ -60,7 +61,9 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   EXPECT_EQ(m["encoder"], "hmm");
   EXPECT_EQ(m["controller"], "adaptive_pd");
   EXPECT_EQ(m["robot"], "point_mass");
-  ASSERT_EQ(m["attempts"].size(), 3u);  // one per demonstration start
+  ASSERT_EQ(m["attempts"].size(), 4u);  // one per demonstration start, one uncovered start
+  EXPECT_EQ(m["attempts"][3]["demo"], nullptr);
+  EXPECT_EQ(m["attempts"][3]["start"], nlohmann::json::array({0.7, 0.3}));
   for (const auto& a : m["attempts"]) {
     for (const char* key : {"start", "M1", "M2", "M3", "M5"}) EXPECT_TRUE(a.contains(key)) << key;
     EXPECT_TRUE(a["M1"].is_number());
@@ -92,7 +95,7 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
 TEST(MimicRun, SetAppliesToTheDefaultPipeline) {
   const fs::path out = scratch("set");
   const Result r =
-      mimic("run -q --out " + out.string() + " --set data.dims=3 --set encoder.num_states=3");
+      mimic("run -q --out " + out.string() + " --set data.dims=3 --set encoder.num_states=3 --set reproduction.extra_starts=[]");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string resolved = slurp(out / "pipeline.toml");
   EXPECT_NE(resolved.find("dims = 3"), std::string::npos);

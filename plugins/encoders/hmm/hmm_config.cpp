@@ -1,5 +1,7 @@
 #include "hmm_config.hpp"
 
+#include <cmath>
+
 #include "core/common/error.hpp"
 
 namespace mimic::hmm {
@@ -129,7 +131,7 @@ HmmConfig parse_config(const sdk::Config& c) {
       c.has("bic_range") ? c.get_doubles("bic_range") : std::vector<double>{2, 8};
   if (range.size() != 2 || range[0] < 1 || range[1] < range[0] ||
       range[0] != static_cast<int>(range[0]) || range[1] != static_cast<int>(range[1]))
-    throw Error(c.qualified("bic_range") + ": expected [min, max] integers with 1 <= min <= max");
+    throw Error(c.qualified("bic_range") + ": expected [min, max] integers with 1 <= min <= max <= 1000");
   h.bic_min = static_cast<int>(range[0]);
   h.bic_max = static_cast<int>(range[1]);
 
@@ -141,8 +143,9 @@ HmmConfig parse_config(const sdk::Config& c) {
       c, "topology",
       {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}},
       "ergodic");
-  h.em.max_iterations = static_cast<int>(c.get_int("max_iterations", 200));
-  if (h.em.max_iterations < 1) throw Error(c.qualified("max_iterations") + ": expected >= 1");
+  const int64_t iterations = c.get_int("max_iterations", 200);
+  if (iterations < 1 || iterations > 1000000) throw Error(c.qualified("max_iterations") + ": expected 1..1000000");
+  h.em.max_iterations = static_cast<int>(iterations);
   h.em.tolerance = c.get_double("tolerance", 1e-4);
   if (h.em.tolerance < 0) throw Error(c.qualified("tolerance") + ": expected >= 0");
   const int64_t seed = c.get_int("seed", 1);
@@ -171,6 +174,10 @@ HmmConfig parse_config(const sdk::Config& c) {
   h.workspace_upper = c.get_doubles("workspace_upper");
   if (h.workspace_lower.size() != h.workspace_upper.size())
     throw Error(c.qualified("workspace_lower") + " and workspace_upper must have the same length");
+  for (std::size_t d = 0; d < h.workspace_lower.size(); ++d)
+    if (!(h.workspace_lower[d] < h.workspace_upper[d]))
+      throw Error(c.qualified("workspace_lower") + "[" + std::to_string(d) + "] must be below workspace_upper[" +
+                  std::to_string(d) + "]");
   return h;
 }
 

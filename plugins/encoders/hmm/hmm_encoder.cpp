@@ -19,8 +19,11 @@ class HmmEncoder final : public sdk::Encoder {
   explicit HmmEncoder(const sdk::Config& c) : config_(parse_config(c)) {}
 
   void fit(const DemoSet& demos, const sdk::Progress& progress) override {
-    model_ = fit_model(demos, config_, progress);
-    retrieval_.emplace(*model_, config_);
+    // Build everything before replacing anything, so a failure leaves the encoder as it was.
+    HmmModel m = fit_model(demos, config_, progress);
+    Retrieval r(m, config_);
+    model_ = std::move(m);
+    retrieval_.emplace(std::move(r));
   }
 
   void reset(const mimic_state& start, double) override {
@@ -44,8 +47,9 @@ class HmmEncoder final : public sdk::Encoder {
 
   void load(std::string_view bytes) override {
     HmmModel m = model_from_json(sdk::read_model_file(bytes, kModelFormat, kModelVersion));
-    retrieval_.emplace(m, config_);
+    Retrieval r(m, config_);
     model_ = std::move(m);
+    retrieval_.emplace(std::move(r));
   }
 
   std::string inspect() const override {

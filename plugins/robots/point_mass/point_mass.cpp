@@ -84,18 +84,18 @@ class PointMass final : public mimic::sdk::Robot {
     if (!upper_.empty() && upper_.size() != D)
       throw mimic::Error("robot.upper has " + std::to_string(upper_.size()) + " values, need " +
                          std::to_string(D));
-    dim_ = start.dim;
-    const double inf = std::numeric_limits<double>::infinity();
-    lo_.assign(D, -inf);
-    hi_.assign(D, inf);
-    if (!lower_.empty()) lo_ = lower_;
-    if (!upper_.empty()) hi_ = upper_;
-    x_.assign(start.position, start.position + D);
-    v_.assign(D, 0.0);
-    if (start.velocity) v_.assign(start.velocity, start.velocity + D);
+    // Check everything before changing anything: a rejected start leaves the robot as it was.
+    std::vector<double> x(start.position, start.position + D), v(D, 0.0);
+    if (start.velocity) v.assign(start.velocity, start.velocity + D);
     for (std::size_t d = 0; d < D; ++d)
-      if (!std::isfinite(x_[d]) || !std::isfinite(v_[d]))
+      if (!std::isfinite(x[d]) || !std::isfinite(v[d]))
         throw mimic::Error("reset: start state is not finite");
+    const double inf = std::numeric_limits<double>::infinity();
+    dim_ = start.dim;
+    lo_ = lower_.empty() ? std::vector<double>(D, -inf) : lower_;
+    hi_ = upper_.empty() ? std::vector<double>(D, inf) : upper_;
+    x_ = std::move(x);
+    v_ = std::move(v);
     t_ = 0.0;
   }
 

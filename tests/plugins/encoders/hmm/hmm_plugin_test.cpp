@@ -26,7 +26,13 @@ mimic::DemoSet vite(int dims, uint64_t seed = 1) {
 /// Buffers of one step, as the host's loop has them.
 struct StepBuffers {
   explicit StepBuffers(int D, int K)
-      : x(D), v(D), x_hat(D), v_hat(D), cov_x(D * D), cov_v(D * D), h(static_cast<std::size_t>(K)) {
+      : x(Eigen::VectorXd::Zero(D)),
+        v(Eigen::VectorXd::Zero(D)),
+        x_hat(Eigen::VectorXd::Zero(D)),
+        v_hat(Eigen::VectorXd::Zero(D)),
+        cov_x(D * D),
+        cov_v(D * D),
+        h(static_cast<std::size_t>(K)) {
     target.struct_size = sizeof target;
     target.dim = D;
     target.position = x_hat.data();
