@@ -32,7 +32,8 @@ nlohmann::json read_json(const fs::path& p) {
 
 }  // namespace
 
-StabilitySettings stability_settings(const toml::table& doc, double dt, const std::string& controller_id) {
+StabilitySettings stability_settings(const toml::table& doc, double dt,
+                                     const std::string& controller_id) {
   StabilitySettings s;
   s.dt = dt;
   s.kv = 1.0 / dt;
@@ -91,8 +92,8 @@ nlohmann::json analyze_run(const fs::path& run_dir) {
   if (!metrics.contains("dt")) throw Error((run_dir / "metrics.json").string() + ": no \"dt\"");
   if (!metrics.contains("controller") || !metrics["controller"].is_string())
     throw Error((run_dir / "metrics.json").string() + ": no \"controller\"");
-  const StabilitySettings s =
-      stability_settings(doc, metrics["dt"].get<double>(), metrics["controller"].get<std::string>());
+  const StabilitySettings s = stability_settings(doc, metrics["dt"].get<double>(),
+                                                 metrics["controller"].get<std::string>());
   nlohmann::json report = stability_report(inspect, s);
   const bool plots = doc["output"]["plots"].value_or(true);
   write_stability(run_dir, report, plots);

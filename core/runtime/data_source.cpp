@@ -22,7 +22,8 @@ std::vector<int> selection(const toml::table& data, const std::string& origin) {
   std::vector<int> out;
   if (n.is_string()) return out;
   if (auto count = n.value_exact<int64_t>()) {
-    if (*count > 1000000) throw Error(where(n, origin, "data.demos") + ": [data] demos: at most 1000000");
+    if (*count > 1000000)
+      throw Error(where(n, origin, "data.demos") + ": [data] demos: at most 1000000");
     for (int64_t i = 1; i <= *count; ++i) out.push_back(static_cast<int>(i));
     return out;
   }
@@ -52,7 +53,8 @@ DemoSet load_demonstrations(const Pipeline& p) {
                   ": [data] demos: for source = \"vite\" give a number of demonstrations");
     if (auto n = demos.value_exact<int64_t>()) {
       if (*n > 100000)
-        throw Error(where(demos, p.origin, "data.demos") + ": [data] demos: at most 100000 for vite");
+        throw Error(where(demos, p.origin, "data.demos") +
+                    ": [data] demos: at most 100000 for vite");
       o.demos = static_cast<int>(*n);
     }
     o.keypoints = static_cast<int>(*d["keypoints"].value<int64_t>());
@@ -79,7 +81,8 @@ DemoSet load_demonstrations(const Pipeline& p) {
         set = std::move(picked);
       }
       if (*d["velocity"].value<std::string>() == "central_differences")
-        for (Demonstration& demo : set.demos) demo.velocity = central_differences(demo.position, demo.t);
+        for (Demonstration& demo : set.demos)
+          demo.velocity = central_differences(demo.position, demo.t);
       const auto every = static_cast<Eigen::Index>(*d["subsample"].value<int64_t>());
       if (every > 1)
         for (Demonstration& demo : set.demos) {

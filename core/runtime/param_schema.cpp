@@ -148,7 +148,8 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
     }
     if (node.is_number()) {
       const double v = *node.value<double>();
-      if (!std::isfinite(v)) throw Error(at + ": expected a finite number, got " + format_node(node));
+      if (!std::isfinite(v))
+        throw Error(at + ": expected a finite number, got " + format_node(node));
       if (spec->min && v < *spec->min)
         throw Error(at + ": " + format_node(node) + " is below the minimum " +
                     format_node(toml::value<double>(*spec->min)));

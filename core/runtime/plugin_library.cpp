@@ -44,16 +44,14 @@ void check_api(const Plugin& p) {
     }
     case MIMIC_KIND_CONTROLLER: {
       const auto* a = static_cast<const mimic_controller_api*>(p.descriptor->api);
-      need(a->struct_size >= kControllerApiSize10,
-           "the fields of ABI 1.0 (struct too small)");
+      need(a->struct_size >= kControllerApiSize10, "the fields of ABI 1.0 (struct too small)");
       need(a->create && a->destroy && a->reset && a->step,
            "a required function (create, destroy, reset, step)");
       break;
     }
     case MIMIC_KIND_ROBOT: {
       const auto* a = static_cast<const mimic_robot_api*>(p.descriptor->api);
-      need(a->struct_size >= kRobotApiSize10,
-           "the fields of ABI 1.0 (struct too small)");
+      need(a->struct_size >= kRobotApiSize10, "the fields of ABI 1.0 (struct too small)");
       need(a->create && a->destroy && a->info && a->limits && a->reset && a->read_state && a->apply,
            "a required function (create, destroy, info, limits, reset, read_state, apply)");
       break;

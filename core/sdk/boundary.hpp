@@ -84,3 +84,17 @@ inline void write_all(const mimic_writer* out, std::string_view bytes) {
 }  // namespace mimic::sdk
 
 #define MIMIC_SDK_EXPORT extern "C" __attribute__((visibility("default")))
+
+/// The one entry symbol of a C++ plugin: its api table (built by Export<Class, id>::make) and
+/// descriptor, both static. Used by MIMIC_EXPORT_ENCODER, _CONTROLLER and _ROBOT.
+#define MIMIC_SDK_DEFINE_ENTRY(Export, Class, ApiType, kind, id, version, summary, params_toml) \
+  namespace {                                                                                   \
+  constexpr char kMimicPluginId[] = id;                                                         \
+  }                                                                                             \
+  MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {                               \
+    static const ApiType api = Export<Class, kMimicPluginId>::make(params_toml);                \
+    static const mimic_plugin plugin = {                                                        \
+        MIMIC_ABI_MAJOR, MIMIC_ABI_MINOR, sizeof(mimic_plugin), kind, kMimicPluginId,           \
+        version,         summary,         params_toml,          &api};                          \
+    return &plugin;                                                                             \
+  }

@@ -61,21 +61,6 @@ struct ControllerExport {
 }  // namespace mimic::sdk
 
 /// Exports a C++ controller class as a mimic plugin (use once per .so).
-#define MIMIC_EXPORT_CONTROLLER(Class, id, version, summary, params_toml) \
-  namespace {                                                             \
-  constexpr char kMimicPluginId[] = id;                                   \
-  }                                                                       \
-  MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {         \
-    static const mimic_controller_api api =                               \
-        ::mimic::sdk::ControllerExport<Class, kMimicPluginId>::make(params_toml);    \
-    static const mimic_plugin plugin = {MIMIC_ABI_MAJOR,                  \
-                                        MIMIC_ABI_MINOR,                  \
-                                        sizeof(mimic_plugin),             \
-                                        MIMIC_KIND_CONTROLLER,            \
-                                        kMimicPluginId,                   \
-                                        version,                          \
-                                        summary,                          \
-                                        params_toml,                      \
-                                        &api};                            \
-    return &plugin;                                                       \
-  }
+#define MIMIC_EXPORT_CONTROLLER(Class, id, version, summary, params_toml)             \
+  MIMIC_SDK_DEFINE_ENTRY(::mimic::sdk::ControllerExport, Class, mimic_controller_api, \
+                         MIMIC_KIND_CONTROLLER, id, version, summary, params_toml)

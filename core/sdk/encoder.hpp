@@ -114,21 +114,6 @@ struct EncoderExport {
 }  // namespace mimic::sdk
 
 /// Exports a C++ encoder class as a mimic plugin (use once per .so).
-#define MIMIC_EXPORT_ENCODER(Class, id, version, summary, params_toml) \
-  namespace {                                                          \
-  constexpr char kMimicPluginId[] = id;                                \
-  }                                                                    \
-  MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {      \
-    static const mimic_encoder_api api =                               \
-        ::mimic::sdk::EncoderExport<Class, kMimicPluginId>::make(params_toml);    \
-    static const mimic_plugin plugin = {MIMIC_ABI_MAJOR,               \
-                                        MIMIC_ABI_MINOR,               \
-                                        sizeof(mimic_plugin),          \
-                                        MIMIC_KIND_ENCODER,            \
-                                        kMimicPluginId,                \
-                                        version,                       \
-                                        summary,                       \
-                                        params_toml,                   \
-                                        &api};                         \
-    return &plugin;                                                    \
-  }
+#define MIMIC_EXPORT_ENCODER(Class, id, version, summary, params_toml)          \
+  MIMIC_SDK_DEFINE_ENTRY(::mimic::sdk::EncoderExport, Class, mimic_encoder_api, \
+                         MIMIC_KIND_ENCODER, id, version, summary, params_toml)

@@ -91,7 +91,8 @@ struct RobotExport {
     // Kinematics are exported only when T declares them (NULL otherwise, as robot.h says).
     if constexpr (!std::is_same_v<decltype(&T::forward_kinematics), KinematicsFn>)
       api.forward_kinematics = [](void* p, const double* q, double* pose, mimic_error* err) {
-        return guarded(err, Id, "forward_kinematics", [&] { self(p)->forward_kinematics(q, pose); });
+        return guarded(err, Id, "forward_kinematics",
+                       [&] { self(p)->forward_kinematics(q, pose); });
       };
     if constexpr (!std::is_same_v<decltype(&T::jacobian), KinematicsFn>)
       api.jacobian = [](void* p, const double* q, double* j, mimic_error* err) {
@@ -99,7 +100,8 @@ struct RobotExport {
       };
     if constexpr (!std::is_same_v<decltype(&T::inverse_kinematics), KinematicsFn>)
       api.inverse_kinematics = [](void* p, const double* pose, double* q, mimic_error* err) {
-        return guarded(err, Id, "inverse_kinematics", [&] { self(p)->inverse_kinematics(pose, q); });
+        return guarded(err, Id, "inverse_kinematics",
+                       [&] { self(p)->inverse_kinematics(pose, q); });
       };
     return api;
   }
@@ -108,14 +110,6 @@ struct RobotExport {
 }  // namespace mimic::sdk
 
 /// Exports a C++ robot class as a mimic plugin (use once per .so).
-#define MIMIC_EXPORT_ROBOT(Class, id, version, summary, params_toml)                             \
-  namespace {                                                                                    \
-  constexpr char kMimicPluginId[] = id;                                                          \
-  }                                                                                              \
-  MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {                                \
-    static const mimic_robot_api api = ::mimic::sdk::RobotExport<Class, kMimicPluginId>::make(params_toml); \
-    static const mimic_plugin plugin = {MIMIC_ABI_MAJOR,  MIMIC_ABI_MINOR, sizeof(mimic_plugin), \
-                                        MIMIC_KIND_ROBOT, kMimicPluginId,  version,              \
-                                        summary,          params_toml,     &api};                \
-    return &plugin;                                                                              \
-  }
+#define MIMIC_EXPORT_ROBOT(Class, id, version, summary, params_toml)                              \
+  MIMIC_SDK_DEFINE_ENTRY(::mimic::sdk::RobotExport, Class, mimic_robot_api, MIMIC_KIND_ROBOT, id, \
+                         version, summary, params_toml)

@@ -51,9 +51,9 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   const Result r = mimic("run --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("wrote " + fs::absolute(out).string()), std::string::npos) << r.output;
-  for (const char* f : {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json", "model.json",
-                        "inspect.json", "stability.json", "plots/trajectories.png", "plots/gains.png",
-                        "plots/field.png", "plots/poles.png"})
+  for (const char* f : {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json",
+                        "model.json", "inspect.json", "stability.json", "plots/trajectories.png",
+                        "plots/gains.png", "plots/field.png", "plots/poles.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
   for (const char* key : {"pipeline", "encoder", "controller", "robot", "M4", "attempts", "mean"})
@@ -95,7 +95,8 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
 TEST(MimicRun, SetAppliesToTheDefaultPipeline) {
   const fs::path out = scratch("set");
   const Result r =
-      mimic("run -q --out " + out.string() + " --set data.dims=3 --set encoder.num_states=3 --set reproduction.extra_starts=[]");
+      mimic("run -q --out " + out.string() +
+            " --set data.dims=3 --set encoder.num_states=3 --set reproduction.extra_starts=[]");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string resolved = slurp(out / "pipeline.toml");
   EXPECT_NE(resolved.find("dims = 3"), std::string::npos);
