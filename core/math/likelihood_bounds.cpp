@@ -60,4 +60,51 @@ LikelihoodBounds likelihood_bounds(const std::vector<GaussianDensity>& densities
   return b;
 }
 
+namespace {
+
+/// The radical inverse of i in base b (one coordinate of the Halton sequence).
+double radical_inverse(std::uint64_t i, std::uint64_t b) {
+  double f = 1.0, r = 0.0;
+  while (i > 0) {
+    f /= static_cast<double>(b);
+    r += f * static_cast<double>(i % b);
+    i /= b;
+  }
+  return r;
+}
+
+constexpr std::uint64_t kPrimes[] = {2,  3,  5,  7,   11,  13,  17,  19,  23,  29, 31,
+                                     37, 41, 43, 47,  53,  59,  61,  67,  71,  73, 79,
+                                     83, 89, 97, 101, 103, 107, 109, 113, 127, 131};
+
+}  // namespace
+
+double closest_likelihood_min(const std::vector<GaussianDensity>& densities, const Box& w,
+                              int samples) {
+  if (densities.empty()) throw Error("closest_likelihood_min: no Gaussians");
+  const Eigen::Index D = w.lower.size();
+  Eigen::VectorXd x(D), ws(D);
+  auto closest = [&](const Eigen::VectorXd& p) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const GaussianDensity& g : densities) best = std::max(best, g.log_density(p, ws));
+    return best;
+  };
+  double lowest = std::numeric_limits<double>::infinity();
+  if (D <= kExactVertexLimit)
+    for (std::uint64_t v = 0; v < (std::uint64_t{1} << D); ++v) {
+      for (Eigen::Index d = 0; d < D; ++d) x(d) = (v >> d) & 1u ? w.upper(d) : w.lower(d);
+      lowest = std::min(lowest, closest(x));
+    }
+  for (int n = 1; n <= samples; ++n) {
+    for (Eigen::Index d = 0; d < D; ++d) {
+      // Halton in the first 32 dimensions; beyond, shifted copies (still deterministic).
+      const double u = radical_inverse(static_cast<std::uint64_t>(n), kPrimes[d % 32]);
+      const double shifted = d < 32 ? u : std::fmod(u + static_cast<double>(d / 32) / 3.0, 1.0);
+      x(d) = w.lower(d) + shifted * (w.upper(d) - w.lower(d));
+    }
+    lowest = std::min(lowest, closest(x));
+  }
+  return lowest;
+}
+
 }  // namespace mimic::math

@@ -37,4 +37,12 @@ struct LikelihoodBounds {
 LikelihoodBounds likelihood_bounds(const std::vector<GaussianDensity>& position_densities,
                                    const Box& workspace);
 
+/// The lowest value over W of L(x) = max_i log N(x; μ_i, Σ_i) (the "closest Gaussian" reading
+/// of L used by the controller), rather than Eq. (4)'s min over i and x. A maximum of concave
+/// functions has no closed-form minimum over a box, so this is estimated on the box's vertices
+/// (up to D = kExactVertexLimit) plus `samples` points of a Halton sequence in W: an upper
+/// estimate of the true minimum, deterministic.
+double closest_likelihood_min(const std::vector<GaussianDensity>& position_densities,
+                              const Box& workspace, int samples = 4096);
+
 }  // namespace mimic::math

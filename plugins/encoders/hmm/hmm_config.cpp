@@ -84,6 +84,12 @@ default = "box"
 choices = ["box", "demos"]
 doc = "W of Eq. (4). box (the paper): an axis-aligned box (workspace_lower/upper, or the demos' bounding box widened by workspace_margin), L_min at its worst vertex, so κP is near 0 on the demonstrations; demos: W = the demonstrated positions, L_min = min_n L(x_n), so κP reaches κP_max wherever the robot is less likely than every demonstrated sample (stiffer, helps in high D)"
 
+[likelihood_min]
+type = "string"
+default = "closest"
+choices = ["closest", "paper"]
+doc = "L_min of Eq. (4) over a box W. paper: min over i and x of log N(x; μ_i^x, Σ_i^x), set by the narrowest Gaussian at the farthest vertex (usually far below anything the robot meets, so κP stays near 0); closest: min over x in W of L(x) itself, the controller's reading of L, so κP spans [0, κP_max] over W (estimated on the vertices and 4096 Halton points)"
+
 [workspace_margin]
 type = "float"
 default = 0.25
@@ -131,7 +137,8 @@ HmmConfig parse_config(const sdk::Config& c) {
       c.has("bic_range") ? c.get_doubles("bic_range") : std::vector<double>{2, 8};
   if (range.size() != 2 || range[0] < 1 || range[1] < range[0] ||
       range[0] != static_cast<int>(range[0]) || range[1] != static_cast<int>(range[1]))
-    throw Error(c.qualified("bic_range") + ": expected [min, max] integers with 1 <= min <= max <= 1000");
+    throw Error(c.qualified("bic_range") +
+                ": expected [min, max] integers with 1 <= min <= max <= 1000");
   h.bic_min = static_cast<int>(range[0]);
   h.bic_max = static_cast<int>(range[1]);
 
@@ -144,7 +151,8 @@ HmmConfig parse_config(const sdk::Config& c) {
       {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}},
       "ergodic");
   const int64_t iterations = c.get_int("max_iterations", 200);
-  if (iterations < 1 || iterations > 1000000) throw Error(c.qualified("max_iterations") + ": expected 1..1000000");
+  if (iterations < 1 || iterations > 1000000)
+    throw Error(c.qualified("max_iterations") + ": expected 1..1000000");
   h.em.max_iterations = static_cast<int>(iterations);
   h.em.tolerance = c.get_double("tolerance", 1e-4);
   if (h.em.tolerance < 0) throw Error(c.qualified("tolerance") + ": expected >= 0");
@@ -168,6 +176,9 @@ HmmConfig parse_config(const sdk::Config& c) {
       "closest");
   h.workspace = choice<Workspace>(c, "workspace",
                                   {{"demos", Workspace::demos}, {"box", Workspace::box}}, "box");
+  h.likelihood_min = choice<LikelihoodMin>(
+      c, "likelihood_min", {{"closest", LikelihoodMin::closest}, {"paper", LikelihoodMin::paper}},
+      "closest");
   h.workspace_margin = c.get_double("workspace_margin", 0.25);
   if (h.workspace_margin < 0) throw Error(c.qualified("workspace_margin") + ": expected >= 0");
   h.workspace_lower = c.get_doubles("workspace_lower");
@@ -176,8 +187,8 @@ HmmConfig parse_config(const sdk::Config& c) {
     throw Error(c.qualified("workspace_lower") + " and workspace_upper must have the same length");
   for (std::size_t d = 0; d < h.workspace_lower.size(); ++d)
     if (!(h.workspace_lower[d] < h.workspace_upper[d]))
-      throw Error(c.qualified("workspace_lower") + "[" + std::to_string(d) + "] must be below workspace_upper[" +
-                  std::to_string(d) + "]");
+      throw Error(c.qualified("workspace_lower") + "[" + std::to_string(d) +
+                  "] must be below workspace_upper[" + std::to_string(d) + "]");
   return h;
 }
 

@@ -16,7 +16,11 @@ enum class Weights { forward, spatial };  ///< Sec. II-A
 /// x̂: GMR of x given the current ẋ (Appendix A as printed), given the desired ẋ̂, or Σ h_i μ_i^x.
 enum class TargetPosition { gmr_on_velocity, gmr_on_desired_velocity, weighted_centers };
 enum class Likelihood { closest, mixture };  ///< L(x) of Eq. (4)
-enum class Workspace { demos, box };         ///< W of Eq. (4)
+enum class Workspace { demos, box };
+enum class LikelihoodMin {
+  paper,
+  closest
+};  ///< L_min of Eq. (4), see kParams         ///< W of Eq. (4)
 
 struct HmmConfig {
   int num_states = 4;  ///< 0 = choose by BIC over bic_range
@@ -27,6 +31,7 @@ struct HmmConfig {
   TargetPosition target_position = TargetPosition::gmr_on_desired_velocity;
   Likelihood likelihood = Likelihood::closest;
   Workspace workspace = Workspace::box;
+  LikelihoodMin likelihood_min = LikelihoodMin::closest;
   double workspace_margin = 0.25;
   std::vector<double> workspace_lower, workspace_upper;  ///< empty = from the demonstrations
 };

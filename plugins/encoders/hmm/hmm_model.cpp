@@ -82,7 +82,8 @@ HmmModel model_from_json(const nlohmann::json& j) {
       throw Error(std::string("model: workspace has no number \"") + key + "\"", ErrorKind::io);
   for (int d = 0; d < m.dim; ++d)
     if (!(m.workspace.lower(d) < m.workspace.upper(d)))
-      throw Error("model: workspace lower bound must be below the upper bound in dimension " + std::to_string(d + 1),
+      throw Error("model: workspace lower bound must be below the upper bound in dimension " +
+                      std::to_string(d + 1),
                   ErrorKind::io);
   m.demos_min_closest = j["workspace"]["demos_min_closest"].get<double>();
   m.demos_min_mixture = j["workspace"]["demos_min_mixture"].get<double>();

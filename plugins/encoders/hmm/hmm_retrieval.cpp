@@ -39,7 +39,12 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
     densities.push_back(velocity_given_position_.input_density(i));
   }
   bounds_ = math::likelihood_bounds(densities, m.workspace);  // Eq. (4), W a box
-  if (config.workspace == Workspace::demos) {                 // W = the demonstrated positions
+  if (config.workspace == Workspace::box && config.likelihood_min == LikelihoodMin::closest &&
+      config.likelihood == Likelihood::closest) {
+    bounds_.min = math::closest_likelihood_min(densities, m.workspace);  // min over W of L(x)
+    bounds_.exact_min = false;
+  }
+  if (config.workspace == Workspace::demos) {  // W = the demonstrated positions
     bounds_.min =
         config.likelihood == Likelihood::closest ? m.demos_min_closest : m.demos_min_mixture;
     bounds_.exact_min = true;
