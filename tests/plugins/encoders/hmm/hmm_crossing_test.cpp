@@ -3,6 +3,7 @@
 // spatial weights GMR averages the two branches at the crossing and may not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -93,4 +94,55 @@ TEST(HmmCrossing, ForwardWeightsReproduceTheWholeFigureEight) {
   EXPECT_TRUE(std::isfinite(spatial.m2));
   std::printf("figure eight, K = 10: M2 forward %.4f, spatial %.4f, demonstrations %.4f\n",
               forward.m2, spatial.m2, spread);
+}
+
+namespace {
+
+struct FromStart {
+  double m2 = 0;
+  double end_distance = 0;  ///< from the last sample to the nearest demonstrated sample
+};
+
+FromStart from_start(const std::string& controller_id, const mimic::DemoSet& demos,
+                     const Eigen::Vector2d& start) {
+  mimic::EncoderHandle encoder(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "hmm"),
+                               "num_states = 10");
+  mimic::ControllerHandle controller(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, controller_id),
+                                     "");
+  mimic::RobotHandle robot(mimic::test::find_plugin(MIMIC_KIND_ROBOT, "point_mass"), "");
+  encoder.fit(demos);
+  mimic::ReproductionOptions o;
+  o.dt = 0.01;
+  o.steps = 400;
+  o.starts.push_back({start, Eigen::VectorXd(), -1});
+  const auto attempt = mimic::reproduce(encoder, controller, robot, o).front();
+  std::vector<Eigen::MatrixXd> positions;
+  double nearest = INFINITY;
+  for (const auto& d : demos.demos) {
+    positions.push_back(d.position);
+    nearest = std::min(
+        nearest,
+        (d.position.colwise() - attempt.position.col(o.steps - 1)).colwise().norm().minCoeff());
+  }
+  return {mimic::metric_m2(attempt.position, positions), nearest};
+}
+
+}  // namespace
+
+// Figs. 1-2: from a start the demonstrations did not cover (above the figure, outside W), the
+// extended model (adaptive PD, Eq. 3-4) comes back to the demonstrated path; the basic model
+// (velocity controller, Eq. 1) is only asked to run.
+TEST(HmmExtendedModel, ReturnsToTheDemonstrationsFromAnUncoveredStart) {
+  const auto demos = figure_eight();
+  const Eigen::Vector2d start(0.0, 0.9);
+  const FromStart extended = from_start("adaptive_pd", demos, start);
+  const FromStart basic = from_start("velocity", demos, start);
+  std::printf(
+      "uncovered start: M2 extended %.3f (ends %.3f from the path), basic %.3f (ends %.3f)\n",
+      extended.m2, extended.end_distance, basic.m2, basic.end_distance);
+  // It ends on the path (within a tenth of the figure's half-height of 0.5)...
+  EXPECT_LT(extended.end_distance, 0.05);
+  // ...and follows it better than the basic model does from the same start.
+  EXPECT_LT(extended.m2, basic.m2);
+  EXPECT_TRUE(std::isfinite(basic.m2));
 }
