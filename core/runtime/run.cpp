@@ -217,7 +217,8 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     j["demo"] = a.start.demo >= 0 ? nlohmann::json(a.start.demo + 1) : nlohmann::json();
     const double m1 = metric_m1(a.position, demo_positions);
     const double m2 = metric_m2(a.position, demo_positions);
-    const double m3 = metric_m3(a.position, options.dt);
+    // M3 needs 4 samples for a third difference; shorter runs report it as null.
+    const double m3 = a.position.cols() >= 4 ? metric_m3(a.position, options.dt) : std::nan("");
     j["M1"] = number_or_null(m1);
     j["M2"] = number_or_null(m2);
     j["M3"] = number_or_null(m3);
