@@ -39,29 +39,41 @@ mimic::DemoSet figure_eight() {
   return set;
 }
 
-struct Outcome {
-  double m2 = 0;
-  double min_x = 0, max_x = 0;
-};
-
-Outcome reproduce_eight(const std::string& weights, const mimic::DemoSet& demos) {
+/// One reproduction of 400 steps of 0.01 s with an hmm of 10 states, through the loader.
+mimic::Attempt reproduce_one(const std::string& encoder_config, const std::string& controller_id,
+                             const mimic::DemoSet& demos, const mimic::ReproductionStart& start) {
   mimic::EncoderHandle encoder(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "hmm"),
-                               "num_states = 10\nweights = \"" + weights + "\"");
-  mimic::ControllerHandle controller(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "adaptive_pd"),
+                               "num_states = 10\n" + encoder_config);
+  mimic::ControllerHandle controller(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, controller_id),
                                      "");
   mimic::RobotHandle robot(mimic::test::find_plugin(MIMIC_KIND_ROBOT, "point_mass"), "");
   encoder.fit(demos);
   mimic::ReproductionOptions o;
   o.dt = 0.01;
   o.steps = 400;
-  o.starts.push_back({demos.demos[0].position.col(0), demos.demos[0].velocity.col(0), 0});
-  const auto attempts = mimic::reproduce(encoder, controller, robot, o);
+  o.starts.push_back(start);
+  return mimic::reproduce(encoder, controller, robot, o).front();
+}
+
+std::vector<Eigen::MatrixXd> positions_of(const mimic::DemoSet& demos) {
   std::vector<Eigen::MatrixXd> positions;
   for (const auto& d : demos.demos) positions.push_back(d.position);
+  return positions;
+}
+
+struct Outcome {
+  double m2 = 0;
+  double min_x = 0, max_x = 0;
+};
+
+Outcome reproduce_eight(const std::string& weights, const mimic::DemoSet& demos) {
+  const auto attempt =
+      reproduce_one("weights = \"" + weights + "\"", "adaptive_pd", demos,
+                    {demos.demos[0].position.col(0), demos.demos[0].velocity.col(0), 0});
   Outcome out;
-  out.m2 = mimic::metric_m2(attempts[0].position, positions);
-  out.min_x = attempts[0].position.row(0).minCoeff();
-  out.max_x = attempts[0].position.row(0).maxCoeff();
+  out.m2 = mimic::metric_m2(attempt.position, positions_of(demos));
+  out.min_x = attempt.position.row(0).minCoeff();
+  out.max_x = attempt.position.row(0).maxCoeff();
   return out;
 }
 
@@ -105,26 +117,15 @@ struct FromStart {
 
 FromStart from_start(const std::string& controller_id, const mimic::DemoSet& demos,
                      const Eigen::Vector2d& start) {
-  mimic::EncoderHandle encoder(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "hmm"),
-                               "num_states = 10");
-  mimic::ControllerHandle controller(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, controller_id),
-                                     "");
-  mimic::RobotHandle robot(mimic::test::find_plugin(MIMIC_KIND_ROBOT, "point_mass"), "");
-  encoder.fit(demos);
-  mimic::ReproductionOptions o;
-  o.dt = 0.01;
-  o.steps = 400;
-  o.starts.push_back({start, Eigen::VectorXd(), -1});
-  const auto attempt = mimic::reproduce(encoder, controller, robot, o).front();
-  std::vector<Eigen::MatrixXd> positions;
+  const auto attempt = reproduce_one("", controller_id, demos, {start, Eigen::VectorXd(), -1});
   double nearest = INFINITY;
-  for (const auto& d : demos.demos) {
-    positions.push_back(d.position);
-    nearest = std::min(
-        nearest,
-        (d.position.colwise() - attempt.position.col(o.steps - 1)).colwise().norm().minCoeff());
-  }
-  return {mimic::metric_m2(attempt.position, positions), nearest};
+  for (const auto& d : demos.demos)
+    nearest =
+        std::min(nearest, (d.position.colwise() - attempt.position.col(attempt.position.cols() - 1))
+                              .colwise()
+                              .norm()
+                              .minCoeff());
+  return {mimic::metric_m2(attempt.position, positions_of(demos)), nearest};
 }
 
 }  // namespace
