@@ -32,6 +32,9 @@ struct EmOptions {
   /// Seed of the k-means++ initialisation.
   uint64_t seed = 1;
   enum class Init { kmeans, kbins } init = Init::kmeans;
+  /// k-means on the standardised data (standardized_rows), then the Gaussians of its clusters
+  /// on the data itself. Off by default: the paper's k-means works on [x; ẋ] as it is.
+  bool standardize_kmeans = false;
   /// Called with (0, LL of the initial model), then after every iteration. Off the real-time
   /// path; may throw (the exception propagates out of the fit).
   std::function<void(int iteration, double log_likelihood)> on_iteration;

@@ -117,7 +117,8 @@ std::pair<Gmm, FitReport> fit_gmm(const Eigen::MatrixXd& data, const EmOptions& 
 
   Gmm gmm;
   if (options.init == EmOptions::Init::kmeans) {
-    const KMeansResult km = kmeans(data, K, options.seed);
+    const KMeansResult km =
+        kmeans(options.standardize_kmeans ? standardized_rows(data) : data, K, options.seed);
     gmm.components = detail::gaussians_from_labels(data, km.labels, K, pooled, ridge);
     gmm.priors = Eigen::VectorXd::Zero(K);
     for (const int label : km.labels) gmm.priors[label] += 1.0;

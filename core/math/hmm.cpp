@@ -201,7 +201,8 @@ std::pair<Hmm, FitReport> fit_hmm(const std::vector<Eigen::MatrixXd>& sequences,
 
   Hmm hmm;
   if (options.init == EmOptions::Init::kmeans) {
-    KMeansResult km = kmeans(pooled, K, options.seed);
+    KMeansResult km =
+        kmeans(options.standardize_kmeans ? standardized_rows(pooled) : pooled, K, options.seed);
     if (options.topology == Topology::left_right) order_labels_by_time(sequences, K, km.labels);
     hmm.states = detail::gaussians_from_labels(pooled, km.labels, K, pooled_gaussian, ridge);
   } else {

@@ -140,4 +140,17 @@ KMeansResult kmeans(const Eigen::MatrixXd& data, int K, uint64_t seed, int max_i
   return kmeans(data, kmeans_plus_plus(data, K, seed), max_iterations);
 }
 
+Eigen::MatrixXd standardized_rows(const Eigen::MatrixXd& data) {
+  if (data.cols() == 0) return data;
+  const Eigen::VectorXd mean = data.rowwise().mean();
+  const Eigen::VectorXd sd =
+      ((data.colwise() - mean).rowwise().squaredNorm() / static_cast<double>(data.cols()))
+          .cwiseSqrt();
+  const double largest = sd.maxCoeff();
+  Eigen::MatrixXd out = data;
+  for (Eigen::Index r = 0; r < data.rows(); ++r)
+    if (sd(r) > 1e-12 * largest) out.row(r) /= sd(r);
+  return out;
+}
+
 }  // namespace mimic::math

@@ -35,4 +35,9 @@ KMeansResult kmeans(const Eigen::MatrixXd& data, const Eigen::MatrixXd& initial_
 /// Throws mimic::Error naming K and N when K > N.
 KMeansResult kmeans(const Eigen::MatrixXd& data, int K, uint64_t seed, int max_iterations = 100);
 
+/// data (d x N) with every row divided by its standard deviation (rows with a deviation below
+/// 1e-12 times the largest are left as they are), so that k-means distances weigh each
+/// dimension alike: on [x; ẋ] the velocities would otherwise dominate the positions.
+Eigen::MatrixXd standardized_rows(const Eigen::MatrixXd& data);
+
 }  // namespace mimic::math

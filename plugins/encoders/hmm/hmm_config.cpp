@@ -22,8 +22,8 @@ doc = "[min, max] number of states tried when num_states = \"bic\""
 [init]
 type = "string"
 default = "kmeans"
-choices = ["kmeans", "kbins"]
-doc = "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), or k equal time bins per demonstration"
+choices = ["kmeans", "kmeans_standardized", "kbins"]
+doc = "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), k-means on [x, ẋ] with every dimension divided by its standard deviation, or k equal time bins per demonstration"
 
 [topology]
 type = "string"
@@ -142,10 +142,13 @@ HmmConfig parse_config(const sdk::Config& c) {
   h.bic_min = static_cast<int>(range[0]);
   h.bic_max = static_cast<int>(range[1]);
 
-  h.em.init = choice<math::EmOptions::Init>(
-      c, "init",
-      {{"kmeans", math::EmOptions::Init::kmeans}, {"kbins", math::EmOptions::Init::kbins}},
-      "kmeans");
+  const std::string init = c.get_string("init", "kmeans");
+  h.em.standardize_kmeans = init == "kmeans_standardized";
+  h.em.init = choice<math::EmOptions::Init>(c, "init",
+                                            {{"kmeans", math::EmOptions::Init::kmeans},
+                                             {"kmeans_standardized", math::EmOptions::Init::kmeans},
+                                             {"kbins", math::EmOptions::Init::kbins}},
+                                            "kmeans");
   h.em.topology = choice<math::Topology>(
       c, "topology",
       {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}},
