@@ -53,12 +53,16 @@ void BM_RetrievalStep(benchmark::State& state) {
   mimic_command command{sizeof command, D, acc.data(), 0, 0};
   mimic_error err{};
   Eigen::Index k = 0;
+  mimic_status status = MIMIC_OK;
   for (auto _ : state) {
     const mimic_state now{D, demo.position.col(k).data(), demo.velocity.col(k).data(), 0.0};
-    benchmark::DoNotOptimize(encoder.step(now, 0.003, target, err));
-    benchmark::DoNotOptimize(controller.step(now, target, 0.003, command, err));
+    status |= encoder.step(now, 0.003, target, err);
+    status |= controller.step(now, target, 0.003, command, err);
+    benchmark::DoNotOptimize(acc.data());
     if (++k == demo.length()) k = 0;
   }
+  // A benchmark of failing steps measures nothing: report it (CI's smoke run fails on it).
+  if (status != MIMIC_OK) state.SkipWithError(err.message);
   state.SetLabel("K=" + std::to_string(K) + " D=" + std::to_string(D));
 }
 BENCHMARK(BM_RetrievalStep)->Args({4, 7})->Args({10, 14})->Args({4, 2});
