@@ -74,6 +74,17 @@ void copy_sized(S* dst, const S& src) noexcept {
   dst->struct_size = size;
 }
 
+/// What every kind's Export template shares: the plugin's params_toml (set once by make(),
+/// read by create to fill absent keys) and the checked cast from the ABI's void* instance.
+template <class T>
+struct ExportCommon {
+  static inline const char* params = "";
+  static T* self(void* p) {
+    if (!p) throw Error("null instance");
+    return static_cast<T*>(p);
+  }
+};
+
 /// Writes all of `bytes` to a host-provided writer; throws Error(io) on failure.
 inline void write_all(const mimic_writer* out, std::string_view bytes) {
   if (!out || !out->write) throw Error("no writer given", ErrorKind::argument);

@@ -21,12 +21,9 @@ class Controller {
 };
 
 template <class T, const char* Id>
-struct ControllerExport {
-  static inline const char* params = "";  ///< the plugin's params_toml, set by make()
-  static T* self(void* p) {
-    if (!p) throw Error("null instance");
-    return static_cast<T*>(p);
-  }
+struct ControllerExport : ExportCommon<T> {
+  using ExportCommon<T>::params;
+  using ExportCommon<T>::self;
   static mimic_controller_api make(const char* params_toml) {
     params = params_toml ? params_toml : "";
     mimic_controller_api api{};

@@ -50,12 +50,9 @@ class Encoder {
 DemoSet to_demo_set(const mimic_demo_set& view);
 
 template <class T, const char* Id>
-struct EncoderExport {
-  static inline const char* params = "";  ///< the plugin's params_toml, set by make()
-  static T* self(void* p) {
-    if (!p) throw Error("null instance");
-    return static_cast<T*>(p);
-  }
+struct EncoderExport : ExportCommon<T> {
+  using ExportCommon<T>::params;
+  using ExportCommon<T>::self;
   static mimic_encoder_api make(const char* params_toml) {
     params = params_toml ? params_toml : "";
     mimic_encoder_api api{};

@@ -38,13 +38,10 @@ class Robot {
 };
 
 template <class T, const char* Id>
-struct RobotExport {
+struct RobotExport : ExportCommon<T> {
+  using ExportCommon<T>::params;
+  using ExportCommon<T>::self;
   using KinematicsFn = void (Robot::*)(const double*, double*) const;
-  static inline const char* params = "";  ///< the plugin's params_toml, set by make()
-  static T* self(void* p) {
-    if (!p) throw Error("null instance");
-    return static_cast<T*>(p);
-  }
   static mimic_robot_api make(const char* params_toml) {
     params = params_toml ? params_toml : "";
     mimic_robot_api api{};
