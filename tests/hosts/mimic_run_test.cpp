@@ -3,11 +3,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -44,7 +48,109 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
+using Point = std::vector<double>;
+
+/// The positions x1..xD of a run's demos.csv or reproductions.csv, grouped by the first column
+/// (the demonstration or the attempt, from 1).
+std::vector<std::vector<Point>> positions_by_first_column(const fs::path& csv_path) {
+  std::ifstream in(csv_path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<int> columns;  // the indices of x1, x2, ...
+  {
+    std::stringstream header(line);
+    int index = 0;
+    for (std::string name; std::getline(header, name, ','); ++index)
+      if (name.size() > 1 && name[0] == 'x' && std::isdigit(static_cast<unsigned char>(name[1])))
+        columns.push_back(index);
+  }
+  std::vector<std::vector<Point>> groups;
+  while (std::getline(in, line)) {
+    std::vector<double> fields;
+    std::stringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(std::stod(f));
+    const auto group = static_cast<std::size_t>(fields.at(0));
+    if (groups.size() < group) groups.resize(group);
+    Point x;
+    for (int c : columns) x.push_back(fields.at(static_cast<std::size_t>(c)));
+    groups[group - 1].push_back(x);
+  }
+  return groups;
+}
+
+double distance(const Point& a, const Point& b) {
+  double s = 0;
+  for (std::size_t d = 0; d < a.size(); ++d) s += (a[d] - b[d]) * (a[d] - b[d]);
+  return std::sqrt(s);
+}
+
+/// Distance from x to the nearest sample of the demonstrations other than `skip`.
+double to_demonstrations(const std::vector<std::vector<Point>>& demos, const Point& x,
+                         std::size_t skip = static_cast<std::size_t>(-1)) {
+  double nearest = INFINITY;
+  for (std::size_t m = 0; m < demos.size(); ++m)
+    if (m != skip)
+      for (const Point& p : demos[m]) nearest = std::min(nearest, distance(p, x));
+  return nearest;
+}
+
+/// The path's width: the largest distance from a sample of one demonstration to the nearest
+/// sample of another (how far apart the demonstrations themselves are).
+double path_width(const std::vector<std::vector<Point>>& demos) {
+  double width = 0;
+  for (std::size_t m = 0; m < demos.size(); ++m)
+    for (const Point& p : demos[m]) width = std::max(width, to_demonstrations(demos, p, m));
+  return width;
+}
+
+/// Runs a shipped pipeline and returns how far each attempt ends from the demonstrated path,
+/// and the path's width.
+struct EndsOfAttempts {
+  std::vector<double> end;
+  double width = 0;
+};
+
+EndsOfAttempts run_and_measure_ends(const std::string& pipeline, const fs::path& out) {
+  const Result r =
+      mimic("run -q " +
+            (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines" / (pipeline + ".toml")).string() +
+            " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto demos = positions_by_first_column(out / "demos.csv");
+  EndsOfAttempts e;
+  e.width = path_width(demos);
+  for (const auto& attempt : positions_by_first_column(out / "reproductions.csv"))
+    e.end.push_back(to_demonstrations(demos, attempt.back()));
+  return e;
+}
+
 }  // namespace
+
+// Issue 3's done-when: fig1_basic.toml and fig2_extended.toml reproduce the paper's Figs. 1-2 on
+// the same 2-D data and HMM. Both write the model, trajectories, metrics, the stability report
+// and the plots; every covered start ends on the demonstrated path (within its width); from the
+// uncovered start the basic model drifts away (measured 1.59 from the path, width 0.23) while
+// the extended model comes back onto it (0.007), as it does in 7-D (fig2_extended_7d.toml:
+// 0.20, width 0.42).
+TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneReturning) {
+  for (const char* name : {"fig1_basic", "fig2_extended", "fig2_extended_7d"}) {
+    SCOPED_TRACE(name);
+    const fs::path out = scratch(name);
+    const EndsOfAttempts e = run_and_measure_ends(name, out);
+    for (const char* f : {"model.json", "reproductions.csv", "metrics.json", "stability.json",
+                          "plots/trajectories.png", "plots/gains.png", "plots/poles.png"})
+      EXPECT_TRUE(fs::exists(out / f)) << f;
+    ASSERT_EQ(e.end.size(), 4u);  // three demonstration starts, one uncovered start
+    for (std::size_t a = 0; a < 3; ++a) EXPECT_LT(e.end[a], e.width) << "attempt " << a + 1;
+    if (std::string(name) == "fig1_basic")
+      EXPECT_GT(e.end[3], 2 * e.width);  // the basic model does not come back
+    else
+      EXPECT_LT(e.end[3], e.width);  // the extended model is back on the path
+    std::printf("%s: uncovered start ends %.3f from the path (width %.3f)\n", name, e.end[3],
+                e.width);
+    fs::remove_all(out);
+  }
+}
 
 TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   const fs::path out = scratch("default");

@@ -16,7 +16,7 @@ constexpr char kParams[] = R"toml(
 type = "float"
 default = 2000.0
 min = 0.0
-doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically)"
+doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = 0.003 s). With κV = 1/Δt a position error decays at the rate κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt; it should exceed the demonstrations' own dynamics to bring the robot back, and stay below 2/Δt² (the Euler step's limit)"
 
 [gain]
 type = "string"
