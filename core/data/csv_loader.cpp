@@ -118,9 +118,9 @@ class CsvReader {
       } else if (c == 1) {
         want = "t";
       } else if (c < 2 + static_cast<std::size_t>(dim_)) {
-        want = "x" + std::to_string(c - 1);
+        want = std::string("x").append(std::to_string(c - 1));
       } else {
-        want = "v" + std::to_string(c - 1 - dim_);
+        want = std::string("v").append(std::to_string(c - 1 - dim_));
       }
       if (names_[c] != want) {
         fail_at(where_, "bad header: column " + std::to_string(c + 1) + " is '" + names_[c] +

@@ -99,7 +99,7 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
   std::string message = "no " + kind_name(kind) + " plugin '" + wanted +
                         "' found (available: " + (available.empty() ? "none" : available) +
                         "; searched:";
-  for (const auto& d : search_path_) message += " " + d.string();
+  for (const auto& d : search_path_) message.append(" ").append(d.string());
   message += ")";
   for (const auto& f : failures_) message += "; could not load " + f.message;
   throw Error(message);

@@ -7,7 +7,7 @@
 namespace {
 std::atomic<std::int64_t> g_allocations{0};
 std::atomic<int> g_active{0};
-void note() {
+[[maybe_unused]] void note() {
   if (g_active.load(std::memory_order_relaxed) > 0)
     g_allocations.fetch_add(1, std::memory_order_relaxed);
 }

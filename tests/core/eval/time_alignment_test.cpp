@@ -63,7 +63,9 @@ TEST(TimeAlignment, WarpedCopiesOfOnePathLandOnTheReferenceTimeline) {
             .mean();
     std::printf("demonstration %zu: aligned %.4f, resampled %.4f\n", m + 1, aligned, resampled);
     EXPECT_LT(aligned, 0.03);
-    if (m != 1) EXPECT_LT(aligned, 0.2 * resampled);
+    if (m != 1) {
+      EXPECT_LT(aligned, 0.2 * resampled);
+    }
     // Velocities are those of the aligned motion on the reference time axis.
     EXPECT_TRUE(d.velocity.allFinite());
     EXPECT_GT(d.velocity.norm(), 0.0);
