@@ -5,8 +5,10 @@
 // under the model, Eq. (4). Fixed gains are an option (the paper's DMP uses them).
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/sdk/controller.hpp"
+#include "euler_stability.hpp"
 #include "stiffness.hpp"
 
 namespace {
@@ -16,7 +18,7 @@ constexpr char kParams[] = R"toml(
 type = "float"
 default = 2000.0
 min = 0.0
-doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = 0.003 s). With κV = 1/Δt a position error decays at the rate κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt; it should exceed the demonstrations' own dynamics to bring the robot back, and stay below 2/Δt² (the Euler step's limit)"
+doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = 0.003 s). With κV = 1/Δt a position error decays at the rate κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt; it should exceed the demonstrations' own dynamics to bring the robot back. reset refuses a κP_max (or fixed kp) of (4 - 2 κV Δt)/Δt² or more, 2/Δt² with κV = 1/Δt: there the Euler step amplifies every position error"
 
 [gain]
 type = "string"
@@ -56,7 +58,28 @@ class AdaptivePd final : public mimic::sdk::Controller {
       throw mimic::Error("controller: gains must be >= 0");
   }
 
-  void reset(int dim, double) override { dim_ = dim; }
+  /// Rejects gains for which the Euler step diverges (euler_stability.hpp): the adaptive κP
+  /// reaches κP_max wherever the robot is far from the demonstrations.
+  void reset(int dim, double dt) override {
+    const double kv = kv_inverse_dt_ ? 1.0 / dt : kv_fixed_;
+    const double ceiling = fixed_gain_ ? kp_fixed_ : kp_max_;
+    const char* key = fixed_gain_ ? "kp" : "kp_max";
+    if (!(kv * dt < 2.0)) {
+      std::ostringstream m;
+      m << "controller.kv = " << kv << " at dt = " << dt << " s: κV·Δt = " << kv * dt
+        << ", the Euler step diverges (expected kv < 2/Δt = " << 2.0 / dt << ")";
+      throw mimic::Error(m.str());
+    }
+    const double limit = mimic::adaptive_pd::euler_stiffness_limit(kv, dt);
+    if (!(ceiling < limit)) {
+      std::ostringstream m;
+      m << "controller." << key << " = " << ceiling << " at dt = " << dt
+        << " s: the Euler step diverges at that stiffness (expected " << key << " < " << limit
+        << ", i.e. (4 - 2 κV·Δt)/Δt², which is 2/Δt² with κV = 1/Δt)";
+      throw mimic::Error(m.str());
+    }
+    dim_ = dim;
+  }
 
   mimic_status step(const mimic_state& now, const mimic_target& target, double dt,
                     mimic_command& out, mimic_error* err) noexcept override {

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <random>
+#include <string>
 
 #include "allocation_counter.hpp"
 #include "core/common/error.hpp"
@@ -130,4 +132,58 @@ TEST(AdaptivePd, StepAllocatesNothing) {
   if (!mimic::test::allocation_counting_available())
     GTEST_SKIP() << "allocation counting is off in sanitizer builds";
   EXPECT_EQ(allocations, 0);
+}
+
+namespace {
+
+/// Spectral radius of the semi-implicit Euler map of a position error under the PD command
+/// with fixed target: v' = (1 - kv dt) v - kp dt e, e' = e + dt v' (euler_stability.hpp).
+double euler_spectral_radius(double kp, double kv, double dt) {
+  const double a = 1.0 - kv * dt, b = kp * dt * dt;
+  const double trace = a + 1.0 - b, det = a;  // [[a, -kp dt], [dt a, 1 - b]]
+  const std::complex<double> root = std::sqrt(std::complex<double>(trace * trace - 4.0 * det));
+  return std::max(std::abs((trace + root) / 2.0), std::abs((trace - root) / 2.0));
+}
+
+bool reset_accepts(const std::string& config, double dt) {
+  auto c = make(config);
+  try {
+    c.reset(3, dt);
+    return true;
+  } catch (const mimic::Error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+// reset rejects exactly the gains for which the Euler step amplifies a position error: just
+// below the limit the spectral radius of the error map is below 1 and reset accepts, just above
+// it is above 1 and reset refuses, naming the key.
+TEST(AdaptivePd, ResetRejectsGainsForWhichTheEulerStepDiverges) {
+  for (double dt : {0.003, 0.01, 0.05}) {
+    const double limit = 2.0 / (dt * dt);  // κV = 1/Δt
+    EXPECT_LT(euler_spectral_radius(0.99 * limit, 1.0 / dt, dt), 1.0);
+    EXPECT_GT(euler_spectral_radius(1.01 * limit, 1.0 / dt, dt), 1.0);
+    EXPECT_TRUE(reset_accepts("kp_max = " + std::to_string(0.99 * limit), dt)) << dt;
+    EXPECT_FALSE(reset_accepts("kp_max = " + std::to_string(1.01 * limit), dt)) << dt;
+  }
+  for (double kv_dt : {0.2, 1.5}) {  // fixed gains: the limit is (4 - 2 κV Δt)/Δt²
+    const double dt = 0.01, kv = kv_dt / dt, limit = (4.0 - 2.0 * kv_dt) / (dt * dt);
+    EXPECT_LT(euler_spectral_radius(0.99 * limit, kv, dt), 1.0);
+    EXPECT_GT(euler_spectral_radius(1.01 * limit, kv, dt), 1.0);
+    const std::string fixed = "gain = \"fixed\"\nkv = " + std::to_string(kv) + "\nkp = ";
+    EXPECT_TRUE(reset_accepts(fixed + std::to_string(0.99 * limit), dt)) << kv_dt;
+    EXPECT_FALSE(reset_accepts(fixed + std::to_string(1.01 * limit), dt)) << kv_dt;
+  }
+  EXPECT_FALSE(reset_accepts("gain = \"fixed\"\nkv = 250.0\nkp = 1.0", 0.01));  // κV Δt = 2.5
+  auto c = make("kp_max = 20000.0");  // the letters' Δt = 0.01 s: 2/Δt² = 20000
+  try {
+    c.reset(2, 0.01);
+    ADD_FAILURE() << "reset accepted kp_max = 2/Δt²";
+  } catch (const mimic::Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("controller.kp_max = 20000 at dt = 0.01 s"), std::string::npos) << m;
+    EXPECT_NE(m.find("expected kp_max < 20000"), std::string::npos) << m;
+  }
 }

@@ -1,0 +1,9 @@
+#include "euler_stability.hpp"
+
+namespace mimic::adaptive_pd {
+
+double euler_stiffness_limit(double kv, double dt) noexcept {
+  return (4.0 - 2.0 * kv * dt) / (dt * dt);  // Jury: 1 + trace + det > 0
+}
+
+}  // namespace mimic::adaptive_pd
