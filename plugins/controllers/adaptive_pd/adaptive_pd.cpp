@@ -3,6 +3,7 @@
 //   ẍ = (ẋ̂ - ẋ) κV + (x̂ - x) κP(x),
 // with κV = 1/Δt and κP(x) adapted to the likelihood of the current position
 // under the model, Eq. (4). Fixed gains are an option (the paper's DMP uses them).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -18,7 +19,7 @@ constexpr char kParams[] = R"toml(
 type = "float"
 default = 2000.0
 min = 0.0
-doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = 0.003 s). With κV = 1/Δt a position error decays at the rate κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt; it should exceed the demonstrations' own dynamics to bring the robot back. reset refuses a κP_max (or fixed kp) of (4 - 2 κV Δt)/Δt² or more, 2/Δt² with κV = 1/Δt: there the Euler step amplifies every position error"
+doc = "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = 0.003 s). With κV = 1/Δt a position error decays at the rate κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt; it should exceed the demonstrations' own dynamics to bring the robot back. κP is capped at (2 - κV Δt)/Δt², the deadbeat gain 1/Δt² with κV = 1/Δt, which the Euler step cannot exceed without overshooting (at twice it, every position error grows)"
 
 [gain]
 type = "string"
@@ -30,7 +31,7 @@ doc = "adaptive: κP(x) from the encoder's log-likelihood, Eq. (4); fixed: κP =
 type = "float"
 default = 0.0
 min = 0.0
-doc = "Stiffness κP used when gain = \"fixed\""
+doc = "Stiffness κP used when gain = \"fixed\"; reset refuses kp >= (4 - 2 κV Δt)/Δt², where the Euler step amplifies every position error"
 
 [kv]
 type = "float|string"
@@ -58,12 +59,11 @@ class AdaptivePd final : public mimic::sdk::Controller {
       throw mimic::Error("controller: gains must be >= 0");
   }
 
-  /// Rejects gains for which the Euler step diverges (euler_stability.hpp): the adaptive κP
-  /// reaches κP_max wherever the robot is far from the demonstrations.
+  /// Rejects gains for which the Euler step diverges (euler_stability.hpp): a damping with
+  /// κV·Δt >= 2, or a fixed stiffness at or above (4 - 2 κV·Δt)/Δt². The adaptive stiffness is
+  /// capped in step instead, so that the paper's κP_max works at any control period.
   void reset(int dim, double dt) override {
     const double kv = kv_inverse_dt_ ? 1.0 / dt : kv_fixed_;
-    const double ceiling = fixed_gain_ ? kp_fixed_ : kp_max_;
-    const char* key = fixed_gain_ ? "kp" : "kp_max";
     if (!(kv * dt < 2.0)) {
       std::ostringstream m;
       m << "controller.kv = " << kv << " at dt = " << dt << " s: κV·Δt = " << kv * dt
@@ -71,11 +71,11 @@ class AdaptivePd final : public mimic::sdk::Controller {
       throw mimic::Error(m.str());
     }
     const double limit = mimic::adaptive_pd::euler_stiffness_limit(kv, dt);
-    if (!(ceiling < limit)) {
+    if (fixed_gain_ && !(kp_fixed_ < limit)) {
       std::ostringstream m;
-      m << "controller." << key << " = " << ceiling << " at dt = " << dt
-        << " s: the Euler step diverges at that stiffness (expected " << key << " < " << limit
-        << ", i.e. (4 - 2 κV·Δt)/Δt², which is 2/Δt² with κV = 1/Δt)";
+      m << "controller.kp = " << kp_fixed_ << " at dt = " << dt
+        << " s: the Euler step diverges at that stiffness (expected kp < " << limit
+        << ", i.e. (4 - 2 κV·Δt)/Δt²)";
       throw mimic::Error(m.str());
     }
     dim_ = dim;
@@ -98,6 +98,9 @@ class AdaptivePd final : public mimic::sdk::Controller {
                     "step: the encoder gives no log-likelihood; set controller.gain = \"fixed\"");
       kp = mimic::adaptive_pd::adaptive_stiffness(
           kp_max_, target.log_likelihood, target.log_likelihood_min, target.log_likelihood_max);
+      // At a coarse Δt, κP_max can exceed what the Euler step can use: cap κP at the deadbeat
+      // gain (euler_stability.hpp), 1/Δt² with κV = 1/Δt, above which the pull overshoots.
+      kp = std::min(kp, mimic::adaptive_pd::euler_stiffness_cap(kv, dt));
     }
     if (!has_position) kp = 0.0;
     for (int d = 0; d < dim_; ++d) {

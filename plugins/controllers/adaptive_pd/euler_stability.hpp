@@ -6,7 +6,9 @@
 // criterion its eigenvalues lie inside the unit circle iff
 //   0 < κV Δt < 2   and   κP Δt² < 4 - 2 κV Δt,
 // which with the paper's κV = 1/Δt is κP < 2/Δt². Above the bound every step makes the error
-// larger, whatever the encoder does.
+// larger, whatever the encoder does. Half the bound, (2 - κV Δt)/Δt², is with κV = 1/Δt the
+// deadbeat gain 1/Δt² (the error map's eigenvalues are both 0): the stiffest pull that does
+// not overshoot.
 #pragma once
 
 namespace mimic::adaptive_pd {
@@ -14,5 +16,8 @@ namespace mimic::adaptive_pd {
 /// The largest stiffness for which the Euler step is stable with damping kv at period dt:
 /// (4 - 2 kv dt) / dt². Not positive when kv dt >= 2 (the damping alone already diverges).
 double euler_stiffness_limit(double kv, double dt) noexcept;
+
+/// Half of euler_stiffness_limit, (2 - kv dt) / dt²: 1/Δt², the deadbeat gain, with κV = 1/Δt.
+double euler_stiffness_cap(double kv, double dt) noexcept;
 
 }  // namespace mimic::adaptive_pd

@@ -157,18 +157,11 @@ bool reset_accepts(const std::string& config, double dt) {
 
 }  // namespace
 
-// reset rejects exactly the gains for which the Euler step amplifies a position error: just
-// below the limit the spectral radius of the error map is below 1 and reset accepts, just above
-// it is above 1 and reset refuses, naming the key.
-TEST(AdaptivePd, ResetRejectsGainsForWhichTheEulerStepDiverges) {
-  for (double dt : {0.003, 0.01, 0.05}) {
-    const double limit = 2.0 / (dt * dt);  // κV = 1/Δt
-    EXPECT_LT(euler_spectral_radius(0.99 * limit, 1.0 / dt, dt), 1.0);
-    EXPECT_GT(euler_spectral_radius(1.01 * limit, 1.0 / dt, dt), 1.0);
-    EXPECT_TRUE(reset_accepts("kp_max = " + std::to_string(0.99 * limit), dt)) << dt;
-    EXPECT_FALSE(reset_accepts("kp_max = " + std::to_string(1.01 * limit), dt)) << dt;
-  }
-  for (double kv_dt : {0.2, 1.5}) {  // fixed gains: the limit is (4 - 2 κV Δt)/Δt²
+// With fixed gains, reset rejects exactly the gains for which the Euler step amplifies a
+// position error: just below the limit the spectral radius of the error map is below 1 and
+// reset accepts, just above it is above 1 and reset refuses, naming the key.
+TEST(AdaptivePd, ResetRejectsFixedGainsForWhichTheEulerStepDiverges) {
+  for (double kv_dt : {0.2, 1.0, 1.5}) {  // the limit is (4 - 2 κV Δt)/Δt²
     const double dt = 0.01, kv = kv_dt / dt, limit = (4.0 - 2.0 * kv_dt) / (dt * dt);
     EXPECT_LT(euler_spectral_radius(0.99 * limit, kv, dt), 1.0);
     EXPECT_GT(euler_spectral_radius(1.01 * limit, kv, dt), 1.0);
@@ -177,13 +170,51 @@ TEST(AdaptivePd, ResetRejectsGainsForWhichTheEulerStepDiverges) {
     EXPECT_FALSE(reset_accepts(fixed + std::to_string(1.01 * limit), dt)) << kv_dt;
   }
   EXPECT_FALSE(reset_accepts("gain = \"fixed\"\nkv = 250.0\nkp = 1.0", 0.01));  // κV Δt = 2.5
-  auto c = make("kp_max = 20000.0");  // the letters' Δt = 0.01 s: 2/Δt² = 20000
+  auto c = make("gain = \"fixed\"\nkv = 100.0\nkp = 20000.0");
   try {
     c.reset(2, 0.01);
-    ADD_FAILURE() << "reset accepted kp_max = 2/Δt²";
+    ADD_FAILURE() << "reset accepted kp = 2/Δt²";
   } catch (const mimic::Error& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("controller.kp_max = 20000 at dt = 0.01 s"), std::string::npos) << m;
-    EXPECT_NE(m.find("expected kp_max < 20000"), std::string::npos) << m;
+    EXPECT_NE(m.find("controller.kp = 20000 at dt = 0.01 s"), std::string::npos) << m;
+    EXPECT_NE(m.find("expected kp < 20000"), std::string::npos) << m;
   }
+}
+
+// The adaptive stiffness is capped at the deadbeat gain 1/Δt² (κV = 1/Δt), so the paper's
+// κP_max = 2000 still pulls the robot back at a coarse control period. At Δt = 0.05 s it would
+// make κP Δt² = 5, where the error map's spectral radius is above 1; capped, a position error
+// far from the demonstrations (κP at its maximum) shrinks at every step.
+TEST(AdaptivePd, AdaptiveStiffnessIsCappedWhereTheEulerStepWouldDiverge) {
+  const double dt = 0.05;
+  EXPECT_GT(euler_spectral_radius(2000.0, 1.0 / dt, dt), 1.0);
+  auto c = make("kp_max = 2000.0");
+  c.reset(3, dt);
+  Step s;
+  s.target.log_likelihood = -50.0;  // below L_min: κP = κP_max before the cap
+  for (int d = 0; d < 3; ++d) s.v_hat[d] = 0.0;
+  double x[3] = {1.0, -2.0, 0.5}, v[3] = {0, 0, 0};
+  const auto error = [&] {
+    double e = 0;
+    for (int d = 0; d < 3; ++d) e += (x[d] - s.x_hat[d]) * (x[d] - s.x_hat[d]);
+    return std::sqrt(e);
+  };
+  double previous = error();
+  for (int k = 0; k < 20; ++k) {
+    for (int d = 0; d < 3; ++d) s.x[d] = x[d], s.v[d] = v[d];
+    ASSERT_EQ(c.step(s.now, s.target, dt, s.command, s.err), MIMIC_OK) << s.err.message;
+    EXPECT_DOUBLE_EQ(s.command.kp, 1.0 / (dt * dt));  // 400, the deadbeat gain
+    for (int d = 0; d < 3; ++d) {  // the point_mass robot's semi-implicit Euler step
+      v[d] += s.acc[d] * dt;
+      x[d] += v[d] * dt;
+    }
+    const double now = error();
+    if (previous > 1e-12) {
+      EXPECT_LT(now, previous) << "step " << k;
+    }
+    previous = now;
+  }
+  EXPECT_LT(previous, 1e-9);  // deadbeat: the error is gone
+  // Below the cap, Eq. (4) is untouched: at Δt = 0.003 s the cap is 1.1e5.
+  EXPECT_DOUBLE_EQ(kp_at(-10.0), 2000.0);
 }
