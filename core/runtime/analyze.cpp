@@ -1,5 +1,6 @@
 #include "core/runtime/analyze.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -43,6 +44,9 @@ StabilitySettings stability_settings(const toml::table& doc, double dt,
     const bool fixed = (*c)["gain"].value_or(std::string("adaptive")) == "fixed";
     s.kp_max = fixed ? (*c)["kp"].value_or(0.0) : (*c)["kp_max"].value_or(2000.0);
     if (auto kv = (*c)["kv"].value<double>()) s.kv = *kv;
+    // adaptive_pd caps its adaptive κP at the deadbeat gain (2 - κV Δt)/Δt² (the plugin's
+    // euler_stability.hpp): analyse the stiffness the controller can actually reach.
+    if (!fixed) s.kp_max = std::min(s.kp_max, (2.0 - s.kv * dt) / (dt * dt));
   }
   if (const toml::table* e = doc["encoder"].as_table())
     s.target_position = (*e)["target_position"].value_or(std::string("gmr_on_desired_velocity"));

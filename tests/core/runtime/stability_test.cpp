@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "core/math/linear_systems.hpp"
+#include "core/runtime/analyze.hpp"
 #include "core/runtime/stability.hpp"
 #include "core/sdk/model_file.hpp"
 
@@ -96,4 +97,17 @@ TEST(Stability, AnUnknownReadingIsAnError) {
   mimic::StabilitySettings s;
   s.target_position = "somewhere";
   EXPECT_THROW(mimic::stability_report(inspect_of({random_state(4)}), s), std::exception);
+}
+
+// The analysis uses the stiffness adaptive_pd can reach: κP_max, capped at the deadbeat gain
+// 1/Δt² (κV = 1/Δt) at a coarse control period; fixed gains are analysed as given.
+TEST(StabilitySettings, AdaptiveStiffnessIsTheControllersCappedKpMax) {
+  const toml::table adaptive =
+      toml::parse("[controller]\nplugin = \"adaptive_pd\"\nkp_max = 2000.0\n");
+  EXPECT_DOUBLE_EQ(mimic::stability_settings(adaptive, 0.003, "adaptive_pd").kp_max, 2000.0);
+  EXPECT_DOUBLE_EQ(mimic::stability_settings(adaptive, 0.05, "adaptive_pd").kp_max, 400.0);
+  const toml::table fixed = toml::parse(
+      "[controller]\nplugin = \"adaptive_pd\"\ngain = \"fixed\"\nkp = 156.25\nkv = 25.0\n");
+  EXPECT_DOUBLE_EQ(mimic::stability_settings(fixed, 0.003, "adaptive_pd").kp_max, 156.25);
+  EXPECT_DOUBLE_EQ(mimic::stability_settings(fixed, 0.003, "adaptive_pd").kv, 25.0);
 }
