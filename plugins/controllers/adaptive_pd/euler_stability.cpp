@@ -1,5 +1,7 @@
 #include "euler_stability.hpp"
 
+#include <algorithm>
+
 namespace mimic::adaptive_pd {
 
 double euler_stiffness_limit(double kv, double dt) noexcept {
@@ -7,7 +9,7 @@ double euler_stiffness_limit(double kv, double dt) noexcept {
 }
 
 double euler_stiffness_cap(double kv, double dt) noexcept {
-  return 0.5 * euler_stiffness_limit(kv, dt);
+  return std::max(0.0, 0.5 * euler_stiffness_limit(kv, dt));
 }
 
 }  // namespace mimic::adaptive_pd

@@ -18,6 +18,7 @@ namespace mimic::adaptive_pd {
 double euler_stiffness_limit(double kv, double dt) noexcept;
 
 /// Half of euler_stiffness_limit, (2 - kv dt) / dt²: 1/Δt², the deadbeat gain, with κV = 1/Δt.
+/// Never negative (0 when kv dt >= 2).
 double euler_stiffness_cap(double kv, double dt) noexcept;
 
 }  // namespace mimic::adaptive_pd
