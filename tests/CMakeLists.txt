@@ -48,6 +48,8 @@ target_link_libraries(mimic_test_alloc PRIVATE mimic_warnings)
 if(MIMIC_SANITIZE)
   target_compile_definitions(mimic_test_alloc PRIVATE MIMIC_SANITIZE_BUILD)
 endif()
+mimic_add_gtest(mimic_allocation_counter_tests
+  SOURCES support/allocation_counter_test.cpp $<TARGET_OBJECTS:mimic_test_alloc>)
 
 # The C ABI compiles as C11 (with -Werror) and C++20, with the same layout.
 add_library(mimic_abi_c11 OBJECT interfaces/abi_c11.c)

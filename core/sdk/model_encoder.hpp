@@ -1,8 +1,10 @@
 // The part every model-based encoder shares: it holds one learned model, saves and loads it as
 // a versioned model file, checks the reset's dimension against it, and reports its size. A
 // plugin derives from ModelEncoder<Model> (Model has `int dim`), implements fit() and step(),
-// and the four hooks below; `use` builds the real-time structures of a new model, so fit and
-// load replace the model only once everything for it is built.
+// and the four hooks below; `use` builds the real-time structures of a new model before it
+// replaces the current ones, so a fit or load that fails leaves the encoder as it was. (lwr's
+// regression points into the stored model, so it is built after it; only allocation can fail
+// there.)
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -31,6 +32,17 @@ mimic::DemoSet vite(int dims, int demos, uint64_t seed = 1) {
   return mimic::generate_vite(o);
 }
 
+/// How many benchmarks failed a check; main exits with 1 if any did.
+int g_failed_checks = 0;
+
+/// The benchmarks' assertion: unless `ok`, marks the benchmark as failed (Google Benchmark's
+/// error report) and makes the binary exit with 1, so a smoke run of a broken encoder fails.
+void expect(benchmark::State& state, bool ok, const std::string& what) {
+  if (ok) return;
+  ++g_failed_checks;
+  state.SkipWithError(what.c_str());
+}
+
 std::string hmm_config(int K, const std::string& extra = "") {
   return "num_states = " + std::to_string(K) + "\n" + extra;
 }
@@ -40,10 +52,9 @@ std::string hmm_config(int K, const std::string& extra = "") {
 /// benchmark is reported as failed (CI's smoke run fails on it).
 void check_model(benchmark::State& state, mimic::EncoderHandle& encoder, int D, int components) {
   const mimic_encoder_info info = encoder.info();
-  if (info.dim != D || (components > 0 && info.num_components != components))
-    state.SkipWithError(("fit gave D = " + std::to_string(info.dim) +
-                         ", K = " + std::to_string(info.num_components))
-                            .c_str());
+  expect(
+      state, info.dim == D && (components == 0 || info.num_components == components),
+      "fit gave D = " + std::to_string(info.dim) + ", K = " + std::to_string(info.num_components));
 }
 
 /// M5: times one encoder step plus one adaptive PD step along a 3-demonstration VITE set of
@@ -82,9 +93,9 @@ void time_steps(benchmark::State& state, const char* encoder_id, const std::stri
     }
   }
   // A benchmark of failing steps measures nothing: report it (CI's smoke run fails on it).
-  if (status != MIMIC_OK) state.SkipWithError(err.message);
-  if (!(target.valid & MIMIC_TARGET_VELOCITY) || !acc.allFinite())
-    state.SkipWithError("the steps gave no desired velocity or a non-finite acceleration");
+  expect(state, status == MIMIC_OK, err.message);
+  expect(state, (target.valid & MIMIC_TARGET_VELOCITY) && acc.allFinite(),
+         "the steps gave no desired velocity or a non-finite acceleration");
 }
 
 // M5: one HMM-GMR step plus one adaptive PD step.
@@ -182,5 +193,6 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  if (g_failed_checks > 0) std::fprintf(stderr, "%d benchmark check(s) failed\n", g_failed_checks);
+  return g_failed_checks > 0 ? 1 : 0;
 }

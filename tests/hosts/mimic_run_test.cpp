@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/data/csv_loader.hpp"
+#include "demo_path.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,7 +24,8 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result mimic(const std::string& args) {
+/// Runs the host binary `mimic` with args.
+Result host(const std::string& args) {
   const std::string cmd = std::string(MIMIC_HOST_BINARY) + " " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -48,11 +51,8 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-using Point = std::vector<double>;
-
-/// The positions x1..xD of a run's demos.csv or reproductions.csv, grouped by the first column
-/// (the demonstration or the attempt, from 1).
-std::vector<std::vector<Point>> positions_by_first_column(const fs::path& csv_path) {
+/// The last position of every attempt in a run's reproductions.csv (attempts numbered from 1).
+std::vector<Eigen::VectorXd> last_positions(const fs::path& csv_path) {
   std::ifstream in(csv_path);
   std::string line;
   std::getline(in, line);
@@ -64,43 +64,19 @@ std::vector<std::vector<Point>> positions_by_first_column(const fs::path& csv_pa
       if (name.size() > 1 && name[0] == 'x' && std::isdigit(static_cast<unsigned char>(name[1])))
         columns.push_back(index);
   }
-  std::vector<std::vector<Point>> groups;
+  std::vector<Eigen::VectorXd> last;
   while (std::getline(in, line)) {
     std::vector<double> fields;
     std::stringstream row(line);
     for (std::string f; std::getline(row, f, ',');) fields.push_back(std::stod(f));
-    const auto group = static_cast<std::size_t>(fields.at(0));
-    if (groups.size() < group) groups.resize(group);
-    Point x;
-    for (int c : columns) x.push_back(fields.at(static_cast<std::size_t>(c)));
-    groups[group - 1].push_back(x);
+    const auto attempt = static_cast<std::size_t>(fields.at(0));
+    if (last.size() < attempt) last.resize(attempt);
+    last[attempt - 1].resize(static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      last[attempt - 1](static_cast<Eigen::Index>(c)) =
+          fields.at(static_cast<std::size_t>(columns[c]));
   }
-  return groups;
-}
-
-double distance(const Point& a, const Point& b) {
-  double s = 0;
-  for (std::size_t d = 0; d < a.size(); ++d) s += (a[d] - b[d]) * (a[d] - b[d]);
-  return std::sqrt(s);
-}
-
-/// Distance from x to the nearest sample of the demonstrations other than `skip`.
-double to_demonstrations(const std::vector<std::vector<Point>>& demos, const Point& x,
-                         std::size_t skip = static_cast<std::size_t>(-1)) {
-  double nearest = INFINITY;
-  for (std::size_t m = 0; m < demos.size(); ++m)
-    if (m != skip)
-      for (const Point& p : demos[m]) nearest = std::min(nearest, distance(p, x));
-  return nearest;
-}
-
-/// The path's width: the largest distance from a sample of one demonstration to the nearest
-/// sample of another (how far apart the demonstrations themselves are).
-double path_width(const std::vector<std::vector<Point>>& demos) {
-  double width = 0;
-  for (std::size_t m = 0; m < demos.size(); ++m)
-    for (const Point& p : demos[m]) width = std::max(width, to_demonstrations(demos, p, m));
-  return width;
+  return last;
 }
 
 /// Runs a shipped pipeline and returns how far each attempt ends from the demonstrated path,
@@ -112,15 +88,16 @@ struct EndsOfAttempts {
 
 EndsOfAttempts run_and_measure_ends(const std::string& pipeline, const fs::path& out) {
   const Result r =
-      mimic("run -q " +
-            (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines" / (pipeline + ".toml")).string() +
-            " --out " + out.string());
+      host("run -q " +
+           (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines" / (pipeline + ".toml")).string() +
+           " --out " + out.string());
   EXPECT_EQ(r.code, 0) << r.output;
-  const auto demos = positions_by_first_column(out / "demos.csv");
   EndsOfAttempts e;
-  e.width = path_width(demos);
-  for (const auto& attempt : positions_by_first_column(out / "reproductions.csv"))
-    e.end.push_back(to_demonstrations(demos, attempt.back()));
+  if (r.code != 0) return e;
+  const mimic::DemoSet demos = mimic::load_csv(out / "demos.csv");
+  e.width = mimic::test::path_width(demos);
+  for (const Eigen::VectorXd& x : last_positions(out / "reproductions.csv"))
+    e.end.push_back(mimic::test::distance_to_demonstrations(demos, x));
   return e;
 }
 
@@ -154,7 +131,7 @@ TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneRetu
 
 TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   const fs::path out = scratch("default");
-  const Result r = mimic("run --out " + out.string());
+  const Result r = host("run --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("wrote " + fs::absolute(out).string()), std::string::npos) << r.output;
   for (const char* f : {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json",
@@ -189,9 +166,9 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
 
 TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
   const fs::path a = scratch("fit"), b = scratch("replay");
-  ASSERT_EQ(mimic("run -q --out " + a.string()).code, 0);
+  ASSERT_EQ(host("run -q --out " + a.string()).code, 0);
   const Result r =
-      mimic("run -q --out " + b.string() + " --set encoder.model=" + (a / "model.json").string());
+      host("run -q --out " + b.string() + " --set encoder.model=" + (a / "model.json").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
   fs::remove_all(a);
@@ -201,8 +178,8 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
 TEST(MimicRun, SetAppliesToTheDefaultPipeline) {
   const fs::path out = scratch("set");
   const Result r =
-      mimic("run -q --out " + out.string() +
-            " --set data.dims=3 --set encoder.num_states=3 --set reproduction.extra_starts=[]");
+      host("run -q --out " + out.string() +
+           " --set data.dims=3 --set encoder.num_states=3 --set reproduction.extra_starts=[]");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string resolved = slurp(out / "pipeline.toml");
   EXPECT_NE(resolved.find("dims = 3"), std::string::npos);
@@ -222,12 +199,12 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   for (const std::string& args :
        {"run " + (dir / "bad.toml").string(), std::string("run /nonexistent.toml"),
         std::string("run --set encoder.num_states=0"), std::string("describe nothing")}) {
-    const Result r = mimic(args);
+    const Result r = host(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_NE(r.output.find("mimic: error: "), std::string::npos) << r.output;
   }
   EXPECT_NE(
-      mimic("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
+      host("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
       std::string::npos);
   fs::remove_all(dir);
 }
@@ -238,13 +215,13 @@ TEST(MimicRun, SurvivesAPluginThatThrowsInCreateOrFailsInStep) {
   fs::create_directories(out);
   std::ofstream(out / "throws.toml")
       << "[encoder]\nplugin = \"" << fixtures << "/mimic_encoder_throws_in_create.so\"\n";
-  Result r = mimic("run -q --out " + out.string() + " " + (out / "throws.toml").string());
+  Result r = host("run -q --out " + out.string() + " " + (out / "throws.toml").string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("throws_in_create: create: deliberate failure in create"),
             std::string::npos)
       << r.output;
-  r = mimic("run -q --out " + out.string() + " --set controller.plugin=" + fixtures +
-            "/mimic_controller_step_error.so");
+  r = host("run -q --out " + out.string() + " --set controller.plugin=" + fixtures +
+           "/mimic_controller_step_error.so");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find(
                 "step failed at attempt 1, step 0: step_error: step: deliberate numeric failure"),
@@ -252,7 +229,7 @@ TEST(MimicRun, SurvivesAPluginThatThrowsInCreateOrFailsInStep) {
       << r.output;
   std::ofstream(out / "major.toml")
       << "[encoder]\nplugin = \"" << fixtures << "/mimic_encoder_wrong_major.so\"\n";
-  r = mimic("run -q --out " + out.string() + " " + (out / "major.toml").string());
+  r = host("run -q --out " + out.string() + " " + (out / "major.toml").string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("ABI 99.3"), std::string::npos) << r.output;
   // Each error is one line.
@@ -261,7 +238,7 @@ TEST(MimicRun, SurvivesAPluginThatThrowsInCreateOrFailsInStep) {
 }
 
 TEST(MimicPlugins, ListsTheSpinePluginsAndSurvivesBrokenOnes) {
-  const Result r = mimic(std::string("plugins --plugin-dir ") + MIMIC_FIXTURE_DIR);
+  const Result r = host(std::string("plugins --plugin-dir ") + MIMIC_FIXTURE_DIR);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* id : {"point_mass", "velocity", "adaptive_pd", "hmm"})
     EXPECT_NE(r.output.find(id), std::string::npos) << id;
@@ -271,7 +248,7 @@ TEST(MimicPlugins, ListsTheSpinePluginsAndSurvivesBrokenOnes) {
 
 // Issue 4: the five encoders of Sec. III, each listed once as an encoder.
 TEST(MimicPlugins, ListsTheFiveEncoders) {
-  const Result r = mimic("plugins");
+  const Result r = host("plugins");
   ASSERT_EQ(r.code, 0) << r.output;
   int encoders = 0;
   std::istringstream lines(r.output);
@@ -283,18 +260,18 @@ TEST(MimicPlugins, ListsTheFiveEncoders) {
 }
 
 TEST(MimicDescribe, PrintsParametersDefaultsAndMeaning) {
-  const Result r = mimic("describe hmm");
+  const Result r = host("describe hmm");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("num_states = 4"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("forward variable"), std::string::npos) << r.output;
-  EXPECT_EQ(mimic("describe reproduction").code, 0);
+  EXPECT_EQ(host("describe reproduction").code, 0);
 }
 
 // Issue 4: every fig3_<encoder>.toml runs on its own 3-D VITE data and, unchanged, on a 2-D CSV
 // file of two demonstrations (from another run), adapting to the data's dimension and count.
 TEST(MimicRun, Fig3PipelinesRunOnVITEAndOnACsvOfAnotherDimension) {
   const fs::path source = scratch("fig3_source");
-  ASSERT_EQ(mimic("run -q --out " + source.string()).code, 0);  // 2-D demos.csv, 3 demos
+  ASSERT_EQ(host("run -q --out " + source.string()).code, 0);  // 2-D demos.csv, 3 demos
   {
     std::ifstream in(source / "demos.csv");
     std::ofstream two(source / "two.csv");
@@ -308,15 +285,15 @@ TEST(MimicRun, Fig3PipelinesRunOnVITEAndOnACsvOfAnotherDimension) {
     ++count;
     SCOPED_TRACE(name);
     const fs::path out = scratch(name);
-    Result r = mimic("run -q " + e.path().string() + " --out " + out.string());
+    Result r = host("run -q " + e.path().string() + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
     auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
     EXPECT_EQ(m["encoder"], name.substr(5));
     EXPECT_EQ(m["attempts"].size(), 3u);
     EXPECT_TRUE(m["mean"]["M1"].is_number());
     fs::remove_all(out);
-    r = mimic("run -q " + e.path().string() + " --out " + out.string() +
-              " --set data.source=csv --set data.path=" + (source / "two.csv").string());
+    r = host("run -q " + e.path().string() + " --out " + out.string() +
+             " --set data.source=csv --set data.path=" + (source / "two.csv").string());
     ASSERT_EQ(r.code, 0) << r.output;
     std::ifstream csv(out / "reproductions.csv");
     std::string header;

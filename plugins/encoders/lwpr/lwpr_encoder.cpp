@@ -97,9 +97,12 @@ class LwprEncoder final : public sdk::ModelEncoder<LwprModel> {
   }
   int num_components(const LwprModel& m) const override { return m.num_receptive_fields; }
   void use(LwprModel m) override {
-    lwpr_.emplace(m.lwpr);
-    targets_.emplace(m.lwpr);
-    ws_ = lwpr_->make_workspace();
+    math::Lwpr lwpr(m.lwpr);  // built before anything is replaced
+    FieldTargets targets(m.lwpr);
+    math::LwprWorkspace ws = lwpr.make_workspace();
+    lwpr_.emplace(std::move(lwpr));
+    targets_.emplace(std::move(targets));
+    ws_ = std::move(ws);
     x_.setZero(m.dim);
     v_hat_.setZero(m.dim);
     x_hat_.setZero(m.dim);

@@ -15,10 +15,9 @@
 // worst attempt scored 145.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
+#include "demo_path.hpp"
 #include "vite_evaluation.hpp"
 
 namespace {
@@ -58,28 +57,6 @@ struct Uncovered {
   double end = 0;  ///< distance from the last sample to the nearest demonstrated sample
 };
 
-/// Distance from x to the nearest sample of the demonstrations other than `skip`.
-double distance_to_demonstrations(const mimic::DemoSet& demos, const Eigen::VectorXd& x,
-                                  std::size_t skip = static_cast<std::size_t>(-1)) {
-  double nearest = INFINITY;
-  for (std::size_t m = 0; m < demos.size(); ++m)
-    if (m != skip)
-      nearest =
-          std::min(nearest, (demos.demos[m].position.colwise() - x).colwise().norm().minCoeff());
-  return nearest;
-}
-
-/// The width of the demonstrated path: the largest distance from a sample of one demonstration
-/// to the nearest sample of another. A point closer than this to some demonstrated sample is
-/// as much "on the path" as the demonstrations are on each other's.
-double path_width(const mimic::DemoSet& demos) {
-  double width = 0;
-  for (std::size_t m = 0; m < demos.size(); ++m)
-    for (Eigen::Index t = 0; t < demos.demos[m].length(); ++t)
-      width = std::max(width, distance_to_demonstrations(demos, demos.demos[m].position.col(t), m));
-  return width;
-}
-
 /// From below-left of the demonstrations, 30 % of their extent outside their bounding box (so
 /// outside W, whose margin is 25 %), with the basic or the extended model.
 Uncovered from_outside(const mimic::DemoSet& demos, const std::string& controller_id,
@@ -101,7 +78,7 @@ Uncovered from_outside(const mimic::DemoSet& demos, const std::string& controlle
   std::vector<Eigen::MatrixXd> positions;
   for (const auto& d : demos.demos) positions.push_back(d.position);
   return {mimic::metric_m2(a.position, positions),
-          distance_to_demonstrations(demos, a.position.col(a.position.cols() - 1))};
+          mimic::test::distance_to_demonstrations(demos, a.position.col(a.position.cols() - 1))};
 }
 
 mimic::DemoSet vite(int dims, int seed) {
@@ -147,7 +124,7 @@ void expect_extended_closer(int dims) {
 void expect_extended_back_on_the_path(int dims) {
   for (int seed = 1; seed <= 8; ++seed) {
     const auto demos = vite(dims, seed);
-    const double width = path_width(demos);
+    const double width = mimic::test::path_width(demos);
     const Uncovered extended =
         from_outside(demos, "adaptive_pd", "num_states = 4\ntarget_position = \"weighted_centers\"",
                      "kp_max = 50000.0");
