@@ -129,6 +129,19 @@ ForwardFilter::ForwardFilter(const Eigen::VectorXd& prior, const Eigen::MatrixXd
   h_ = Eigen::VectorXd::Constant(K, 1.0 / static_cast<double>(K));
   scratch_.resize(K);
   workspace_.resize(K);
+  step_transition_ = transition_;
+  tau_ = Eigen::VectorXd::Zero(K);
+  reset();
+}
+
+void ForwardFilter::set_durations(const StateDurations& durations) {
+  if (durations.mean.size() != h_.size() || durations.stddev.size() != h_.size() ||
+      !durations.mean.allFinite() || !durations.stddev.allFinite() ||
+      (durations.mean.array() < 0).any() || !(durations.stddev.array() > 0).all())
+    throw Error("ForwardFilter: durations need " + std::to_string(h_.size()) +
+                    " finite means >= 0 and spreads > 0",
+                ErrorKind::argument);
+  durations_ = durations;
   reset();
 }
 
@@ -151,15 +164,21 @@ void ForwardFilter::reset() noexcept {
   const double lse = log_sum_exp(fallback_log_priors_);
   for (Eigen::Index i = 0; i < h_.size(); ++i) h_[i] = std::exp(fallback_log_priors_[i] - lse);
   log_likelihood_ = 0.0;
+  tau_.setZero();
   started_ = false;
 }
 
-ForwardFilter::Update ForwardFilter::update(
-    const Eigen::Ref<const Eigen::VectorXd>& log_b) noexcept {
+ForwardFilter::Update ForwardFilter::update(const Eigen::Ref<const Eigen::VectorXd>& log_b,
+                                            double dt) noexcept {
   ForwardStep step;
   if (!started_) {
     step = spatial_weights(log_prior_, log_b, scratch_);  // h_{i,1} ∝ Π_i N(x_1)
     if (step.ok()) h_ = scratch_;
+  } else if (durations_ && dt > 0.0) {
+    // The transitions of this step given how long each state has lasted (state_duration.hpp).
+    duration_transition(transition_, *durations_, tau_, dt, step_transition_);
+    advance_dwell_times(h_, step_transition_, dt, tau_);
+    step = forward_step(h_, step_transition_, log_b, workspace_);
   } else {
     step = forward_step(h_, transition_, log_b, workspace_);
   }

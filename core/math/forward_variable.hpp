@@ -12,6 +12,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+
+#include "core/math/state_duration.hpp"
 
 namespace mimic::math {
 
@@ -67,13 +70,21 @@ class ForwardFilter {
   /// normalised on the way in, so the fallback's log normaliser is log Σ_i π_i N(x; i).
   void set_fallback_log_priors(const Eigen::VectorXd& log_priors);
 
+  /// Explicit state durations (state_duration.hpp): from now on update(log_b, dt) with dt > 0
+  /// makes a state harder to stay in once it has lasted longer than the demonstrations stayed.
+  void set_durations(const StateDurations& durations);
+
   /// The next update() is the initial step h_1 ∝ Π_i b_i(x_1).
   void reset() noexcept;
 
   /// Advance by one observation. log_b: K. Never leaves h non-normalised or NaN: if the HMM
   /// step fails, h ∝ fallback_prior_i b_i(x); if that fails too, h keeps its previous value
-  /// (the normalised fallback priors before the first step).
-  Update update(const Eigen::Ref<const Eigen::VectorXd>& log_b) noexcept;
+  /// (the normalised fallback priors before the first step). dt (s) is the time since the
+  /// previous observation; it matters only with durations set.
+  Update update(const Eigen::Ref<const Eigen::VectorXd>& log_b, double dt = 0.0) noexcept;
+
+  /// τ_i: the expected time spent in state i so far (s), K; zero without durations.
+  const Eigen::VectorXd& dwell_times() const noexcept { return tau_; }
 
   /// Current h (K), sums to 1.
   const Eigen::VectorXd& h() const noexcept { return h_; }
@@ -89,6 +100,9 @@ class ForwardFilter {
   Eigen::VectorXd h_;
   Eigen::VectorXd scratch_;
   Eigen::VectorXd workspace_;
+  std::optional<StateDurations> durations_;
+  Eigen::MatrixXd step_transition_;  ///< K x K, this step's transitions with durations
+  Eigen::VectorXd tau_;              ///< K, dwell times
   double log_likelihood_ = 0.0;
   bool started_ = false;
 };

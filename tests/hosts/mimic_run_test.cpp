@@ -146,7 +146,7 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   EXPECT_EQ(m["robot"], "point_mass");
   ASSERT_EQ(m["attempts"].size(), 4u);  // one per demonstration start, one uncovered start
   EXPECT_EQ(m["attempts"][3]["demo"], nullptr);
-  EXPECT_EQ(m["attempts"][3]["start"], nlohmann::json::array({0.3, 0.45}));
+  EXPECT_EQ(m["attempts"][3]["start"], nlohmann::json::array({-0.031, -0.028}));
   for (const auto& a : m["attempts"]) {
     for (const char* key : {"start", "M1", "M2", "M3", "M5"}) EXPECT_TRUE(a.contains(key)) << key;
     EXPECT_TRUE(a["M1"].is_number());

@@ -128,8 +128,9 @@ inline void expect_bad_model_files_rejected(const std::string& id, const std::st
   j["model"]["dim"] = 99;  // tampered
   EXPECT_NE(error_of(j.dump()).find("checksum mismatch"), std::string::npos);
   j = nlohmann::json::parse(model);
-  j["version"] = 2;
-  EXPECT_NE(error_of(j.dump()).find("version 2"), std::string::npos);
+  const int other = j["version"].get<int>() + 1;  // a version this build does not read
+  j["version"] = other;
+  EXPECT_NE(error_of(j.dump()).find("version " + std::to_string(other)), std::string::npos);
   j = nlohmann::json::parse(model);
   j["format"] = "mimic.other";
   EXPECT_NE(error_of(j.dump()).find("format is 'mimic.other'"), std::string::npos);

@@ -24,6 +24,9 @@ struct ViteScores {
   std::vector<double> m1;  ///< M1 of each attempt / the demonstrations' M1 spread
   std::vector<double> m2;  ///< M2 of each attempt / the demonstrations' M2 spread
   std::vector<double> m3;  ///< M3 of each attempt / the demonstrations' mean jerk
+  /// ||x_T - mean end of the demonstrations|| / the demonstrations' extent (largest box side)
+  std::vector<double> end_distance;
+  std::vector<double> end_speed;  ///< ||ẋ_T|| / extent (1/s)
 
   static double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -40,6 +43,7 @@ struct ViteCase {
   std::string controller = "adaptive_pd";
   std::string controller_config;
   int dims = 2;
+  double duration_factor = 1.0;  ///< the rollout lasts this many demonstration lengths
 };
 
 /// The demonstrations' spread under `metric`: each against the others, averaged.
@@ -73,14 +77,21 @@ inline ViteScores evaluate_on_vite(const ViteCase& c, int first_seed, int last_s
     encoder.fit(demos);
     ReproductionOptions o;
     o.dt = vo.dt;
-    o.steps = positions.front().cols();
+    o.steps =
+        static_cast<int64_t>(c.duration_factor * static_cast<double>(positions.front().cols()));
     for (int m = 0; m < static_cast<int>(demos.size()); ++m)
       o.starts.push_back({demos.demos[static_cast<std::size_t>(m)].position.col(0),
                           demos.demos[static_cast<std::size_t>(m)].velocity.col(0), m});
     const double spread1 = demos_spread(positions, metric_m1);
     const double spread2 = demos_spread(positions, metric_m2);
     const double jerk = mean_demo_jerk(positions, vo.dt);
+    const Eigen::MatrixXd all = demos.all_positions();
+    const double extent = (all.rowwise().maxCoeff() - all.rowwise().minCoeff()).maxCoeff();
+    Eigen::VectorXd end = Eigen::VectorXd::Zero(c.dims);
+    for (const auto& p : positions) end += p.rightCols(1) / static_cast<double>(positions.size());
     for (const auto& a : reproduce(encoder, controller, robot, o)) {
+      scores.end_distance.push_back((a.position.rightCols(1) - end).norm() / extent);
+      scores.end_speed.push_back(a.velocity.rightCols(1).norm() / extent);
       scores.m1.push_back(metric_m1(a.position, positions) / spread1);
       scores.m2.push_back(metric_m2(a.position, positions) / spread2);
       scores.m3.push_back(metric_m3(a.position, vo.dt) / jerk);

@@ -30,9 +30,9 @@ doc = "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), k-means on
 
 [topology]
 type = "string"
-default = "ergodic"
+default = "left_right"
 choices = ["ergodic", "left_right"]
-doc = "Transition structure: ergodic (any transition; handles cycles, Sec. IV) or left-right"
+doc = "Transition structure: left_right (each state goes on to the next, Π = state 1: a discrete motion from its start to its end, whose last state the forward variable knows it is in) or ergodic (any transition: cyclic motion, Sec. IV; with convergence = \"none\" for a cycle that should not end)"
 
 [weights]
 type = "string"
@@ -68,6 +68,32 @@ type = "string"
 default = "closest"
 choices = ["closest", "paper"]
 doc = "L_min of Eq. (4) over a box W. paper: min over i and x of log N(x; μ_i^x, Σ_i^x), set by the narrowest Gaussian at the farthest vertex (usually far below anything the robot meets, so κP stays near 0); closest: min over x in W of L(x) itself, the controller's reading of L, so κP spans [0, κP_max] over W (estimated on the vertices and 4096 Halton points)"
+
+[convergence]
+type = "string"
+default = "terminal"
+choices = ["terminal", "none"]
+doc = "How the reproduction ends. terminal: every state in which at least half a demonstration ends gets the linear system of Eq. (2) with its equilibrium at the demonstrations' mean end point g, ẋ̂ = A*(x - g) (the state's least-squares regression through g, its symmetric part made negative definite as in SEDS), and x̂ = g + A*⁻¹ ẋ̂, so that once the forward variable is in those states the robot comes to rest at g; none: the paper's plain GMR, whose last state keeps its mean velocity at the goal"
+
+[terminal_rate]
+type = "float"
+default = 4.0
+min = 0.0
+doc = "With convergence = \"terminal\": the terminal states contract towards g at least at terminal_rate / T (T the demonstrations' mean duration), so an error shrinks by at least e^terminal_rate over one demonstration's duration (4: by 55x), whatever the time scale of the data"
+
+[forward_likelihood_scale]
+type = "float|string"
+default = "per_state"
+choices = ["per_state"]
+min = 0.0
+max = 1.0
+doc = "β in h_i,t ∝ (Σ_j h_j,t-1 a_ji) N(x_t; μ_i^x, Σ_i^x)^β: how much the forward variable trusts the position against the transitions. 1 is the paper, which counts every sample as independent evidence, so at a stroke reversal (where the robot slows down inside the current state) the position outweighs the transitions and the state never advances. \"per_state\": β = K / T̄ (T̄ the demonstrations' mean sample count), i.e. the samples of one state's visit together weigh as one observation, as speech recognisers scale their acoustic model"
+
+[duration]
+type = "string"
+default = "demonstrated"
+choices = ["demonstrated", "geometric"]
+doc = "How long the forward variable stays in a state. geometric: a_ii alone (the paper), the same chance of leaving after one step as after a thousand, so where the robot slows down inside a state (a stroke reversal) the position keeps it there; demonstrated: the paper's transitions times the survival of a Gaussian duration N(μ_i, σ_i²) of the time the demonstrations spent in the state (Σ_t γ_t(i) Δt over demonstrations, σ_i >= μ_i / 4), so a state that has lasted well beyond μ_i gives way (an explicit-duration HMM, Yu 2010; Calinon et al. 2011)"
 
 )toml" + sdk::em_params({1e-2, "mean_variance"}) +
                                   sdk::workspace_params();
@@ -106,7 +132,7 @@ HmmConfig parse_config(const sdk::Config& c) {
   h.em.topology = c.get_choice<math::Topology>(
       "topology",
       {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}},
-      "ergodic");
+      "left_right");
   sdk::read_em_options(c, h.em);
 
   h.weights = c.get_choice<Weights>(
@@ -117,7 +143,7 @@ HmmConfig parse_config(const sdk::Config& c) {
       {{"gmr_on_velocity", TargetPosition::gmr_on_velocity},
        {"gmr_on_desired_velocity", TargetPosition::gmr_on_desired_velocity},
        {"weighted_centers", TargetPosition::weighted_centers}},
-      "weighted_centers");
+      "gmr_on_desired_velocity");
   h.likelihood = c.get_choice<Likelihood>(
       "likelihood", {{"closest", Likelihood::closest}, {"mixture", Likelihood::mixture}},
       "closest");
@@ -126,6 +152,28 @@ HmmConfig parse_config(const sdk::Config& c) {
   h.likelihood_min = c.get_choice<LikelihoodMin>(
       "likelihood_min", {{"closest", LikelihoodMin::closest}, {"paper", LikelihoodMin::paper}},
       "closest");
+  h.convergence = c.get_choice<Convergence>(
+      "convergence", {{"terminal", Convergence::terminal}, {"none", Convergence::none}},
+      "terminal");
+  h.duration =
+      c.get_choice<HmmConfig::Duration>("duration",
+                                        {{"demonstrated", HmmConfig::Duration::demonstrated},
+                                         {"geometric", HmmConfig::Duration::geometric}},
+                                        "demonstrated");
+  h.terminal_rate = c.get_double("terminal_rate", 4.0);
+  if (!(h.terminal_rate >= 0))
+    throw Error(c.qualified("terminal_rate") + ": expected a number >= 0");
+  if (c.is_string("forward_likelihood_scale")) {
+    if (c.get_string("forward_likelihood_scale", "") != "per_state")
+      throw Error(c.qualified("forward_likelihood_scale") +
+                  ": expected a number in [0, 1] or \"per_state\"");
+    h.forward_likelihood_scale = kPerStateScale;
+  } else {
+    h.forward_likelihood_scale = c.get_double("forward_likelihood_scale", 1.0);
+    if (!(h.forward_likelihood_scale >= 0 && h.forward_likelihood_scale <= 1))
+      throw Error(c.qualified("forward_likelihood_scale") +
+                  ": expected a number in [0, 1] or \"per_state\"");
+  }
   h.box = sdk::read_workspace_params(c);
   return h;
 }

@@ -20,6 +20,11 @@ enum class TargetPosition { gmr_on_velocity, gmr_on_desired_velocity, weighted_c
 enum class Likelihood { closest, mixture };   ///< L(x) of Eq. (4)
 enum class Workspace { demos, box };          ///< W of Eq. (4)
 enum class LikelihoodMin { paper, closest };  ///< L_min of Eq. (4), see params()
+/// How the reproduction ends (issue 10): as the paper has it (none), or at the demonstrations'
+/// end point, a stable equilibrium of the terminal states (core/math/terminal_dynamics.hpp).
+enum class Convergence { none, terminal };
+
+inline constexpr double kPerStateScale = -1.0;  ///< forward_likelihood_scale = "per_state"
 
 struct HmmConfig {
   int num_states = 4;  ///< 0 = choose by BIC over bic_range
@@ -31,6 +36,15 @@ struct HmmConfig {
   Likelihood likelihood = Likelihood::closest;
   Workspace workspace = Workspace::box;
   LikelihoodMin likelihood_min = LikelihoodMin::closest;
+  Convergence convergence = Convergence::terminal;
+  /// The terminal states contract at least at terminal_rate / (mean demonstration duration).
+  double terminal_rate = 4.0;
+  /// β: the forward variable weighs the observations as N(x)^β against the transitions;
+  /// kPerStateScale = K / (mean samples per demonstration), resolved with the model.
+  double forward_likelihood_scale = kPerStateScale;
+  /// The states' durations: geometric (a_ii alone, the paper) or with the Gaussian duration
+  /// of the demonstrations (core/math/state_duration.hpp).
+  enum class Duration { geometric, demonstrated } duration = Duration::demonstrated;
   sdk::WorkspaceParams box;  ///< the box W when workspace = box
 };
 

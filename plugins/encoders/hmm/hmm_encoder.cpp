@@ -22,23 +22,32 @@ class HmmEncoder final : public sdk::ModelEncoder<HmmModel> {
     use(fit_model(demos, config_, progress));
   }
 
-  mimic_status step(const mimic_state& now, double, mimic_target& out,
+  mimic_status step(const mimic_state& now, double dt, mimic_target& out,
                     mimic_error* err) noexcept override {
     if (!retrieval_) return sdk::fail(err, MIMIC_E_STATE, "hmm", "step before fit or load");
-    return retrieval_->step(now, out, err);
+    return retrieval_->step(now, dt, out, err);
   }
 
   std::string inspect() const override {
     nlohmann::json j = model_to_json(model());
     nlohmann::json gaussians = nlohmann::json::array();
+    // The Gaussians the reproduction uses: terminal states anchored at the goal (issue 10).
     for (int i = 0; i < model_->num_states(); ++i) {
-      const auto& g = model_->hmm.states[static_cast<std::size_t>(i)];
-      gaussians.push_back({{"weight", model_->occupancy(i)},
-                           {"mean", sdk::to_json(g.mean)},
-                           {"covariance", sdk::to_json(g.covariance)}});
+      const auto& g = retrieval_->states()[static_cast<std::size_t>(i)];
+      nlohmann::json state = {{"weight", model_->occupancy(i)},
+                              {"mean", sdk::to_json(g.mean)},
+                              {"covariance", sdk::to_json(g.covariance)},
+                              {"terminal", retrieval_->terminal(i)}};
+      if (retrieval_->terminal(i)) {
+        const auto& t = retrieval_->terminal_systems()[static_cast<std::size_t>(i)];
+        state["terminal_rate"] = t.rate;
+        state["terminal_contraction"] = t.contraction;
+      }
+      gaussians.push_back(state);
     }
     j["gaussians"] = gaussians;
     j["state_space"] = true;  // ẋ̂ = GMR(ẋ | x) over these Gaussians, Eq. (2)
+    j["goal"] = sdk::to_json(model_->goal);
     j["log_likelihood_min"] = retrieval_->bounds().min;
     j["log_likelihood_max"] = retrieval_->bounds().max;
     j["log_likelihood_min_exact"] = retrieval_->bounds().exact_min;

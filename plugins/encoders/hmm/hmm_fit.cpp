@@ -75,10 +75,32 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
   m.log_likelihood = best.report.log_likelihood;
 
   // Occupancy π_i = Σ_t γ_t(i) / N: the states' share of the data, the priors of spatial weights.
+  // The end of the motion (issue 10): where the demonstrations end, and in which states.
   m.occupancy = Eigen::VectorXd::Zero(m.num_states());
-  for (const auto& s : sequences)
-    m.occupancy += math::hmm_forward_backward(m.hmm, s).gamma.rowwise().sum();
+  m.end_occupancy = Eigen::VectorXd::Zero(m.num_states());
+  std::vector<Eigen::VectorXd> seconds_in_state;
+  for (std::size_t k = 0; k < sequences.size(); ++k) {
+    const Eigen::MatrixXd gamma = math::hmm_forward_backward(m.hmm, sequences[k]).gamma;
+    m.occupancy += gamma.rowwise().sum();
+    if (gamma.rightCols(1).sum() > 0) m.end_occupancy += gamma.rightCols(1);
+    const auto& t = demos.demos[k].t;
+    const double dt = (t(t.size() - 1) - t(0)) / static_cast<double>(t.size() - 1);
+    seconds_in_state.push_back(gamma.rowwise().sum() * dt);  // Σ_t γ_t(i) Δt
+  }
+  m.durations = math::state_durations(seconds_in_state);
   m.occupancy /= m.occupancy.sum();
+  if (!(m.end_occupancy.sum() > 0))  // no sequence had a finite likelihood: the last state
+    m.end_occupancy(m.num_states() - 1) = 1.0;
+  m.end_occupancy /= m.end_occupancy.sum();
+  m.num_demos = static_cast<int>(demos.size());
+  m.goal = Eigen::VectorXd::Zero(m.dim);
+  m.mean_duration = 0.0;
+  for (const auto& d : demos.demos) {
+    m.goal += d.position.rightCols(1);
+    m.mean_duration += d.t(d.t.size() - 1) - d.t(0);
+  }
+  m.goal /= static_cast<double>(demos.size());
+  m.mean_duration /= static_cast<double>(demos.size());
 
   // W of Eq. (4).
   m.workspace = sdk::workspace_box(config.box, demos);

@@ -33,6 +33,11 @@ nlohmann::json model_to_json(const HmmModel& m) {
                    {"log_likelihood", b.log_likelihood},
                    {"iterations", b.iterations}});
   j["bic"] = bic;
+  j["end"] = {{"goal", to_json(m.goal)},
+              {"end_occupancy", to_json(m.end_occupancy)},
+              {"num_demos", m.num_demos},
+              {"mean_duration", m.mean_duration}};
+  j["durations"] = {{"mean", to_json(m.durations.mean)}, {"stddev", to_json(m.durations.stddev)}};
   return j;
 }
 
@@ -74,6 +79,28 @@ HmmModel model_from_json(const nlohmann::json& j) {
     for (const auto& b : j["bic"])
       m.bic.push_back({b.value("num_states", 0), b.value("bic", 0.0),
                        b.value("log_likelihood", 0.0), b.value("iterations", 0)});
+  if (!j.contains("end") || !j["end"].is_object())
+    throw Error("model: no \"end\" object (the goal and the states' end occupancy)", ErrorKind::io);
+  const auto& end = j["end"];
+  m.goal = json_vector(end, "goal", m.dim);
+  m.end_occupancy = json_vector(end, "end_occupancy", K);
+  if ((m.end_occupancy.array() < 0).any() || std::abs(m.end_occupancy.sum() - 1.0) > 1e-6)
+    throw Error("model: \"end_occupancy\" must be a probability vector", ErrorKind::io);
+  if (!end.contains("num_demos") || !end["num_demos"].is_number_integer() ||
+      end["num_demos"].get<int>() < 1)
+    throw Error("model: end.num_demos must be an integer >= 1", ErrorKind::io);
+  m.num_demos = end["num_demos"].get<int>();
+  if (!end.contains("mean_duration") || !end["mean_duration"].is_number() ||
+      !(end["mean_duration"].get<double>() > 0) ||
+      !std::isfinite(end["mean_duration"].get<double>()))
+    throw Error("model: end.mean_duration must be a number > 0", ErrorKind::io);
+  m.mean_duration = end["mean_duration"].get<double>();
+  if (!j.contains("durations") || !j["durations"].is_object())
+    throw Error("model: no \"durations\" object (the states' durations)", ErrorKind::io);
+  m.durations.mean = json_vector(j["durations"], "mean", K);
+  m.durations.stddev = json_vector(j["durations"], "stddev", K);
+  if ((m.durations.mean.array() < 0).any() || !(m.durations.stddev.array() > 0).all())
+    throw Error("model: durations need means >= 0 and spreads > 0", ErrorKind::io);
   return m;
 }
 

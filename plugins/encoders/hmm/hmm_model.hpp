@@ -9,11 +9,12 @@
 
 #include "core/math/hmm.hpp"
 #include "core/math/likelihood_bounds.hpp"
+#include "core/math/state_duration.hpp"
 
 namespace mimic::hmm {
 
 inline constexpr const char* kModelFormat = "mimic.hmm";
-inline constexpr int kModelVersion = 1;
+inline constexpr int kModelVersion = 2;  ///< 2: the goal and the states' end occupancy
 
 struct BicPoint {
   int num_states = 0;
@@ -35,6 +36,16 @@ struct HmmModel {
   double log_likelihood = 0.0;  ///< of the training data under the kept model
   int64_t num_samples = 0;
   std::vector<BicPoint> bic;  ///< empty unless num_states = "bic"
+  /// The demonstrations' end (issue 10): their mean final position g, D.
+  Eigen::VectorXd goal;
+  /// K: the mean over demonstrations of P(state i | demonstration) at its last sample, γ_T(i);
+  /// a state holding at least half a demonstration's end is terminal (hmm_retrieval.hpp).
+  Eigen::VectorXd end_occupancy;
+  int num_demos = 0;
+  double mean_duration = 0.0;  ///< of the demonstrations (s)
+  /// How long the demonstrations stayed in each state (s): Σ_t γ_t(i) Δt, mean and spread over
+  /// demonstrations (core/math/state_duration.hpp).
+  math::StateDurations durations;
 
   int num_states() const { return static_cast<int>(hmm.states.size()); }
 };

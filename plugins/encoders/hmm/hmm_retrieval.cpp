@@ -1,5 +1,6 @@
 #include "hmm_retrieval.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -19,18 +20,52 @@ std::vector<int> range(int from, int to) {
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
+/// The states holding at least half a demonstration's end (none without convergence).
+std::vector<char> terminal_states(const HmmModel& m, const HmmConfig& config) {
+  std::vector<char> t(static_cast<std::size_t>(m.num_states()), 0);
+  if (config.convergence == Convergence::none) return t;
+  for (int i = 0; i < m.num_states(); ++i)
+    t[static_cast<std::size_t>(i)] = m.end_occupancy(i) * m.num_demos >= 0.5;
+  return t;
+}
+
+/// A*_i for each terminal state, contracting at least at terminal_rate / the demonstrations'
+/// mean duration.
+std::vector<math::TerminalSystem> anchored_systems(const HmmModel& m, const HmmConfig& config,
+                                                   const std::vector<char>& terminal) {
+  std::vector<math::TerminalSystem> systems(terminal.size());
+  math::TerminalOptions o;
+  o.min_contraction = config.terminal_rate / m.mean_duration;
+  for (std::size_t i = 0; i < terminal.size(); ++i)
+    if (terminal[i]) systems[i] = math::terminal_system(m.hmm.states[i], m.goal, o);
+  return systems;
+}
+
+std::vector<math::Gaussian> effective_states(const HmmModel& m,
+                                             const std::vector<math::TerminalSystem>& systems) {
+  std::vector<math::Gaussian> states = m.hmm.states;
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (systems[i].A.size() > 0) states[i] = systems[i].gaussian;
+  return states;
+}
+
 }  // namespace
 
 Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
     : D_(m.dim),
       K_(m.num_states()),
       config_(config),
-      velocity_given_position_(m.hmm.states, range(0, m.dim), range(m.dim, 2 * m.dim)),
-      position_given_velocity_(m.hmm.states, range(m.dim, 2 * m.dim), range(0, m.dim)),
+      terminal_(terminal_states(m, config)),
+      terminal_systems_(anchored_systems(m, config, terminal_)),
+      states_(effective_states(m, terminal_systems_)),
+      goal_(m.goal),
+      velocity_given_position_(states_, range(0, m.dim), range(m.dim, 2 * m.dim)),
+      position_given_velocity_(states_, range(m.dim, 2 * m.dim), range(0, m.dim)),
       filter_(m.hmm.prior, m.hmm.transition) {
   log_pi_ = config.spatial_priors ? Eigen::VectorXd(m.occupancy.array().max(1e-300).log())
                                   : Eigen::VectorXd::Zero(K_);
   filter_.set_fallback_log_priors(log_pi_);
+  if (config.duration == HmmConfig::Duration::demonstrated) filter_.set_durations(m.durations);
   centres_.resize(D_, K_);
   std::vector<math::GaussianDensity> densities;
   for (int i = 0; i < K_; ++i) {
@@ -68,11 +103,29 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   x_.setZero(D_);
   v_.setZero(D_);
   log_b_.setZero(K_);
+  log_b_scaled_.setZero(K_);
+  // β = K / T̄ for "per_state": one state's visit weighs as one observation.
+  forward_likelihood_scale_ =
+      config.forward_likelihood_scale == kPerStateScale
+          ? std::min(1.0, K_ * static_cast<double>(m.num_demos) /
+                              static_cast<double>(std::max<int64_t>(m.num_samples, 1)))
+          : config.forward_likelihood_scale;
   h_.setZero(K_);
   x_hat_.setZero(D_);
   v_hat_.setZero(D_);
+  u_.setZero(D_);
   cov_x_.setZero(D_, D_);
   cov_v_.setZero(D_, D_);
+}
+
+// x̂_i = g + A*_i⁻¹ u for the terminal states, in place of their GMR of x given u.
+void Retrieval::anchor_position_target(const Eigen::VectorXd& u) noexcept {
+  for (int i = 0; i < K_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!terminal_[k] || h_(i) == 0.0) continue;
+    u_.noalias() = terminal_systems_[k].A_inverse * u;
+    x_hat_ += h_(i) * (goal_ + u_ - ws_x_.conditional_means.col(i));
+  }
 }
 
 void Retrieval::reset() noexcept {
@@ -80,7 +133,8 @@ void Retrieval::reset() noexcept {
   fallbacks_ = 0;
 }
 
-mimic_status Retrieval::step(const mimic_state& now, mimic_target& out, mimic_error* err) noexcept {
+mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& out,
+                             mimic_error* err) noexcept {
   using sdk::fail;
   if (const mimic_status s = sdk::read_position(now, out, D_, x_, "hmm", err); s != MIMIC_OK)
     return s;
@@ -90,7 +144,9 @@ mimic_status Retrieval::step(const mimic_state& now, mimic_target& out, mimic_er
   // Weights h_i on the position marginal (Sec. II-A).
   velocity_given_position_.input_log_densities(x_, log_b_, ws_v_);
   if (config_.weights == Weights::forward) {
-    const auto update = filter_.update(log_b_);
+    // The observation term of the forward variable, scaled by β against the transitions.
+    log_b_scaled_ = forward_likelihood_scale_ * log_b_;
+    const auto update = filter_.update(log_b_scaled_, dt);
     if (update.used_fallback) ++fallbacks_;
     h_ = filter_.h();
   } else {
@@ -104,10 +160,14 @@ mimic_status Retrieval::step(const mimic_state& now, mimic_target& out, mimic_er
   if (config_.target_position == TargetPosition::gmr_on_velocity) {
     position_given_velocity_.predict(v_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr,
                                      ws_x_);  // Appendix A
+    anchor_position_target(v_);
   } else if (config_.target_position == TargetPosition::gmr_on_desired_velocity) {
     position_given_velocity_.predict(v_hat_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr, ws_x_);
+    anchor_position_target(v_hat_);
   } else {
     x_hat_.noalias() = centres_ * h_;  // Σ h_i μ_i^x
+    for (int i = 0; i < K_; ++i)       // a terminal state's centre is the goal
+      if (terminal_[static_cast<std::size_t>(i)]) x_hat_ += h_(i) * (goal_ - centres_.col(i));
     if (want_cov_x) {
       cov_x_.setZero();
       for (int i = 0; i < K_; ++i)

@@ -32,6 +32,18 @@ type = "integer"
 default = 5
 min = 1
 doc = "Samples of the moving average that smooths each demonstration's DTW time warp"
+
+[after_end]
+type = "string"
+default = "hold"
+choices = ["hold", "extrapolate"]
+doc = "Beyond the reference's duration T: hold (t stays at T; x̂ = g, the demonstrations' mean end point, and ẋ̂ = -(terminal_rate / T)(x - g), a first-order approach to it: the robot ends at the goal at rest, whatever the adaptive stiffness, which is near zero there) or extrapolate (GMR given t > T, outside the trained range: the components' linear trends carry the target away)"
+
+[terminal_rate]
+type = "float"
+default = 4.0
+min = 0.0
+doc = "With after_end = \"hold\": the rate of the approach to g, in units of 1/T (as hmm's terminal_rate)"
 )toml" + sdk::em_params({1e-3, "per_dimension"}) +
                                   sdk::workspace_params();
   return text.c_str();
@@ -56,6 +68,9 @@ TgmrConfig parse_config(const sdk::Config& c) {
   if (smoothing < 1 || smoothing > 10000)
     throw Error(c.qualified("alignment_smoothing") + ": expected 1..10000");
   t.alignment.smoothing = static_cast<int>(smoothing);
+  t.hold_at_end = c.get_choice<bool>("after_end", {{"hold", true}, {"extrapolate", false}}, "hold");
+  t.terminal_rate = c.get_double("terminal_rate", 4.0);
+  if (!(t.terminal_rate >= 0)) throw Error(c.qualified("terminal_rate") + ": expected >= 0");
   t.box = sdk::read_workspace_params(c);
   return t;
 }

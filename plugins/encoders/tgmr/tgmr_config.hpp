@@ -15,7 +15,9 @@ const char* params();
 struct TgmrConfig {
   math::EmOptions em;  ///< num_states, init, iterations, tolerance, seed, ridge
   AlignmentOptions alignment;
-  sdk::WorkspaceParams box;  ///< W of Eq. (4)
+  sdk::WorkspaceParams box;    ///< W of Eq. (4)
+  bool hold_at_end = true;     ///< after_end: t stays at the duration T
+  double terminal_rate = 4.0;  ///< then ẋ̂ = -(terminal_rate / T)(x - x̂(T))
 };
 
 /// Reads and checks the configuration; errors name the key.

@@ -52,7 +52,8 @@ class TgmrEncoder final : public sdk::ModelEncoder<TgmrModel> {
   TgmrModel from_json(const nlohmann::json& j) const override { return model_from_json(j); }
   int num_components(const TgmrModel& m) const override { return m.num_states(); }
   void use(TgmrModel m) override {
-    Retrieval r(m);  // built before anything is replaced
+    Retrieval r(m, config_.hold_at_end,
+                config_.terminal_rate);  // built before anything is replaced
     retrieval_.emplace(std::move(r));
     model_ = std::move(m);
   }

@@ -20,6 +20,8 @@ TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::P
   m.reference = alignment.reference;
   const Eigen::VectorXd& t = alignment.aligned.demos.front().t;
   m.duration = t(t.size() - 1) - t(0);
+  m.goal = Eigen::VectorXd::Zero(m.dim);
+  for (const auto& d : demos.demos) m.goal += d.position.rightCols(1) / double(demos.size());
   const Eigen::Index T = t.size();
   const auto M = static_cast<Eigen::Index>(alignment.aligned.size());
   if (M * T < config.em.num_states)
@@ -57,6 +59,7 @@ nlohmann::json model_to_json(const TgmrModel& m) {
           {"priors", to_json(m.gmm.priors)},
           {"gaussians", to_json(m.gmm.components)},
           {"duration", m.duration},
+          {"goal", to_json(m.goal)},
           {"workspace", to_json(m.workspace)},
           {"alignment", {{"reference_demo", m.reference + 1}}},
           {"fit",
@@ -79,6 +82,7 @@ TgmrModel model_from_json(const nlohmann::json& j) {
   if (!j.contains("duration") || !j["duration"].is_number() || !(j["duration"].get<double>() > 0))
     throw Error("model: \"duration\" must be a number > 0", ErrorKind::io);
   m.duration = j["duration"].get<double>();
+  m.goal = json_vector(j, "goal", m.dim);
   m.workspace = sdk::json_box(j, "workspace", m.dim);
   if (j.contains("alignment")) m.reference = j["alignment"].value("reference_demo", 1) - 1;
   if (j.contains("fit")) {

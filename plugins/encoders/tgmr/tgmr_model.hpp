@@ -1,6 +1,6 @@
 // The learned model of the `tgmr` encoder: a GMM over ξ = [t; x; ẋ] (2D + 1 dimensions) fitted
 // by EM on the DTW-aligned demonstrations (Sec. III-B), the duration of the reference, and the
-// workspace W of Eq. (4). Saved as versioned JSON: {"format": "mimic.tgmr", "version": 1}.
+// workspace W of Eq. (4). Saved as versioned JSON: {"format": "mimic.tgmr", "version": 2}.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,12 +14,13 @@
 namespace mimic::tgmr {
 
 inline constexpr const char* kModelFormat = "mimic.tgmr";
-inline constexpr int kModelVersion = 1;
+inline constexpr int kModelVersion = 2;  ///< 2: the goal
 
 struct TgmrModel {
   int dim = 0;            ///< D
   math::Gmm gmm;          ///< π_k, N(μ_k, Σ_k) over [t; x; ẋ], t in seconds from 0
   double duration = 0.0;  ///< of the reference demonstration (s)
+  Eigen::VectorXd goal;   ///< D, the demonstrations' mean end point (after_end = "hold")
   math::Box workspace;    ///< W of Eq. (4)
   int reference = 0;      ///< the medoid demonstration (1-based in the file)
   int iterations = 0;     ///< EM iterations

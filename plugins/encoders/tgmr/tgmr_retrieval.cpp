@@ -23,7 +23,7 @@ std::vector<int> range(int from, int to) {
 
 }  // namespace
 
-Retrieval::Retrieval(const TgmrModel& m)
+Retrieval::Retrieval(const TgmrModel& m, bool hold_at_end, double terminal_rate)
     : D_(m.dim),
       K_(m.num_states()),
       gmr_(m.gmm.components, {0}, range(1, 2 * m.dim + 1)),
@@ -36,7 +36,12 @@ Retrieval::Retrieval(const TgmrModel& m)
       diff_(D_),
       cov_(2 * D_, 2 * D_),
       cov_x_(D_, D_),
-      llt_(D_) {
+      llt_(D_),
+      duration_(m.duration),
+      hold_at_end_(hold_at_end),
+      approach_rate_(m.duration > 0 ? terminal_rate / m.duration : 0.0),
+      goal_(m.goal),
+      x_(Eigen::VectorXd::Zero(m.dim)) {
   table_t_ = Eigen::VectorXd::LinSpaced(kTableSize, 0.0, m.duration);
   table_min_.resize(kTableSize);
   for (int g = 0; g < kTableSize; ++g) {
@@ -68,13 +73,20 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   using sdk::fail;
   if (const mimic_status s = sdk::read_position(now, out, D_, diff_, "tgmr", err); s != MIMIC_OK)
     return s;
+  x_ = diff_;
 
-  retrieve(t_);
+  const bool held = hold_at_end_ && t_ >= duration_;
+  const double t = held ? duration_ : t_;
+  retrieve(t);
   cov_x_ = cov_.topLeftCorner(D_, D_);
   llt_.compute(cov_x_);
   if (llt_.info() != Eigen::Success || !out_.allFinite())
     return fail(err, MIMIC_E_NUMERIC, "tgmr", "step: GMR produced a non-finite or singular target");
   diff_ -= out_.head(D_);  // x - x̂(t)
+  if (held) {  // x̂ = g, ẋ̂ = -(terminal_rate / T)(x - g): a first-order approach to the end
+    out_.head(D_) = goal_;
+    out_.tail(D_).noalias() = -approach_rate_ * (x_ - goal_);
+  }
   llt_.matrixL().solveInPlace(diff_);
   double log_det = 0.0;
   for (int d = 0; d < D_; ++d) log_det += 2.0 * std::log(llt_.matrixLLT()(d, d));
@@ -91,7 +103,7 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
     out.valid |= MIMIC_TARGET_VELOCITY_COVARIANCE;
   }
   sdk::write_log_likelihood(out, peak - 0.5 * diff_.squaredNorm(),
-                            std::min(likelihood_min_at(t_), peak - 1.0), peak);
+                            std::min(likelihood_min_at(t), peak - 1.0), peak);
   sdk::write_weights(out, h_);
   t_ += dt;
   return MIMIC_OK;

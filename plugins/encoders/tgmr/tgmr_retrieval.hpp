@@ -3,7 +3,12 @@
 //   h_k(t)  ∝ π_k N(t; μ_k^t, Σ_k^t)                               spatial weights in t
 //   [x̂; ẋ̂] = Σ_k h_k [μ_k^xẋ + Σ_k^(xẋ)t (Σ_k^t)⁻¹ (t - μ_k^t)]    Eq. (1) with t as input
 //   Σ̂       = Σ_k h_k (Σ_k^(xẋ) - Σ_k^(xẋ)t (Σ_k^t)⁻¹ Σ_k^t(xẋ))
-// and then advances t by the step's dt.
+// and then advances t by the step's dt. With hold_at_end (after_end = "hold"), t stops at the
+// reference's duration T and the target is then the demonstrations' mean end point g with
+// ẋ̂ = -(terminal_rate / T)(x - g): a frozen time has no velocity of its own, and the first-order
+// approach brings the robot to rest at the end even where the adaptive stiffness of Eq. (4) is
+// near zero. (x̂(T) itself, GMR at the edge of the trained range, lies up to 7 % of the extent
+// from the demonstrations' end on 7-D VITE data.) L(x) keeps the conditional Gaussian at T.
 //
 // Log-likelihood for the adaptive stiffness of Eq. (4) (documented choice; the paper only says
 // TGMR uses the same controller): the conditional Gaussian of x given t,
@@ -23,7 +28,7 @@ namespace mimic::tgmr {
 
 class Retrieval {
  public:
-  explicit Retrieval(const TgmrModel& model);
+  Retrieval(const TgmrModel& model, bool hold_at_end, double terminal_rate);
 
   void reset() noexcept { t_ = 0.0; }
   /// Real-time: no allocation, no lock, no I/O.
@@ -49,6 +54,10 @@ class Retrieval {
   Eigen::MatrixXd cov_, cov_x_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   double t_ = 0.0;
+  double duration_;
+  bool hold_at_end_;
+  double approach_rate_;      ///< terminal_rate / T (1/s)
+  Eigen::VectorXd goal_, x_;  ///< D
 };
 
 }  // namespace mimic::tgmr

@@ -116,6 +116,25 @@ TEST(NoMalloc, ForwardStepSpatialWeightsAndFilter) {
   EXPECT_FALSE(s4.ok());
 }
 
+// The forward variable with explicit state durations (state_duration.hpp): the per-step
+// transitions and the dwell times are computed in preallocated storage.
+TEST(NoMalloc, ForwardFilterWithDurations) {
+  const int K = 5;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(K, K);
+  for (int i = 0; i + 1 < K; ++i) a(i, i) = 0.9, a(i, i + 1) = 0.1;
+  a(K - 1, K - 1) = 1.0;
+  ForwardFilter filter(Eigen::VectorXd::Unit(K, 0), a);
+  filter.set_durations({Eigen::VectorXd::Constant(K, 0.1), Eigen::VectorXd::Constant(K, 0.03)});
+  const Eigen::VectorXd log_b = Eigen::VectorXd::LinSpaced(K, -1, -3);
+  NoMalloc guard;
+  filter.reset();
+  bool ok = true;
+  for (int t = 0; t < 200; ++t) ok = ok && filter.update(log_b, 0.01).status == ForwardStatus::ok;
+  EXPECT_NO_EIGEN_MALLOC(guard);
+  EXPECT_TRUE(ok);
+  EXPECT_GT(filter.h()(K - 1), 0.99);  // the durations pushed the mass to the last state
+}
+
 TEST(NoMalloc, GmrInputLogDensitiesAndPredict) {
   std::mt19937_64 rng(2);
   const int D = 7, K = 5;

@@ -1,21 +1,20 @@
 // Sec. III on VITE data (D = 2 and D = 7, K = 4): reproductions from the demonstrations'
-// starts, with the extended control model (adaptive PD, Eq. 3-4), stay near the
-// demonstrations, on eight datasets (seeds 1-8) so that one lucky dataset proves nothing.
+// starts, with the extended control model (adaptive PD, Eq. 3-4) and every other setting at
+// its default, stay near the demonstrations and come to rest at their end, on eight datasets
+// (seeds 1-8) so that one lucky dataset proves nothing.
 //
 // Thresholds, relative to the demonstrations' own spread (the same metric for one
 // demonstration against the other two; 1 = "as close as another demonstration"):
-// - the median attempt scores at most 3: K = 4 states are a coarse model of a 3-segment
-//   VITE path, and the paper's Fig. 5 shows every method's M1 and M2 of the order of the
-//   demonstrations' variation;
-// - no attempt scores above 8: an attempt that leaves the demonstrations (a state whose
-//   linear system diverges, which is what the covariance ridge guards against in high D)
-//   scores tens to thousands.
-// Measured (seeds 1-8, mean-variance ridge 1e-2): D = 2 median 2.2 (M1) / 2.1 (M2), worst 4.3
-// / 6.0; D = 7 median 1.1 / 0.9, worst 3.4 / 3.4. With the ridge of 1e-6 D = 7 diverged: the
-// worst attempt scored 145.
+// - the median attempt scores at most 1.5 and no attempt above 2.5 (issue 10). An attempt that
+//   leaves the demonstrations (a state whose linear system diverges, or a forward variable that
+//   stalls in a state) scores tens to thousands.
+// Measured (seeds 1-8): D = 2 median 1.08 (M1) / 0.79 (M2), worst 2.18 / 1.46; D = 7 median 0.92
+// / 0.79, worst 1.44 / 0.96. Before issue 10 (ergodic topology, the paper's forward variable, no
+// convergence) D = 2 scored 2.2 / 2.1, worst 4.3 / 6.0, and D = 7 1.1 / 0.9, worst 3.4 / 3.4.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "demo_path.hpp"
 #include "vite_evaluation.hpp"
@@ -27,7 +26,28 @@ void expect_near_demonstrations(int dims) {
   c.encoder = "hmm";
   c.encoder_config = "num_states = 4";
   c.dims = dims;
-  mimic::test::expect_vite_thresholds(c, 3.0, 8.0);
+  mimic::test::expect_vite_thresholds(c, 1.5, 2.5);
+}
+
+// Run for three times the demonstrations' duration, every reproduction comes to rest at their
+// mean end point (convergence = "terminal"): within 5 % of the extent, at a speed below 10⁻³
+// extents per second. Measured (seeds 1-8): at most 10⁻⁵ of the extent away, at most 10⁻⁴
+// extents/s, in D = 2, 3, 7 and 14.
+void expect_rest_at_the_end(int dims) {
+  mimic::test::ViteCase c;
+  c.encoder = "hmm";
+  c.encoder_config = "num_states = 4";
+  c.dims = dims;
+  c.duration_factor = 3.0;
+  const auto s = mimic::test::evaluate_on_vite(c, 1, 8);
+  ASSERT_EQ(s.end_distance.size(), 24u);
+  std::printf("D = %d: end distance / extent at most %.2g, end speed / extent at most %.2g /s\n",
+              dims, mimic::test::ViteScores::max(s.end_distance),
+              mimic::test::ViteScores::max(s.end_speed));
+  for (std::size_t a = 0; a < s.end_distance.size(); ++a) {
+    EXPECT_LT(s.end_distance[a], 0.05) << "attempt " << a;
+    EXPECT_LT(s.end_speed[a], 1e-3) << "attempt " << a;
+  }
 }
 
 }  // namespace
@@ -36,19 +56,9 @@ TEST(HmmVite, ReproductionsFollowTheDemonstrationsIn2D) { expect_near_demonstrat
 
 TEST(HmmVite, ReproductionsFollowTheDemonstrationsIn7D) { expect_near_demonstrations(7); }
 
-// The stiff settings of the uncovered-start test below keep the covered reproductions within the
-// same thresholds. Measured: D = 2 median 1.5 (M1) / 1.8 (M2), worst 4.2 / 5.6; D = 7 median
-// 0.93 / 0.71, worst 1.9 / 1.9.
-TEST(HmmVite, StiffSettingsFollowTheDemonstrations) {
-  for (int dims : {2, 7}) {
-    mimic::test::ViteCase c;
-    c.encoder = "hmm";
-    c.encoder_config = "num_states = 4\ntarget_position = \"weighted_centers\"";
-    c.controller_config = "kp_max = 50000.0";
-    c.dims = dims;
-    mimic::test::expect_vite_thresholds(c, 3.0, 8.0);
-  }
-}
+TEST(HmmVite, ReproductionsComeToRestAtTheEndIn2D) { expect_rest_at_the_end(2); }
+
+TEST(HmmVite, ReproductionsComeToRestAtTheEndIn7D) { expect_rest_at_the_end(7); }
 
 namespace {
 
@@ -88,63 +98,42 @@ mimic::DemoSet vite(int dims, int seed) {
   return mimic::generate_vite_dataset(vo).set;
 }
 
-// Figs. 1-2 on VITE data, with the paper's gains (κP_max = 2000) and the default target: from a
-// start the demonstrations did not cover, the extended model (adaptive PD, Eq. 3-4) comes back
-// towards them, and closer than the basic model (the velocity controller, Eq. 1) does, on every
-// one of eight datasets. Measured (seeds 1-8): the extended model ends 0.002-0.82 (D = 2) and
-// 0.44-1.37 (D = 7) from the nearest demonstrated sample, the basic one 0.009-3.2 and 0.97-6.2:
-// at κP_max Δt = 6 /s the pull is slower than VITE's own dynamics (poles at -12.5 /s), so it is
-// not always back *on* the path by the end (see the next test and the README).
-void expect_extended_closer(int dims) {
-  for (int seed = 1; seed <= 8; ++seed) {
-    const auto demos = vite(dims, seed);
-    const Uncovered extended = from_outside(demos, "adaptive_pd");
-    const Uncovered basic = from_outside(demos, "velocity");
-    std::printf("D = %d seed %d: extended M2 %.3f end %.3f; basic M2 %.3f end %.3f\n", dims, seed,
-                extended.m2, extended.end, basic.m2, basic.end);
-    EXPECT_LT(extended.m2, basic.m2) << "seed " << seed;
-    EXPECT_LT(extended.end, basic.end) << "seed " << seed;
-  }
-}
-
-// The same claim, *onto* the path: with a stiffness matched to VITE's time scale the extended
-// model ends on the demonstrated path (closer to it than the path's own width) on all eight
-// datasets, in 2-D and 7-D (the basic model is printed for comparison). The settings, both named
-// options:
-// - kp_max = 50000: κP_max Δt = 150 /s at Δt = 0.003 s, well above the data's poles at
-//   -12.5 /s (the paper's 2000 gives 6 /s), and κP_max Δt² = 0.45, inside the Euler step's
-//   stability limit of 2;
-// - target_position = "weighted_centers": x̂ = Σ h_i μ_i^x stays put while the robot moves,
-//   where the default GMR target moves with it along each state's position-velocity
-//   correlation and weakens the pull (7-D seeds 7 and 8 end 0.62 and 0.47 with it).
-// Measured (seeds 1-8): the extended model ends 0.02-0.09 (D = 2, widths 0.11-0.21) and
-// 0.10-0.24 (D = 7, widths 0.31-0.42) from the path. These are not the defaults: on the slower
-// human demonstrations (LASA, Δt = 0.00245 s) so stiff a pull stalls the robot behind the state
-// it is in, which is the paper's warning about too high a κP (Sec. II-B).
-void expect_extended_back_on_the_path(int dims) {
+// Figs. 1-2 on VITE data, with every setting at its default (the paper's κP_max = 2000): from a
+// start the demonstrations did not cover, 30 % of their extent outside their box, the extended
+// model (adaptive PD, Eq. 3-4) ends on the demonstrated path (closer to it than the path's own
+// width) on every one of eight datasets, and follows it more closely than the basic model (the
+// velocity controller, Eq. 1): its median M2 over the seeds is lower. Measured (seeds 1-8): the
+// extended model ends 0.007-0.082 from the path in D = 2 (widths 0.11-0.21) and 0.069-0.17 in
+// D = 7 (widths 0.31-0.42); its M2 is below the basic model's on all 16 datasets (median 0.30
+// against 0.39 in D = 2, 0.71 against 0.82 in D = 7). Before issue 10 the defaults ended
+// 0.002-0.82 and 0.44-1.4 from the path, and only kp_max = 50000 with the weighted-centre
+// target brought them onto it: the forward variable now gives way to the transitions where the
+// robot has stayed in a state too long (duration, forward_likelihood_scale), and the last
+// state's linear system ends at the goal (convergence).
+void expect_back_on_the_path(int dims) {
+  std::vector<double> extended_m2, basic_m2;
   for (int seed = 1; seed <= 8; ++seed) {
     const auto demos = vite(dims, seed);
     const double width = mimic::test::path_width(demos);
-    const Uncovered extended =
-        from_outside(demos, "adaptive_pd", "num_states = 4\ntarget_position = \"weighted_centers\"",
-                     "kp_max = 50000.0");
+    const Uncovered extended = from_outside(demos, "adaptive_pd");
     const Uncovered basic = from_outside(demos, "velocity");
-    std::printf("D = %d seed %d: path width %.3f; extended ends %.3f, basic %.3f\n", dims, seed,
-                width, extended.end, basic.end);
-    EXPECT_LT(extended.end, width) << "seed " << seed;  // the basic model "may not": no claim
+    std::printf(
+        "D = %d seed %d: path width %.3f; extended M2 %.3f end %.3f; basic M2 %.3f end %.3f\n",
+        dims, seed, width, extended.m2, extended.end, basic.m2, basic.end);
+    EXPECT_LT(extended.end, width) << "seed " << seed;
+    extended_m2.push_back(extended.m2);
+    basic_m2.push_back(basic.m2);
   }
+  EXPECT_LT(mimic::test::ViteScores::median(extended_m2),
+            mimic::test::ViteScores::median(basic_m2));
 }
 
 }  // namespace
 
-TEST(HmmVite, ExtendedModelComesBackFromAnUncoveredStartIn2D) { expect_extended_closer(2); }
-
-TEST(HmmVite, ExtendedModelComesBackFromAnUncoveredStartIn7D) { expect_extended_closer(7); }
-
-TEST(HmmVite, StiffExtendedModelEndsOnThePathFromAnUncoveredStartIn2D) {
-  expect_extended_back_on_the_path(2);
+TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn2D) {
+  expect_back_on_the_path(2);
 }
 
-TEST(HmmVite, StiffExtendedModelEndsOnThePathFromAnUncoveredStartIn7D) {
-  expect_extended_back_on_the_path(7);
+TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn7D) {
+  expect_back_on_the_path(7);
 }

@@ -148,3 +148,33 @@ TEST(TgmrPlugin, ReproductionsFollowTheDemonstrationsIn7D) {
   c.dims = 7;
   mimic::test::expect_vite_thresholds(c, 2.0, 4.0);
 }
+
+// Run for three times the demonstrations' duration, tgmr holds t at the reference's duration
+// (after_end = "hold"): the robot comes to rest at the demonstrations' end, within 5 % of their
+// extent at below 10⁻³ extents/s, on seeds 1-8 in D = 2 and 7. With after_end = "extrapolate"
+// GMR given t beyond the trained range carries the target away (on LASA 65-248 mm from the
+// goal, still moving): the test shows it leaves the end on most attempts.
+TEST(TgmrPlugin, RunPastItsDurationItComesToRestAtTheEnd) {
+  for (int dims : {2, 7}) {
+    mimic::test::ViteCase c;
+    c.encoder = "tgmr";
+    c.encoder_config = "num_states = 4";
+    c.dims = dims;
+    c.duration_factor = 3.0;
+    const auto held = mimic::test::evaluate_on_vite(c, 1, 8);
+    c.encoder_config += "\nafter_end = \"extrapolate\"";
+    const auto extrapolated = mimic::test::evaluate_on_vite(c, 1, 8);
+    int left = 0;
+    for (std::size_t a = 0; a < held.end_distance.size(); ++a) {
+      EXPECT_LT(held.end_distance[a], 0.05) << "D = " << dims << " attempt " << a;
+      EXPECT_LT(held.end_speed[a], 1e-3) << "D = " << dims << " attempt " << a;
+      left += extrapolated.end_distance[a] > 0.05;
+    }
+    std::printf(
+        "D = %d: held ends at most %.2g of the extent away (speed %.2g /s); "
+        "extrapolated: %d of %zu end farther than 5 %%\n",
+        dims, mimic::test::ViteScores::max(held.end_distance),
+        mimic::test::ViteScores::max(held.end_speed), left, held.end_distance.size());
+    EXPECT_GT(2 * left, static_cast<int>(held.end_distance.size()));
+  }
+}

@@ -1,0 +1,75 @@
+#include "core/math/state_duration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/common/error.hpp"
+
+namespace mimic::math {
+
+StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seconds) {
+  if (per_demo_seconds.empty()) throw Error("state_durations: no demonstrations");
+  const Eigen::Index K = per_demo_seconds.front().size();
+  if (K < 1) throw Error("state_durations: no states");
+  for (const auto& d : per_demo_seconds)
+    if (d.size() != K || !d.allFinite() || (d.array() < 0).any())
+      throw Error("state_durations: expected " + std::to_string(K) +
+                  " finite non-negative durations per demonstration");
+  const double M = static_cast<double>(per_demo_seconds.size());
+  StateDurations s;
+  s.mean = Eigen::VectorXd::Zero(K);
+  for (const auto& d : per_demo_seconds) s.mean += d / M;
+  Eigen::VectorXd var = Eigen::VectorXd::Zero(K);
+  for (const auto& d : per_demo_seconds) var += (d - s.mean).cwiseAbs2() / M;
+  s.stddev = var.cwiseSqrt().cwiseMax(kMinDurationSpread * s.mean);
+  // A state no demonstration stayed in: a tiny but positive spread keeps η finite.
+  const double floor = 1e-6 * std::max(s.mean.maxCoeff(), 1e-6);
+  s.stddev = s.stddev.cwiseMax(floor);
+  return s;
+}
+
+double gaussian_hazard(double tau, double mean, double stddev) noexcept {
+  const double z = (tau - mean) / stddev;
+  if (z > 5.0) {
+    // Q(z) / φ(z) = 1/z - 1/z³ + 3/z⁵ - ..., the Mills ratio's asymptotic series.
+    const double iz2 = 1.0 / (z * z);
+    return z / (stddev * (1.0 - iz2 + 3.0 * iz2 * iz2));
+  }
+  const double phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
+  const double Q = 0.5 * std::erfc(z / std::numbers::sqrt2);
+  return phi / (stddev * Q);
+}
+
+void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
+                         const StateDurations& durations,
+                         const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
+                         Eigen::Ref<Eigen::MatrixXd> out) noexcept {
+  const Eigen::Index K = transition.rows();
+  for (Eigen::Index i = 0; i < K; ++i) {
+    const double a_ii = transition(i, i);
+    const double exits = 1.0 - a_ii;
+    if (!(exits > 1e-12)) {  // no way out (the last state of a left-right model)
+      out.row(i) = transition.row(i);
+      continue;
+    }
+    const double eta = gaussian_hazard(tau(i), durations.mean(i), durations.stddev(i));
+    const double stay = a_ii * std::exp(-eta * dt);
+    for (Eigen::Index j = 0; j < K; ++j)
+      out(i, j) = j == i ? stay : (1.0 - stay) * transition(i, j) / exits;
+  }
+}
+
+void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
+                         const Eigen::Ref<const Eigen::MatrixXd>& step_transition, double dt,
+                         Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+  const Eigen::Index K = h.size();
+  for (Eigen::Index j = 0; j < K; ++j) {
+    const double stayed = h(j) * step_transition(j, j);
+    const double mass = step_transition.col(j).dot(h);
+    tau(j) = mass > 0 ? (stayed * (tau(j) + dt) + (mass - stayed) * dt) / mass : 0.0;
+  }
+}
+
+}  // namespace mimic::math

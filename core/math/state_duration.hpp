@@ -1,0 +1,65 @@
+// How long the demonstrations stayed in each state, and the time pressure that follows from it
+// in the reproduction (issue 10: no stall at stroke reversals).
+//
+// An HMM's self-transition a_ii gives a geometric duration: the chance of leaving a state is
+// the same after one step as after a thousand. Where the robot slows down inside a state (a
+// stroke that turns back on itself, a spurious equilibrium of the state's linear system), the
+// position evidence for staying outweighs that constant leak for ever, and the reproduction
+// stalls. Explicit-duration HMMs (hidden semi-Markov models; Yu, "Hidden semi-Markov models",
+// Artificial Intelligence 174, 2010; used for reproduction by Calinon et al., "Encoding the time
+// and space constraints of a task in explicit-duration hidden Markov model", IROS 2011) let the
+// chance of leaving grow with the time spent in the state.
+//
+// mimic keeps the paper's transitions and adds a Gaussian duration N(μ_i, σ_i²) per state
+// (seconds, from the state occupancies of the demonstrations): with τ_i the expected time the
+// robot has spent in state i, the probability of staying over a step of Δt is
+//
+//   stay_i = a_ii · exp(-η_i(τ_i) Δt),   η(τ) = φ(z) / (σ Q(z)),  z = (τ - μ) / σ,
+//
+// η the hazard rate of the Gaussian duration (φ its density, Q its upper tail): about zero while
+// τ is well below μ (the paper's forward variable), then growing without bound (η ≈ z / σ) once the
+// state has lasted longer than the demonstrations stayed in it. The mass that leaves is shared
+// among the other states in proportion to a_ij. The dwell times follow the mass: mass that stays
+// ages by Δt, mass that arrives starts at Δt (the expected-duration approximation of the HSMM
+// forward variable, which keeps each step O(K²) and allocation-free).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace mimic::math {
+
+struct StateDurations {
+  Eigen::VectorXd mean;    ///< K, μ_i (s)
+  Eigen::VectorXd stddev;  ///< K, σ_i (s), > 0
+};
+
+/// The spread floor of state durations estimated from few demonstrations: σ_i >= this · μ_i.
+inline constexpr double kMinDurationSpread = 0.25;
+
+/// μ_i and σ_i over the demonstrations: per_demo_seconds[m](i) is Σ_t γ_t(i) Δt of
+/// demonstration m. σ_i is the spread over demonstrations, at least kMinDurationSpread · μ_i
+/// (and > 0). Throws mimic::Error (argument) on an empty or ragged input.
+StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seconds);
+
+/// The hazard rate η(τ) (1/s) of N(mean, stddev²) at τ. Real-time safe; finite for finite
+/// inputs with stddev > 0.
+double gaussian_hazard(double tau, double mean, double stddev) noexcept;
+
+/// The transition matrix of one step of dt seconds given the dwell times tau (K):
+/// out(i, i) = a_ii exp(-η_i(τ_i) dt), out(i, j) = (1 - out(i, i)) a_ij / (1 - a_ii) for j != i
+/// (a state without exits, a_ii = 1, keeps out(i, i) = 1). transition, out: K x K. Real-time
+/// safe (out must be K x K already).
+void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
+                         const StateDurations& durations,
+                         const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
+                         Eigen::Ref<Eigen::MatrixXd> out) noexcept;
+
+/// The dwell times after the prediction step with `step_transition` from weights h (K):
+/// τ_j ← (h_j s_jj (τ_j + dt) + (p_j - h_j s_jj) dt) / p_j, p_j = Σ_i h_i s_ij, where s is
+/// step_transition; states that receive no mass restart at 0. Real-time safe.
+void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
+                         const Eigen::Ref<const Eigen::MatrixXd>& step_transition, double dt,
+                         Eigen::Ref<Eigen::VectorXd> tau) noexcept;
+
+}  // namespace mimic::math

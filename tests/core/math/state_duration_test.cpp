@@ -1,0 +1,101 @@
+// Explicit state durations of the forward variable (core/math/state_duration.hpp).
+#include "core/math/state_duration.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/common/error.hpp"
+#include "core/math/forward_variable.hpp"
+
+using namespace mimic::math;
+
+namespace {
+
+/// η(τ) = -d/dτ log Q((τ - μ)/σ), by a central difference of the log survival.
+double numerical_hazard(double tau, double mean, double sd) {
+  auto log_survival = [&](double t) {
+    return std::log(0.5 * std::erfc((t - mean) / (sd * std::numbers::sqrt2)));
+  };
+  const double h = 1e-5 * sd;
+  return -(log_survival(tau + h) - log_survival(tau - h)) / (2 * h);
+}
+
+}  // namespace
+
+TEST(StateDuration, HazardIsTheGaussianSurvivalsLogDerivative) {
+  for (double z : {-3.0, -1.0, 0.0, 1.0, 2.5, 4.9}) {
+    const double tau = 2.0 + 0.5 * z;
+    EXPECT_NEAR(gaussian_hazard(tau, 2.0, 0.5), numerical_hazard(tau, 2.0, 0.5),
+                1e-5 * numerical_hazard(tau, 2.0, 0.5))
+        << "z = " << z;
+  }
+}
+
+TEST(StateDuration, HazardIsContinuousAtTheAsymptoticSwitchAndGrowsWithoutBound) {
+  const double below = gaussian_hazard(2.0 + 0.5 * (5.0 - 1e-9), 2.0, 0.5);
+  const double above = gaussian_hazard(2.0 + 0.5 * (5.0 + 1e-9), 2.0, 0.5);
+  EXPECT_NEAR(below, above, 1e-3 * below);
+  EXPECT_GT(gaussian_hazard(2.0 + 0.5 * 40, 2.0, 0.5), 70.0);  // ≈ z / σ = 80
+  EXPECT_TRUE(std::isfinite(gaussian_hazard(1e6, 2.0, 0.5)));
+  EXPECT_LT(gaussian_hazard(0.0, 2.0, 0.5), 1e-3);  // well before μ: almost no pressure
+}
+
+TEST(StateDuration, DurationsAreTheMeanAndSpreadOverDemonstrationsWithAFloor) {
+  const StateDurations s = state_durations({Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(3.0, 2.0)});
+  EXPECT_DOUBLE_EQ(s.mean(0), 2.0);
+  EXPECT_DOUBLE_EQ(s.stddev(0), 1.0);                       // the spread over demonstrations
+  EXPECT_DOUBLE_EQ(s.stddev(1), kMinDurationSpread * 2.0);  // identical durations: the floor
+  EXPECT_THROW(state_durations({}), mimic::Error);
+  EXPECT_THROW(state_durations({Eigen::Vector2d(1, 2), Eigen::Vector3d(1, 2, 3)}), mimic::Error);
+}
+
+TEST(StateDuration, StepTransitionsStayStochasticAndKeepTheExitsProportions) {
+  Eigen::Matrix3d a;
+  a << 0.8, 0.15, 0.05, 0.0, 0.9, 0.1, 0.0, 0.0, 1.0;
+  const StateDurations d{Eigen::Vector3d(0.2, 0.3, 0.4), Eigen::Vector3d(0.05, 0.05, 0.1)};
+  Eigen::Matrix3d out;
+  for (double tau : {0.0, 0.2, 0.5, 5.0}) {
+    duration_transition(a, d, Eigen::Vector3d::Constant(tau), 0.01, out);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(out.row(i).sum(), 1.0, 1e-12);
+    EXPECT_NEAR(out(0, 1) / out(0, 2), 3.0, 1e-9);  // leaving mass shared as a_ij
+    EXPECT_EQ(out(2, 2), 1.0);                      // no exit from the last state
+    EXPECT_LE(out(0, 0), a(0, 0));                  // the paper's a_ii at most
+  }
+  duration_transition(a, d, Eigen::Vector3d::Constant(5.0), 0.01, out);
+  EXPECT_LT(out(0, 0), 1e-3);  // 96 σ past its mean duration, state 1 is left at once
+}
+
+TEST(StateDuration, DwellTimesAgeTheMassThatStaysAndRestartTheMassThatArrives) {
+  Eigen::Matrix2d s;
+  s << 0.5, 0.5, 0.0, 1.0;
+  Eigen::Vector2d tau(1.0, 0.0);
+  advance_dwell_times(Eigen::Vector2d(1.0, 0.0), s, 0.1, tau);
+  EXPECT_DOUBLE_EQ(tau(0), 1.1);  // all of state 1's mass stayed and aged
+  EXPECT_DOUBLE_EQ(tau(1), 0.1);  // state 2's mass just arrived
+  tau << 1.0, 2.0;
+  advance_dwell_times(Eigen::Vector2d(0.5, 0.5), s, 0.1, tau);
+  // state 2: 0.5 stayed (dwell 2.1), 0.25 arrived (dwell 0.1): mean 1.4333
+  EXPECT_NEAR(tau(1), (0.5 * 2.1 + 0.25 * 0.1) / 0.75, 1e-12);
+}
+
+// A robot that stops in state 1 (its position evidence favours state 1 by e^0.5 at every step,
+// as a likelihood ratio of e^25 does at β = 0.02) stays there for ever with the paper's
+// geometric durations, and is moved on once the state has lasted well beyond the
+// demonstrations' duration of it. The pressure grows as η ≈ (τ - μ)/σ², so it overcomes any
+// fixed per-step evidence ratio r once η Δt > log r.
+TEST(StateDuration, ForwardVariableLeavesAStateThatLastsTooLong) {
+  Eigen::Matrix2d a;
+  a << 0.98, 0.02, 0.0, 1.0;
+  const Eigen::Vector2d log_b(0.0, -0.5);  // state 2 is less likely, every step
+  ForwardFilter geometric(Eigen::Vector2d(1, 0), a), timed(Eigen::Vector2d(1, 0), a);
+  timed.set_durations({Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(0.125, 0.25)});
+  for (int t = 0; t < 300; ++t) {  // 3 s at 100 Hz
+    geometric.update(log_b, 0.01);
+    timed.update(log_b, 0.01);
+  }
+  EXPECT_GT(geometric.h()(0), 0.9);
+  EXPECT_GT(timed.h()(1), 0.99);
+  EXPECT_GT(timed.dwell_times()(1), 0.5);
+}
