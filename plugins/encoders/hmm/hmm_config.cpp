@@ -72,8 +72,8 @@ doc = "L_min of Eq. (4) over a box W. paper: min over i and x of log N(x; μ_i^x
 [convergence]
 type = "string"
 default = "terminal"
-choices = ["terminal", "none"]
-doc = "How the reproduction ends. terminal: every state in which at least half a demonstration ends gets the linear system of Eq. (2) with its equilibrium at the demonstrations' mean end point g, ẋ̂ = A*(x - g) (the state's least-squares regression through g, its symmetric part made negative definite as in SEDS), and x̂ = g + A*⁻¹ ẋ̂, so that once the forward variable is in those states the robot comes to rest at g; none: the paper's plain GMR, whose last state keeps its mean velocity at the goal"
+choices = ["terminal", "none", "all_states", "lyapunov"]
+doc = "How the reproduction ends. terminal: every state in which at least half a demonstration ends gets the linear system of Eq. (2) with its equilibrium at the demonstrations' mean end point g, ẋ̂ = A*(x - g) (the state's least-squares regression through g, its symmetric part made negative definite as in SEDS), and x̂ = g + A*⁻¹ ẋ̂, so that once the forward variable is in those states the robot comes to rest at g; all_states: the same for every state (SEDS's stability constraints, Khansari-Zadeh & Billard 2011, imposed on the fitted states: globally stable whatever the weights, but every state then heads for g); lyapunov: ẋ̂ corrected online so that V = ||x - g||² decreases at least at 2 terminal_rate / T (CLF-DM, Khansari-Zadeh & Billard 2014, with a quadratic V); none: the paper's plain GMR, whose last state keeps its mean velocity at the goal"
 
 [terminal_rate]
 type = "float"
@@ -152,9 +152,12 @@ HmmConfig parse_config(const sdk::Config& c) {
   h.likelihood_min = c.get_choice<LikelihoodMin>(
       "likelihood_min", {{"closest", LikelihoodMin::closest}, {"paper", LikelihoodMin::paper}},
       "closest");
-  h.convergence = c.get_choice<Convergence>(
-      "convergence", {{"terminal", Convergence::terminal}, {"none", Convergence::none}},
-      "terminal");
+  h.convergence = c.get_choice<Convergence>("convergence",
+                                            {{"terminal", Convergence::terminal},
+                                             {"none", Convergence::none},
+                                             {"all_states", Convergence::all_states},
+                                             {"lyapunov", Convergence::lyapunov}},
+                                            "terminal");
   h.duration =
       c.get_choice<HmmConfig::Duration>("duration",
                                         {{"demonstrated", HmmConfig::Duration::demonstrated},

@@ -20,9 +20,11 @@ enum class TargetPosition { gmr_on_velocity, gmr_on_desired_velocity, weighted_c
 enum class Likelihood { closest, mixture };   ///< L(x) of Eq. (4)
 enum class Workspace { demos, box };          ///< W of Eq. (4)
 enum class LikelihoodMin { paper, closest };  ///< L_min of Eq. (4), see params()
-/// How the reproduction ends (issue 10): as the paper has it (none), or at the demonstrations'
-/// end point, a stable equilibrium of the terminal states (core/math/terminal_dynamics.hpp).
-enum class Convergence { none, terminal };
+/// How the reproduction ends (issue 10): as the paper has it (none); at the demonstrations' end
+/// point, a stable equilibrium of the terminal states (terminal) or of every state (all_states:
+/// SEDS's constraints, core/math/terminal_dynamics.hpp); or by an online correction of ẋ̂ that
+/// makes ||x - g||² decrease (lyapunov: CLF-DM with a quadratic V).
+enum class Convergence { none, terminal, all_states, lyapunov };
 
 inline constexpr double kPerStateScale = -1.0;  ///< forward_likelihood_scale = "per_state"
 

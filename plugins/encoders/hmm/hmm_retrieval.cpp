@@ -23,9 +23,11 @@ bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 /// The states holding at least half a demonstration's end (none without convergence).
 std::vector<char> terminal_states(const HmmModel& m, const HmmConfig& config) {
   std::vector<char> t(static_cast<std::size_t>(m.num_states()), 0);
-  if (config.convergence == Convergence::none) return t;
+  if (config.convergence == Convergence::none || config.convergence == Convergence::lyapunov)
+    return t;
   for (int i = 0; i < m.num_states(); ++i)
-    t[static_cast<std::size_t>(i)] = m.end_occupancy(i) * m.num_demos >= 0.5;
+    t[static_cast<std::size_t>(i)] =
+        config.convergence == Convergence::all_states || m.end_occupancy(i) * m.num_demos >= 0.5;
   return t;
 }
 
@@ -104,6 +106,7 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   v_.setZero(D_);
   log_b_.setZero(K_);
   log_b_scaled_.setZero(K_);
+  lyapunov_rate_ = config.terminal_rate / m.mean_duration;
   // β = K / T̄ for "per_state": one state's visit weighs as one observation.
   forward_likelihood_scale_ =
       config.forward_likelihood_scale == kPerStateScale
@@ -116,6 +119,20 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   u_.setZero(D_);
   cov_x_.setZero(D_, D_);
   cov_v_.setZero(D_, D_);
+}
+
+// CLF-DM (Khansari-Zadeh & Billard 2014) with V = ||x - g||²: where V̇ = 2 eᵀ ẋ̂ exceeds
+// -ρ(x) = -2 c V, ẋ̂ loses the component along ∇V = 2 e that makes it so (the smallest change that
+// restores V̇ = -ρ). c = terminal_rate / T.
+void Retrieval::lyapunov_correction() noexcept {
+  u_ = x_ - goal_;  // e
+  const double ee = u_.squaredNorm();
+  if (!(ee > 0)) {
+    v_hat_.setZero();
+    return;
+  }
+  const double excess = u_.dot(v_hat_) + lyapunov_rate_ * ee;  // (V̇ + ρ) / 2
+  if (excess > 0) v_hat_ -= (excess / ee) * u_;
 }
 
 // x̂_i = g + A*_i⁻¹ u for the terminal states, in place of their GMR of x given u.
@@ -157,6 +174,7 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   const bool want_cov_x = out.position_covariance != nullptr;
   velocity_given_position_.predict(x_, h_, v_hat_, want_cov_v ? &cov_v_ : nullptr,
                                    ws_v_);  // Eq. (1)
+  if (config_.convergence == Convergence::lyapunov) lyapunov_correction();
   if (config_.target_position == TargetPosition::gmr_on_velocity) {
     position_given_velocity_.predict(v_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr,
                                      ws_x_);  // Appendix A

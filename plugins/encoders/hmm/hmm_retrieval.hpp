@@ -51,6 +51,7 @@ class Retrieval {
 
  private:
   void anchor_position_target(const Eigen::VectorXd& u) noexcept;
+  void lyapunov_correction() noexcept;
 
   int D_, K_;
   HmmConfig config_;
@@ -71,6 +72,7 @@ class Retrieval {
   Eigen::MatrixXd cov_x_, cov_v_;
   int fallbacks_ = 0;
   double forward_likelihood_scale_ = 1.0;  ///< β, resolved
+  double lyapunov_rate_ = 0.0;             ///< c of convergence = "lyapunov" (1/s)
 };
 
 }  // namespace mimic::hmm

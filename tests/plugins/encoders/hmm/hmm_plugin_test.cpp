@@ -1,6 +1,8 @@
 // The hmm encoder, loaded through the loader: fit, real-time step, model files.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -126,4 +128,72 @@ TEST(HmmPlugin, AllocationCounterSeesThePluginsAllocations) {
   mimic::test::AllocationCounter counter;
   enc.fit(demos);  // Eigen matrices inside the .so
   EXPECT_GT(counter.count(), 0);
+}
+
+namespace {
+
+Eigen::VectorXd vec(const nlohmann::json& j) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = j[i].get<double>();
+  return v;
+}
+
+Eigen::MatrixXd mat(const nlohmann::json& j) {  // rows of a JSON matrix
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
+  for (std::size_t r = 0; r < j.size(); ++r) m.row(static_cast<Eigen::Index>(r)) = vec(j[r]);
+  return m;
+}
+
+/// How many of the inspected states are terminal; each terminal state's linear system of Eq. (2)
+/// must have its equilibrium at the goal with a contracting symmetric part.
+int expect_terminal_states_anchored(const std::string& config) {
+  auto enc = make(config);
+  enc.fit(vite(2));
+  const auto j = nlohmann::json::parse(enc.inspect());
+  const Eigen::VectorXd goal = vec(j["goal"]);
+  const Eigen::Index D = goal.size();
+  int terminal = 0;
+  for (const auto& g : j["gaussians"]) {
+    if (!g["terminal"].get<bool>()) continue;
+    ++terminal;
+    const Eigen::VectorXd mu = vec(g["mean"]);
+    const Eigen::MatrixXd S = mat(g["covariance"]);
+    const Eigen::MatrixXd A =
+        S.topLeftCorner(D, D).ldlt().solve(S.topRightCorner(D, D)).transpose();  // Σ^ẋx (Σ^x)⁻¹
+    const Eigen::VectorXd b = mu.tail(D) - A * mu.head(D);
+    EXPECT_LT((A * goal + b).norm(), 1e-9 * (1 + b.norm())) << config;  // ẋ̂(g) = 0
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> sym(0.5 * (A + A.transpose()));
+    EXPECT_LT(sym.eigenvalues().maxCoeff(), 0.0) << config;
+  }
+  return terminal;
+}
+
+}  // namespace
+
+// convergence = "terminal": the state in which the demonstrations end (the last of a left-right
+// model) has ẋ̂ = A*(x - g), zero at the goal, contracting; "all_states" anchors every state;
+// "none" and "lyapunov" none (the latter corrects ẋ̂ online instead).
+TEST(HmmPlugin, TerminalStatesHaveTheirEquilibriumAtTheGoal) {
+  EXPECT_EQ(expect_terminal_states_anchored("num_states = 4"), 1);
+  EXPECT_EQ(expect_terminal_states_anchored("num_states = 4\nconvergence = \"all_states\""), 4);
+  EXPECT_EQ(expect_terminal_states_anchored("num_states = 4\nconvergence = \"none\""), 0);
+  EXPECT_EQ(expect_terminal_states_anchored("num_states = 4\nconvergence = \"lyapunov\""), 0);
+}
+
+// At the goal, in the terminal state, the target is the goal itself at zero velocity: an
+// equilibrium of the extended model (Eq. 3) whatever κP. The forward variable is driven into
+// the last state by stepping at the goal for longer than the demonstrations lasted.
+TEST(HmmPlugin, TheGoalIsAnEquilibriumOfTheTarget) {
+  auto enc = make();
+  const auto demos = vite(2);
+  enc.fit(demos);
+  const Eigen::VectorXd goal = vec(nlohmann::json::parse(enc.inspect())["goal"]);
+  enc.reset(goal, Eigen::VectorXd(), 0.003);
+  StepBuffers b(2, 4);
+  b.x = goal;
+  b.v.setZero();
+  for (int t = 0; t < 2000; ++t) ASSERT_EQ(enc.step(b.now, 0.003, b.target, b.err), MIMIC_OK);
+  EXPECT_GT(b.h[3], 0.999);  // the last state
+  EXPECT_LT(b.v_hat.norm(), 1e-9);
+  EXPECT_LT((b.x_hat - goal).norm(), 1e-9);
 }
