@@ -371,9 +371,10 @@ int lwpr_field_count(const Lwpr& model) {
   return count;
 }
 
-LwprFieldCountFit fit_lwpr_with_field_count(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
-                                            int target_count, int passes,
-                                            const LwprOptions& options, int max_fits) {
+LwprFieldCountFit fit_lwpr_with_field_count(
+    const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, int target_count, int passes,
+    const LwprOptions& options, int max_fits,
+    const std::function<void(int, int, double, int)>& on_fit) {
   if (target_count < 1) {
     throw Error("fit_lwpr_with_field_count: target_count = " + std::to_string(target_count) +
                     ", expected >= 1",
@@ -399,6 +400,7 @@ LwprFieldCountFit fit_lwpr_with_field_count(const Eigen::MatrixXd& X, const Eige
     const int count = lwpr_field_count(fit.first);
     tried_w.push_back(w_gen);
     tried_counts.push_back(count);
+    if (on_fit) on_fit(static_cast<int>(tried_w.size()), max_fits, w_gen, count);
     const int gap = std::abs(count - target_count);
     if (gap < best_gap) {
       best_gap = gap;

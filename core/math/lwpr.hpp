@@ -167,9 +167,11 @@ struct LwprFieldCountFit {
 /// also lower it so that targets below the count at the given w_gen can be met). At most
 /// max_fits fits; stops on an exact match, otherwise returns the closest (first found on ties).
 /// The count is not strictly monotone in w_gen, so an exact match is not guaranteed.
+/// on_fit(fit, max_fits, w_gen, count) is called after every fit (progress; may be empty).
 /// Throws as fit_lwpr, and for target_count < 1 or max_fits < 1.
-LwprFieldCountFit fit_lwpr_with_field_count(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
-                                            int target_count, int passes,
-                                            const LwprOptions& options, int max_fits = 16);
+LwprFieldCountFit fit_lwpr_with_field_count(
+    const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, int target_count, int passes,
+    const LwprOptions& options, int max_fits = 16,
+    const std::function<void(int, int, double, int)>& on_fit = {});
 
 }  // namespace mimic::math

@@ -59,7 +59,8 @@ bool render_gnuplot(const fs::path& dir, const std::string& name) {
 }
 
 void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
-                     const std::vector<Attempt>& attempts, const std::string& inspect_json) {
+                     const std::vector<Attempt>& attempts, const std::string& inspect_json,
+                     const std::string& title) {
   const fs::path dir = run_dir / "plots";
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -68,8 +69,9 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
 
   // Data: demos (one block each), reproductions (one block each), ellipses.
   write_file_atomically(dir / "trajectories.dat", [&](std::ostream& out) {
-    out << "# index 0: demonstrations (t x1 x2), index 1: reproductions, index 2: 1-sigma "
-           "ellipses\n";
+    out << "# index 0: demonstrations (t x1 x2), index 1: reproductions from the "
+           "demonstrations' starts, index 2: 1-sigma ellipses, index 3: reproductions from other "
+           "starts\n";
     for (const auto& d : demos.demos) {
       for (Eigen::Index k = 0; k < d.length(); ++k)
         out << d.t(k) << ' ' << d.position(0, k) << ' ' << (planar ? d.position(1, k) : 0.0)
@@ -77,13 +79,20 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
       out << '\n';
     }
     out << '\n';
-    for (const auto& a : attempts) {
-      for (Eigen::Index k = 0; k < a.t.size(); ++k)
-        out << a.t(k) << ' ' << a.position(0, k) << ' ' << (planar ? a.position(1, k) : 0.0)
-            << '\n';
+    auto attempts_block = [&](bool from_demo) {
+      bool any = false;
+      for (const auto& a : attempts) {
+        if ((a.start.demo >= 0) != from_demo) continue;
+        any = true;
+        for (Eigen::Index k = 0; k < a.t.size(); ++k)
+          out << a.t(k) << ' ' << a.position(0, k) << ' ' << (planar ? a.position(1, k) : 0.0)
+              << '\n';
+        out << '\n';
+      }
+      if (!any) out << "nan nan nan\n\n";
       out << '\n';
-    }
-    out << '\n';
+    };
+    attempts_block(true);
     bool any = false;
     if (planar) {
       const auto j = nlohmann::json::parse(inspect_json, nullptr, false);
@@ -98,23 +107,40 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
         }
     }
     if (!any) out << "nan nan\n";
+    out << "\n\n";
+    attempts_block(false);
   });
+  // Gnuplot strings are single-quoted: a quote in the title is doubled.
+  std::string quoted_title;
+  for (char c : title) quoted_title += c == '\'' ? std::string("''") : std::string(1, c);
   std::ostringstream gp;
-  gp << "# Demonstrations (grey), reproductions (colour, dots = starts), Gaussians' 1-sigma "
-        "ellipses.\n"
+  gp << "# Demonstrations (grey), reproductions from the demonstrations' starts (blue) and from "
+        "other starts (orange), dots = starts, the Gaussians' 1-sigma ellipses (green).\n"
      << "set terminal pngcairo size 900,700 noenhanced\nset output 'trajectories.png.tmp'\n"
-     << "set key off\nset grid\n";
+     << "set title '" << quoted_title << "'\n"
+     << "set key outside bottom center horizontal\nset grid\n";
   if (planar) {
-    gp << "set size ratio -1\nset xlabel 'x1'\nset ylabel 'x2'\n"
-       << "plot 'trajectories.dat' index 0 using 2:3 with lines lc rgb '#aaaaaa' lw 2, \\\n"
-       << "     '' index 2 using 1:2 with lines lc rgb '#2a9d8f' lw 1.5, \\\n"
-       << "     '' index 1 using 2:3:(column(-1)+1) with lines lc variable lw 2.5 title "
-          "'reproductions', \\\n"
-       << "     '' index 1 every ::0::0 using 2:3 with points pt 7 ps 1.5 lc rgb 'black'\n";
+    gp << "set size ratio -1\nset xlabel 'x1" << (D > 2 ? " (of " + std::to_string(D) + ")" : "")
+       << "'\nset ylabel 'x2'\n"
+       << "plot 'trajectories.dat' index 0 using 2:3 with lines lc rgb '#aaaaaa' lw 2 title "
+          "'demonstrations', \\\n"
+       << "     '' index 2 using 1:2 with lines lc rgb '#2a9d8f' lw 1.5 title "
+          "'states, 1-sigma', \\\n"
+       << "     '' index 1 using 2:3 with lines lc rgb '#1f77b4' lw 2.5 title "
+          "'from the demonstrations'' starts', \\\n"
+       << "     '' index 3 using 2:3 with lines lc rgb '#e07b00' lw 2.5 title "
+          "'from another start', \\\n"
+       << "     '' index 1 every ::0::0 using 2:3 with points pt 7 ps 1.5 lc rgb 'black' title "
+          "'starts', \\\n"
+       << "     '' index 3 every ::0::0 using 2:3 with points pt 7 ps 1.5 lc rgb 'black' notitle\n";
   } else {
     gp << "set xlabel 't (s)'\nset ylabel 'x1'\n"
-       << "plot 'trajectories.dat' index 0 using 1:2 with lines lc rgb '#aaaaaa' lw 2, \\\n"
-       << "     '' index 1 using 1:2 with lines lw 2.5\n";
+       << "plot 'trajectories.dat' index 0 using 1:2 with lines lc rgb '#aaaaaa' lw 2 title "
+          "'demonstrations', \\\n"
+       << "     '' index 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 title "
+          "'from the demonstrations'' starts', \\\n"
+       << "     '' index 3 using 1:2 with lines lc rgb '#e07b00' lw 2.5 title "
+          "'from another start'\n";
   }
   write_file_atomically(dir / "trajectories.gp", gp.str());
 

@@ -20,7 +20,9 @@ bool render_gnuplot(const std::filesystem::path& dir, const std::string& name);
 
 /// Trajectories (demos, reproductions, 1-σ ellipses of the position marginal
 /// of the Gaussians in `inspect_json`), κP(t), log-likelihood L(t) and weights h(t).
+/// `title` heads the trajectories plot (the pipeline and its plugins).
 void write_run_plots(const std::filesystem::path& run_dir, const DemoSet& demos,
-                     const std::vector<Attempt>& attempts, const std::string& inspect_json);
+                     const std::vector<Attempt>& attempts, const std::string& inspect_json,
+                     const std::string& title = "");
 
 }  // namespace mimic

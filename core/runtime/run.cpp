@@ -252,7 +252,10 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   const bool plots = *p.output["plots"].value<bool>();
   if (plots) {
     try {
-      write_run_plots(out_dir, result.demos, result.attempts, inspect);
+      write_run_plots(out_dir, result.demos, result.attempts, inspect,
+                      p.name + ": " + encoder.id() + " + " + controller.id() + ", " +
+                          std::to_string(demos.size()) + " demonstrations in " +
+                          std::to_string(demos.dim()) + "-D");
     } catch (const std::exception& e) {
       spdlog::warn("plots: skipped after an error (check {}'s inspect output): {}", encoder.id(),
                    e.what());

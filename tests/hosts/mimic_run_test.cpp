@@ -153,6 +153,12 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
     EXPECT_GT(a["M5"].get<double>(), 0.0);
   }
   for (const char* key : {"M1", "M2", "M3", "M5"}) EXPECT_TRUE(m["mean"][key].is_number()) << key;
+  // The trajectories plot says what it shows: a title naming the pipeline, a legend.
+  const std::string gp = slurp(out / "plots" / "trajectories.gp");
+  EXPECT_NE(gp.find("set title 'default: hmm + adaptive_pd"), std::string::npos) << gp;
+  for (const char* entry : {"title 'demonstrations'", "title 'states, 1-sigma'",
+                            "title 'from another start'", "title 'starts'"})
+    EXPECT_NE(gp.find(entry), std::string::npos) << entry;
   // No temporary file is left behind.
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();

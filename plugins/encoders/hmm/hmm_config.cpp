@@ -1,5 +1,6 @@
 #include "hmm_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/error.hpp"
@@ -18,9 +19,10 @@ choices = ["bic"]
 doc = "Number of HMM states K, or \"bic\": fit every K in bic_range and keep the lowest BIC (Sec. V)"
 
 [bic_range]
-type = "array"
-default = [2, 8]
-doc = "[min, max] number of states tried when num_states = \"bic\""
+type = "array|string"
+default = "auto"
+choices = ["auto"]
+doc = "[min, max] number of states tried when num_states = \"bic\"; auto: [2, T̄ / 25] with T̄ the demonstrations' mean sample count (each state at least 25 samples of a demonstration on average), at least [2, 8] and at most [2, 30]. A K at the top of the range is reported: the range was too narrow"
 
 [init]
 type = "string"
@@ -100,6 +102,10 @@ doc = "How long the forward variable stays in a state. geometric: a_ii alone (th
   return text.c_str();
 }
 
+int auto_bic_max(double mean_samples) {
+  return static_cast<int>(std::clamp(std::floor(mean_samples / 25.0), 8.0, 30.0));
+}
+
 HmmConfig parse_config(const sdk::Config& c) {
   HmmConfig h;
   if (c.is_string("num_states")) {
@@ -112,14 +118,21 @@ HmmConfig parse_config(const sdk::Config& c) {
       throw Error(c.qualified("num_states") + ": expected 1..1000, got " + std::to_string(k));
     h.num_states = static_cast<int>(k);
   }
-  const std::vector<double> range =
-      c.has("bic_range") ? c.get_doubles("bic_range") : std::vector<double>{2, 8};
-  if (range.size() != 2 || range[0] < 1 || range[1] < range[0] ||
-      range[0] != static_cast<int>(range[0]) || range[1] != static_cast<int>(range[1]))
-    throw Error(c.qualified("bic_range") +
-                ": expected [min, max] integers with 1 <= min <= max <= 1000");
-  h.bic_min = static_cast<int>(range[0]);
-  h.bic_max = static_cast<int>(range[1]);
+  if (c.is_string("bic_range")) {
+    if (c.get_string("bic_range", "") != "auto")
+      throw Error(c.qualified("bic_range") + ": expected [min, max] or \"auto\"");
+    h.bic_min = 2;
+    h.bic_max = kAutoBicMax;
+  } else {
+    const std::vector<double> range =
+        c.has("bic_range") ? c.get_doubles("bic_range") : std::vector<double>{2, 8};
+    if (range.size() != 2 || range[0] < 1 || range[1] < range[0] || range[1] > 1000 ||
+        range[0] != static_cast<int>(range[0]) || range[1] != static_cast<int>(range[1]))
+      throw Error(c.qualified("bic_range") +
+                  ": expected [min, max] integers with 1 <= min <= max <= 1000, or \"auto\"");
+    h.bic_min = static_cast<int>(range[0]);
+    h.bic_max = static_cast<int>(range[1]);
+  }
 
   const std::string init = c.get_string("init", "kmeans");
   h.em.standardize_kmeans = init == "kmeans_standardized";

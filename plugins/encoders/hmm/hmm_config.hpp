@@ -27,10 +27,15 @@ enum class LikelihoodMin { paper, closest };  ///< L_min of Eq. (4), see params(
 enum class Convergence { none, terminal, all_states, lyapunov };
 
 inline constexpr double kPerStateScale = -1.0;  ///< forward_likelihood_scale = "per_state"
+inline constexpr int kAutoBicMax = -1;          ///< bic_range = "auto"
+
+/// bic_range = "auto": the top of the range for demonstrations of mean_samples samples,
+/// mean_samples / 25 within [8, 30].
+int auto_bic_max(double mean_samples);
 
 struct HmmConfig {
-  int num_states = 4;  ///< 0 = choose by BIC over bic_range
-  int bic_min = 2, bic_max = 8;
+  int num_states = 4;                      ///< 0 = choose by BIC over bic_range
+  int bic_min = 2, bic_max = kAutoBicMax;  ///< kAutoBicMax: bic_range = "auto", from the data
   math::HmmOptions em;  ///< init, topology, iterations, tolerance, seed, regularization
   Weights weights = Weights::forward;
   bool spatial_priors = true;

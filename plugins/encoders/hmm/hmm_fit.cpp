@@ -54,14 +54,18 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
     best = fit_one(sequences, config, config.num_states, progress);
   } else {
     // Sec. V: BIC = -2 LL + n_p ln N, lowest wins.
+    const int bic_max =
+        config.bic_max == kAutoBicMax
+            ? auto_bic_max(static_cast<double>(N) / static_cast<double>(demos.size()))
+            : config.bic_max;
     double best_bic = std::numeric_limits<double>::infinity();
-    for (int K = config.bic_min; K <= config.bic_max; ++K) {
+    for (int K = config.bic_min; K <= bic_max; ++K) {
       if (K > N) break;
       Fitted f = fit_one(sequences, config, K, progress);
       const double b =
           math::bic(f.report.log_likelihood, math::hmm_num_parameters(K, 2 * m.dim), N);
       m.bic.push_back({K, b, f.report.log_likelihood, f.report.iterations});
-      progress.report("bic", K - config.bic_min + 1, config.bic_max - config.bic_min + 1, b);
+      progress.report("bic", K - config.bic_min + 1, bic_max - config.bic_min + 1, b);
       if (b < best_bic) {
         best_bic = b;
         best = std::move(f);
@@ -69,6 +73,16 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
     }
     if (m.bic.empty())
       throw Error("num_states = \"bic\": no K of bic_range fits " + std::to_string(N) + " samples");
+    m.bic_at_range_top =
+        best.hmm.states.size() == static_cast<std::size_t>(bic_max) && bic_max > config.bic_min;
+    // Said through the host's log (the progress channel is all ABI 1.0 has).
+    const std::string chosen =
+        "num_states = \"bic\" chose K = " + std::to_string(best.hmm.states.size()) + " of [" +
+        std::to_string(config.bic_min) + ", " + std::to_string(bic_max) + "]";
+    progress.report(m.bic_at_range_top
+                        ? (chosen + ", the top of bic_range: the range may be too narrow").c_str()
+                        : chosen.c_str(),
+                    1, 1, best_bic);
   }
   m.hmm = std::move(best.hmm);
   m.iterations = best.report.iterations;

@@ -33,6 +33,7 @@ nlohmann::json model_to_json(const HmmModel& m) {
                    {"log_likelihood", b.log_likelihood},
                    {"iterations", b.iterations}});
   j["bic"] = bic;
+  j["bic_at_range_top"] = m.bic_at_range_top;
   j["end"] = {{"goal", to_json(m.goal)},
               {"end_occupancy", to_json(m.end_occupancy)},
               {"num_demos", m.num_demos},
@@ -79,6 +80,7 @@ HmmModel model_from_json(const nlohmann::json& j) {
     for (const auto& b : j["bic"])
       m.bic.push_back({b.value("num_states", 0), b.value("bic", 0.0),
                        b.value("log_likelihood", 0.0), b.value("iterations", 0)});
+  m.bic_at_range_top = j.value("bic_at_range_top", false);
   if (!j.contains("end") || !j["end"].is_object())
     throw Error("model: no \"end\" object (the goal and the states' end occupancy)", ErrorKind::io);
   const auto& end = j["end"];

@@ -35,7 +35,8 @@ struct HmmModel {
   int iterations = 0;  ///< Baum-Welch iterations of the kept model
   double log_likelihood = 0.0;  ///< of the training data under the kept model
   int64_t num_samples = 0;
-  std::vector<BicPoint> bic;  ///< empty unless num_states = "bic"
+  std::vector<BicPoint> bic;      ///< empty unless num_states = "bic"
+  bool bic_at_range_top = false;  ///< the chosen K is the top of bic_range
   /// The demonstrations' end (issue 10): their mean final position g, D.
   Eigen::VectorXd goal;
   /// K: the mean over demonstrations of P(state i | demonstration) at its last sample, γ_T(i);

@@ -28,13 +28,28 @@ class LwprEncoder final : public sdk::ModelEncoder<LwprModel> {
     LwprModel m;
     m.dim = demos.dim();
     if (config_.num_receptive_fields > 0) {
-      auto fit = math::fit_lwpr_with_field_count(X, Y, config_.num_receptive_fields, config_.passes,
-                                                 options);
+      const int K = config_.num_receptive_fields;
+      auto fit = math::fit_lwpr_with_field_count(
+          X, Y, K, config_.passes, options, 16, [&](int done, int total, double w, int count) {
+            progress.report(("w_gen search (" + std::to_string(count) +
+                             " fields at w_gen = " + std::to_string(w) + ")")
+                                .c_str(),
+                            done, total, w);
+          });
       m.lwpr = fit.model.data();
       m.w_gen = fit.w_gen;
       m.nmse = fit.report.nmse;
-      progress.report("w_gen", static_cast<int64_t>(fit.tried_w_gen.size()),
-                      static_cast<int64_t>(fit.tried_w_gen.size()), fit.w_gen);
+      const int got = math::lwpr_field_count(fit.model);
+      // Said through the host's log (the progress channel is all ABI 1.0 has): a field count
+      // that no w_gen in (0, w_prune) gives is not silently replaced by another.
+      progress.report(got == K
+                          ? ("num_receptive_fields = " + std::to_string(K) + " matched").c_str()
+                          : ("num_receptive_fields = " + std::to_string(K) +
+                             " cannot be matched: no w_gen in (0, w_prune) gives it, kept the "
+                             "closest, " +
+                             std::to_string(got) + " fields")
+                                .c_str(),
+                      1, 1, fit.w_gen);
     } else {
       auto [model, report] = math::fit_lwpr(X, Y, config_.passes, options, [&](int pass, double e) {
         progress.report("pass", pass, config_.passes, e);

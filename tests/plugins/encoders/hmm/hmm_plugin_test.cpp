@@ -119,6 +119,29 @@ TEST(HmmPlugin, BicSelectsAndReportsItsCurve) {
   EXPECT_EQ(enc.info().num_components, best_k);
 }
 
+// bic_range = "auto" scales with the demonstrations: [2, T̄ / 25] within [8, 30]; a K at the top
+// of the range is said (the range may be too narrow) in the model and through the progress log.
+TEST(HmmPlugin, BicRangeScalesWithTheDataAndSaysWhenItChoseItsTop) {
+  auto enc = make("num_states = \"bic\"");
+  std::string last;
+  enc.fit(vite(2), [&](const char* stage, int64_t, int64_t, double) { last = stage; });
+  const auto j = nlohmann::json::parse(enc.inspect());
+  ASSERT_EQ(j["bic"].size(), 7u);  // 201 samples per demonstration: [2, 8]
+  EXPECT_EQ(j["bic"].back()["num_states"], 8);
+  EXPECT_NE(last.find("chose K = " + std::to_string(enc.info().num_components) + " of [2, 8]"),
+            std::string::npos)
+      << last;
+  const bool top = enc.info().num_components == 8;
+  EXPECT_EQ(j["bic_at_range_top"].get<bool>(), top);
+  EXPECT_EQ(last.find("too narrow") != std::string::npos, top) << last;
+  // A narrow range whose top wins says so.
+  auto narrow = make("num_states = \"bic\"\nbic_range = [1, 2]");
+  narrow.fit(vite(2), [&](const char* stage, int64_t, int64_t, double) { last = stage; });
+  if (narrow.info().num_components == 2) {
+    EXPECT_NE(last.find("too narrow"), std::string::npos) << last;
+  }
+}
+
 // The counter sees allocations made inside the plugin (so a zero above means something).
 TEST(HmmPlugin, AllocationCounterSeesThePluginsAllocations) {
   if (!mimic::test::allocation_counting_available())

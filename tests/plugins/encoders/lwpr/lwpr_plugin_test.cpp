@@ -5,6 +5,8 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "encoder_checks.hpp"
 #include "vite_evaluation.hpp"
@@ -25,6 +27,28 @@ TEST(LwprPlugin, MatchesTheTargetNumberOfReceptiveFieldsAsThePaperDid) {
     EXPECT_GT(j["fit"]["w_gen"].get<double>(), 0.0);
     EXPECT_EQ(j["fit"]["nmse"].size(), 10u);  // ten passes, the paper's setting
   }
+}
+
+// A field count no w_gen gives is said, not silently replaced: the fit reports (through the
+// host's progress log) whether num_receptive_fields was matched, and the search's progress.
+TEST(LwprPlugin, SaysWhetherTheFieldCountWasMatched) {
+  auto stages_of = [](int K) {
+    auto enc = mimic::test::make_encoder("lwpr", "num_receptive_fields = " + std::to_string(K));
+    std::vector<std::string> stages;
+    enc.fit(vite(3), [&](const char* stage, int64_t, int64_t, double) { stages.push_back(stage); });
+    return std::make_pair(stages, enc.info().num_components);
+  };
+  const auto [four, got4] = stages_of(4);
+  ASSERT_FALSE(four.empty());
+  EXPECT_EQ(got4, 4);
+  EXPECT_NE(four.back().find("num_receptive_fields = 4 matched"), std::string::npos) << four.back();
+  EXPECT_NE(four.front().find("w_gen search"), std::string::npos) << four.front();
+  const auto [one, got1] = stages_of(1);  // two outputs of VITE-3 keep more than one field
+  ASSERT_FALSE(one.empty());
+  if (got1 != 1)
+    EXPECT_NE(one.back().find("cannot be matched"), std::string::npos) << one.back();
+  else
+    EXPECT_NE(one.back().find("matched"), std::string::npos) << one.back();
 }
 
 TEST(LwprPlugin, StepGivesVelocityPositionAndLikelihood) {
