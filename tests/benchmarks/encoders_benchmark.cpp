@@ -107,6 +107,20 @@ void BM_RetrievalStep(benchmark::State& state) {
 }
 BENCHMARK(BM_RetrievalStep)->Args({4, 7})->Args({10, 14})->Args({4, 2});
 
+// The same with the paper's forward variable and plain GMR (geometric durations, β = 1, no
+// terminal states): what the defaults of issue 10 cost per step.
+void BM_RetrievalStepPaperForward(benchmark::State& state) {
+  const int K = static_cast<int>(state.range(0));
+  const int D = static_cast<int>(state.range(1));
+  time_steps(state, "hmm",
+             hmm_config(K,
+                        "duration = \"geometric\"\nforward_likelihood_scale = 1.0\n"
+                        "convergence = \"none\""),
+             "", D, K);
+  state.SetLabel("K=" + std::to_string(K) + " D=" + std::to_string(D) + ", the paper's");
+}
+BENCHMARK(BM_RetrievalStepPaperForward)->Args({4, 7})->Args({10, 14});
+
 // M4: learning on 3 demonstrations of the paper's length (201 samples each).
 void BM_Learning(benchmark::State& state) {
   const int K = static_cast<int>(state.range(0));

@@ -72,6 +72,7 @@ class HmmEncoder final : public sdk::ModelEncoder<HmmModel> {
 }  // namespace mimic::hmm
 
 MIMIC_EXPORT_ENCODER(
-    mimic::hmm::HmmEncoder, "hmm", "1.0.0",
-    "HMM over [x, xdot] + GMR with forward-variable weights (Calinon et al., Sec. II)",
+    mimic::hmm::HmmEncoder, "hmm", "1.1.0",
+    "HMM over [x, xdot] + GMR with forward-variable weights (Calinon et al., Sec. II), ending at "
+    "rest at the demonstrations' end",
     mimic::hmm::params())

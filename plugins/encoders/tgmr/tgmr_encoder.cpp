@@ -65,7 +65,7 @@ class TgmrEncoder final : public sdk::ModelEncoder<TgmrModel> {
 
 }  // namespace mimic::tgmr
 
-MIMIC_EXPORT_ENCODER(mimic::tgmr::TgmrEncoder, "tgmr", "1.0.0",
+MIMIC_EXPORT_ENCODER(mimic::tgmr::TgmrEncoder, "tgmr", "1.1.0",
                      "Time-dependent GMR: DTW-aligned demos, GMM on [t, x, xdot], GMR given t "
                      "(Calinon et al. [12], Sec. III-B)",
                      mimic::tgmr::params())
