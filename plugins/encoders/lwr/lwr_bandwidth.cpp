@@ -58,9 +58,23 @@ struct HeldOut {
   }
 
   bool operator()(double const* const* parameters, double* residuals) const {
-    const Eigen::Map<const Eigen::VectorXd> log_b(parameters[0], model->dim);
-    evaluate(log_b.array().exp().matrix().cwiseProduct(sigma_x), residuals);
+    const Eigen::Map<const Eigen::VectorXd> u(parameters[0], model->dim);
+    evaluate(widths(u, sigma_x), residuals);
     return true;
+  }
+
+  /// The widths of unconstrained parameters u: log(b_d) = mid + half tanh(u_d), so b stays in
+  /// [0.01, 10] standard deviations without bounds in the solver (bounds made Ceres evaluate
+  /// the Jacobian about seven times per iteration).
+  static Eigen::VectorXd widths(const Eigen::VectorXd& u, const Eigen::VectorXd& sigma) {
+    const double lo = std::log(0.01), hi = std::log(10.0);
+    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    return (mid + half * u.array().tanh()).exp().matrix().cwiseProduct(sigma);
+  }
+  static Eigen::VectorXd parameters_of(const Eigen::VectorXd& log_b) {
+    const double lo = std::log(0.01), hi = std::log(10.0);
+    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    return ((log_b.array() - mid) / half).max(-1 + 1e-9).min(1 - 1e-9).atanh().matrix();
   }
 };
 
@@ -82,7 +96,27 @@ double held_out_error(const LwrModel& m, const LwrConfig& c, const Eigen::Vector
   return std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
 }
 
-void fit_bandwidth(LwrModel& m, const LwrConfig& c) {
+namespace {
+
+/// Reports each Ceres iteration through the host's progress log.
+class ProgressCallback final : public ceres::IterationCallback {
+ public:
+  ProgressCallback(const std::function<void(int, int, double)>& report, int max_iterations)
+      : report_(report), max_(max_iterations) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    report_(s.iteration, max_, std::sqrt(2.0 * s.cost));
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::function<void(int, int, double)>& report_;
+  int max_;
+};
+
+}  // namespace
+
+void fit_bandwidth(LwrModel& m, const LwrConfig& c,
+                   const std::function<void(int, int, double)>& progress) {
   const int D = m.dim;
   auto* functor = new HeldOut(m, c);
   const Eigen::VectorXd sigma = functor->sigma_x;
@@ -90,34 +124,36 @@ void fit_bandwidth(LwrModel& m, const LwrConfig& c) {
   auto* cost = new ceres::DynamicNumericDiffCostFunction<HeldOut, ceres::FORWARD>(functor);
   cost->AddParameterBlock(D);
   cost->SetNumResiduals(residuals);
-  Eigen::VectorXd log_b = Eigen::VectorXd::Constant(D, std::log(c.bandwidth));
-  const Eigen::VectorXd start = log_b;
+  const Eigen::VectorXd start_widths =
+      Eigen::VectorXd::Constant(D, c.bandwidth).cwiseProduct(sigma);
+  Eigen::VectorXd u = HeldOut::parameters_of(Eigen::VectorXd::Constant(D, std::log(c.bandwidth)));
   ceres::Problem problem;
-  problem.AddResidualBlock(cost, nullptr, log_b.data());
-  for (int d = 0; d < D; ++d) {
-    problem.SetParameterLowerBound(log_b.data(), d, std::log(0.01));
-    problem.SetParameterUpperBound(log_b.data(), d, std::log(10.0));
-  }
+  problem.AddResidualBlock(cost, nullptr, u.data());
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = 30;
+  options.function_tolerance = 1e-4;  // relative, of the held-out cost
   options.logging_type = ceres::SILENT;
   options.num_threads = 1;
+  if (progress)
+    options.callbacks.push_back(new ProgressCallback(progress, options.max_num_iterations));
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  for (auto* cb : options.callbacks) delete cb;
   m.fit.fitted = true;
   m.fit.cross_validation = c.cross_validation == CrossValidation::leave_one_demo_out
                                ? "leave_one_demo_out"
                                : "leave_one_out";
   m.fit.iterations = static_cast<int>(summary.iterations.size());
-  m.fit.initial_error = held_out_error(m, c, start.array().exp().matrix().cwiseProduct(sigma));
-  m.fit.final_error = held_out_error(m, c, log_b.array().exp().matrix().cwiseProduct(sigma));
-  if (!summary.IsSolutionUsable() || !log_b.allFinite() ||
+  m.fit.initial_error = held_out_error(m, c, start_widths);
+  Eigen::VectorXd fitted = HeldOut::widths(u, sigma);
+  m.fit.final_error = held_out_error(m, c, fitted);
+  if (!summary.IsSolutionUsable() || !fitted.allFinite() ||
       !(m.fit.final_error <= m.fit.initial_error)) {
-    log_b = start;  // keep the start if the fit did not improve it
+    fitted = start_widths;  // keep the start if the fit did not improve it
     m.fit.final_error = m.fit.initial_error;
   }
-  m.bandwidth = log_b.array().exp().matrix().cwiseProduct(sigma);
+  m.bandwidth = fitted;
 }
 
 }  // namespace mimic::lwr

@@ -8,6 +8,8 @@
 // differences cost D + 1 evaluations per iteration instead of 2D + 1).
 #pragma once
 
+#include <functional>
+
 #include "lwr_config.hpp"
 #include "lwr_model.hpp"
 
@@ -20,6 +22,8 @@ Eigen::VectorXd position_scale(const LwrModel& m);
 double held_out_error(const LwrModel& m, const LwrConfig& c, const Eigen::VectorXd& h);
 
 /// Fits m.bandwidth from c.bandwidth (the start) and records the fit in m.fit.
-void fit_bandwidth(LwrModel& m, const LwrConfig& c);
+/// progress(iteration, max_iterations, held-out cost) after every solver iteration (may be empty).
+void fit_bandwidth(LwrModel& m, const LwrConfig& c,
+                   const std::function<void(int, int, double)>& progress = {});
 
 }  // namespace mimic::lwr

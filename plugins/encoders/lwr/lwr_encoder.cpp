@@ -34,9 +34,10 @@ class LwrEncoder final : public sdk::ModelEncoder<LwrModel> {
     m.demo_first.push_back(first);
     m.bandwidth = config_.bandwidth * position_scale(m);
     if (config_.fit_bandwidth) {
-      progress.report("bandwidth", 0, 1, 0.0);
-      fit_bandwidth(m, config_);
-      progress.report("bandwidth", 1, 1, m.fit.final_error);
+      fit_bandwidth(m, config_, [&](int iteration, int max_iterations, double cost) {
+        progress.report("bandwidth fit (Ceres iteration)", iteration, max_iterations, cost);
+      });
+      progress.report("bandwidth fit done (held-out error)", 1, 1, m.fit.final_error);
     }
     m.workspace = sdk::workspace_box(config_.box, demos);
     m.log_likelihood_min = likelihood_min(m);

@@ -46,16 +46,23 @@ LocalRegression::Result LocalRegression::predict(const Eigen::Ref<const Eigen::V
   b_.setZero();
   x_hat.setZero();
   double total = 0.0;
+  // w < 1e-12 beyond d² - d²_min = -2 ln 1e-12: those samples are skipped before exp.
+  constexpr double kFar = 55.262;
+  const double* vel = velocities_->data();
+  const double* pos = positions_->data();
   for (Eigen::Index n = 0; n < N_; ++n) {
     if (n >= exclude_first && n < exclude_last) continue;
-    const double w = std::exp(-0.5 * (d2_(n) - d2_min));  // relative to the closest sample
-    if (w < 1e-12) continue;
+    const double rel = d2_(n) - d2_min;
+    if (rel > kFar) continue;
+    const double w = std::exp(-0.5 * rel);  // relative to the closest sample
     v_(0) = 1.0;
     v_.tail(D_) = scaled_.col(n) - query_;  // z_n = (x_n - x) ./ h
-    for (int j = 0; j <= D_; ++j)
-      for (int i = j; i <= D_; ++i) A_(i, j) += w * v_(i) * v_(j);  // lower triangle
-    b_.noalias() += w * v_ * velocities_->col(n).transpose();
-    x_hat.noalias() += w * positions_->col(n);
+    for (int j = 0; j <= D_; ++j) {
+      const double wv = w * v_(j);
+      for (int i = j; i <= D_; ++i) A_(i, j) += wv * v_(i);           // lower triangle
+      for (int d = 0; d < D_; ++d) b_(j, d) += wv * vel[n * D_ + d];  // Σ w z_n ẋ_nᵀ
+    }
+    for (int d = 0; d < D_; ++d) x_hat(d) += w * pos[n * D_ + d];
     total += w;
   }
   x_hat /= total;

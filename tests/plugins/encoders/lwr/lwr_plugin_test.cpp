@@ -48,6 +48,17 @@ TEST(LwrPlugin, IsExactOnLinearData) {
   }
 }
 
+// The width fit is long work: it reports every Ceres iteration and its result through the
+// host's progress log.
+TEST(LwrPlugin, BandwidthFitReportsItsProgress) {
+  auto enc = mimic::test::make_encoder("lwr", "bandwidth = \"fit\"");
+  std::vector<std::string> stages;
+  enc.fit(vite(3), [&](const char* stage, int64_t, int64_t, double) { stages.push_back(stage); });
+  ASSERT_GE(stages.size(), 2u);
+  EXPECT_NE(stages.front().find("Ceres iteration"), std::string::npos) << stages.front();
+  EXPECT_NE(stages.back().find("bandwidth fit done"), std::string::npos) << stages.back();
+}
+
 TEST(LwrPlugin, FittedBandwidthLowersTheHeldOutError) {
   for (const char* cv : {"leave_one_demo_out", "leave_one_out"}) {
     SCOPED_TRACE(cv);
