@@ -32,10 +32,11 @@ StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seco
 
 double gaussian_hazard(double tau, double mean, double stddev) noexcept {
   const double z = (tau - mean) / stddev;
-  if (z > 5.0) {
-    // Q(z) / φ(z) = 1/z - 1/z³ + 3/z⁵ - ..., the Mills ratio's asymptotic series.
+  if (z > 20.0) {
+    // Q(z) / φ(z) = 1/z - 1/z³ + 3/z⁵ - 15/z⁷ + ..., the Mills ratio's asymptotic series (below
+    // z = 20 erfc is exact to double precision; φ and Q underflow past z ≈ 37).
     const double iz2 = 1.0 / (z * z);
-    return z / (stddev * (1.0 - iz2 + 3.0 * iz2 * iz2));
+    return z / (stddev * (1.0 - iz2 + 3.0 * iz2 * iz2 - 15.0 * iz2 * iz2 * iz2));
   }
   const double phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
   const double Q = 0.5 * std::erfc(z / std::numbers::sqrt2);

@@ -68,6 +68,9 @@ TerminalSystem terminal_system(const Gaussian& state, const Eigen::VectorXd& goa
   t.gaussian.covariance.topRightCorner(D, D) = (t.A * Sxx).transpose();
   Eigen::MatrixXd vv = t.A * Sxx * t.A.transpose() + conditional;
   t.gaussian.covariance.bottomRightCorner(D, D) = 0.5 * (vv + vv.transpose());
+  if (!t.gaussian.mean.allFinite() || !t.gaussian.covariance.allFinite())
+    throw Error("terminal_system: the anchored state's Gaussian is not finite (rate too high?)",
+                ErrorKind::numeric);
   return t;
 }
 

@@ -75,13 +75,13 @@ doc = "L_min of Eq. (4) over a box W. paper: min over i and x of log N(x; μ_i^x
 type = "string"
 default = "terminal"
 choices = ["terminal", "none", "all_states", "lyapunov"]
-doc = "How the reproduction ends. terminal: every state in which at least half a demonstration ends gets the linear system of Eq. (2) with its equilibrium at the demonstrations' mean end point g, ẋ̂ = A*(x - g) (the state's least-squares regression through g, its symmetric part made negative definite as in SEDS), and x̂ = g + A*⁻¹ ẋ̂, so that once the forward variable is in those states the robot comes to rest at g; all_states: the same for every state (SEDS's stability constraints, Khansari-Zadeh & Billard 2011, imposed on the fitted states: globally stable whatever the weights, but every state then heads for g); lyapunov: ẋ̂ corrected online so that V = ||x - g||² decreases at least at 2 terminal_rate / T (CLF-DM, Khansari-Zadeh & Billard 2014, with a quadratic V); none: the paper's plain GMR, whose last state keeps its mean velocity at the goal"
+doc = "How the reproduction ends. terminal: every state in which at least half a demonstration ends gets the linear system of Eq. (2) with its equilibrium at the demonstrations' mean end point g, ẋ̂ = A*(x - g) (the state's least-squares regression through g, its symmetric part made negative definite as in SEDS), and x̂ = g + A*⁻¹ ẋ̂, so that once the forward variable is in those states the robot comes to rest at g; all_states: the same for every state (SEDS's stability constraints, Khansari-Zadeh & Billard 2011, imposed on the fitted states: globally stable whatever the weights, but every state then heads for g); lyapunov: ẋ̂ corrected online so that V = ||x - g||² decreases at least at 2 terminal_rate / T under ẋ = ẋ̂ (CLF-DM, Khansari-Zadeh & Billard 2014, with a quadratic V; the position target is not corrected, so with adaptive_pd its pull can hold the robot short of g); none: the paper's plain GMR, whose last state keeps its mean velocity at the goal"
 
 [terminal_rate]
 type = "float"
 default = 4.0
 min = 0.0
-doc = "With convergence = \"terminal\": the terminal states contract towards g at least at terminal_rate / T (T the demonstrations' mean duration), so an error shrinks by at least e^terminal_rate over one demonstration's duration (4: by 55x), whatever the time scale of the data"
+doc = "With convergence = \"terminal\" or \"all_states\": the anchored states contract towards g at least at terminal_rate / T (with \"lyapunov\": the decay rate of V) (T the demonstrations' mean duration), so an error shrinks by at least e^terminal_rate over one demonstration's duration (4: by 55x), whatever the time scale of the data"
 
 [forward_likelihood_scale]
 type = "float|string"
@@ -118,14 +118,13 @@ HmmConfig parse_config(const sdk::Config& c) {
       throw Error(c.qualified("num_states") + ": expected 1..1000, got " + std::to_string(k));
     h.num_states = static_cast<int>(k);
   }
-  if (c.is_string("bic_range")) {
-    if (c.get_string("bic_range", "") != "auto")
+  if (!c.has("bic_range") || c.is_string("bic_range")) {
+    if (c.get_string("bic_range", "auto") != "auto")
       throw Error(c.qualified("bic_range") + ": expected [min, max] or \"auto\"");
     h.bic_min = 2;
     h.bic_max = kAutoBicMax;
   } else {
-    const std::vector<double> range =
-        c.has("bic_range") ? c.get_doubles("bic_range") : std::vector<double>{2, 8};
+    const std::vector<double> range = c.get_doubles("bic_range");
     if (range.size() != 2 || range[0] < 1 || range[1] < range[0] || range[1] > 1000 ||
         range[0] != static_cast<int>(range[0]) || range[1] != static_cast<int>(range[1]))
       throw Error(c.qualified("bic_range") +
@@ -179,8 +178,8 @@ HmmConfig parse_config(const sdk::Config& c) {
   h.terminal_rate = c.get_double("terminal_rate", 4.0);
   if (!(h.terminal_rate >= 0))
     throw Error(c.qualified("terminal_rate") + ": expected a number >= 0");
-  if (c.is_string("forward_likelihood_scale")) {
-    if (c.get_string("forward_likelihood_scale", "") != "per_state")
+  if (!c.has("forward_likelihood_scale") || c.is_string("forward_likelihood_scale")) {
+    if (c.get_string("forward_likelihood_scale", "per_state") != "per_state")
       throw Error(c.qualified("forward_likelihood_scale") +
                   ": expected a number in [0, 1] or \"per_state\"");
     h.forward_likelihood_scale = kPerStateScale;

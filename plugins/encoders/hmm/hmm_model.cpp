@@ -89,14 +89,17 @@ HmmModel model_from_json(const nlohmann::json& j) {
   if ((m.end_occupancy.array() < 0).any() || std::abs(m.end_occupancy.sum() - 1.0) > 1e-6)
     throw Error("model: \"end_occupancy\" must be a probability vector", ErrorKind::io);
   if (!end.contains("num_demos") || !end["num_demos"].is_number_integer() ||
-      end["num_demos"].get<int>() < 1)
-    throw Error("model: end.num_demos must be an integer >= 1", ErrorKind::io);
+      end["num_demos"].get<int64_t>() < 1 || end["num_demos"].get<int64_t>() > 1000000000)
+    throw Error("model: end.num_demos must be an integer in [1, 1e9]", ErrorKind::io);
   m.num_demos = end["num_demos"].get<int>();
   if (!end.contains("mean_duration") || !end["mean_duration"].is_number() ||
       !(end["mean_duration"].get<double>() > 0) ||
       !std::isfinite(end["mean_duration"].get<double>()))
     throw Error("model: end.mean_duration must be a number > 0", ErrorKind::io);
   m.mean_duration = end["mean_duration"].get<double>();
+  // The forward variable's β = K / T̄ reads the sample count: it is part of the model here.
+  if (m.num_samples < m.num_demos)
+    throw Error("model: fit.num_samples must be an integer >= end.num_demos", ErrorKind::io);
   if (!j.contains("durations") || !j["durations"].is_object())
     throw Error("model: no \"durations\" object (the states' durations)", ErrorKind::io);
   m.durations.mean = json_vector(j["durations"], "mean", K);

@@ -162,7 +162,11 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   velocity_given_position_.input_log_densities(x_, log_b_, ws_v_);
   if (config_.weights == Weights::forward) {
     // The observation term of the forward variable, scaled by β against the transitions.
-    log_b_scaled_ = forward_likelihood_scale_ * log_b_;
+    // (β = 0 would make 0 · (-inf) a NaN where a density underflows: the transitions alone.)
+    if (forward_likelihood_scale_ > 0)
+      log_b_scaled_ = forward_likelihood_scale_ * log_b_;
+    else
+      log_b_scaled_.setZero();
     const auto update = filter_.update(log_b_scaled_, dt);
     if (update.used_fallback) ++fallbacks_;
     h_ = filter_.h();

@@ -11,7 +11,8 @@
 // target is the point of that system with the velocity the target is read at,
 // x̂_i = g + A*_i⁻¹ u (u = ẋ̂, ẋ or 0 for the three target readings). Where the weights sit on
 // terminal states the goal is then an equilibrium with zero velocity and zero position error,
-// whatever κP: ẋ̂(g) = 0 and x̂(g) = g.
+// whatever κP: ẋ̂(g) = 0 and x̂(g) = g. (The position covariance stays the GMR's.)
+// The forward variable reads N(x)^β (forward_likelihood_scale), its spatial fallback too.
 // Everything is precomputed at construction; step() does not allocate.
 #pragma once
 

@@ -17,7 +17,7 @@ struct TgmrConfig {
   AlignmentOptions alignment;
   sdk::WorkspaceParams box;    ///< W of Eq. (4)
   bool hold_at_end = true;     ///< after_end: t stays at the duration T
-  double terminal_rate = 4.0;  ///< then ẋ̂ = -(terminal_rate / T)(x - x̂(T))
+  double terminal_rate = 4.0;  ///< then x̂ = g, ẋ̂ = -(terminal_rate / T)(x - g)
 };
 
 /// Reads and checks the configuration; errors name the key.

@@ -25,7 +25,7 @@ double numerical_hazard(double tau, double mean, double sd) {
 }  // namespace
 
 TEST(StateDuration, HazardIsTheGaussianSurvivalsLogDerivative) {
-  for (double z : {-3.0, -1.0, 0.0, 1.0, 2.5, 4.9}) {
+  for (double z : {-3.0, -1.0, 0.0, 1.0, 2.5, 4.9, 12.0, 19.0}) {
     const double tau = 2.0 + 0.5 * z;
     EXPECT_NEAR(gaussian_hazard(tau, 2.0, 0.5), numerical_hazard(tau, 2.0, 0.5),
                 1e-5 * numerical_hazard(tau, 2.0, 0.5))
@@ -34,9 +34,9 @@ TEST(StateDuration, HazardIsTheGaussianSurvivalsLogDerivative) {
 }
 
 TEST(StateDuration, HazardIsContinuousAtTheAsymptoticSwitchAndGrowsWithoutBound) {
-  const double below = gaussian_hazard(2.0 + 0.5 * (5.0 - 1e-9), 2.0, 0.5);
-  const double above = gaussian_hazard(2.0 + 0.5 * (5.0 + 1e-9), 2.0, 0.5);
-  EXPECT_NEAR(below, above, 1e-3 * below);
+  const double below = gaussian_hazard(2.0 + 0.5 * (20.0 - 1e-9), 2.0, 0.5);
+  const double above = gaussian_hazard(2.0 + 0.5 * (20.0 + 1e-9), 2.0, 0.5);
+  EXPECT_NEAR(below, above, 1e-8 * below);  // the series truncated after 15/z⁷: about 105/z⁸
   EXPECT_GT(gaussian_hazard(2.0 + 0.5 * 40, 2.0, 0.5), 70.0);  // ≈ z / σ = 80
   EXPECT_TRUE(std::isfinite(gaussian_hazard(1e6, 2.0, 0.5)));
   EXPECT_LT(gaussian_hazard(0.0, 2.0, 0.5), 1e-3);  // well before μ: almost no pressure

@@ -137,9 +137,15 @@ TEST(HmmPlugin, BicRangeScalesWithTheDataAndSaysWhenItChoseItsTop) {
   // A narrow range whose top wins says so.
   auto narrow = make("num_states = \"bic\"\nbic_range = [1, 2]");
   narrow.fit(vite(2), [&](const char* stage, int64_t, int64_t, double) { last = stage; });
-  if (narrow.info().num_components == 2) {
-    EXPECT_NE(last.find("too narrow"), std::string::npos) << last;
-  }
+  EXPECT_EQ(last.find("too narrow") != std::string::npos, narrow.info().num_components == 2)
+      << last;
+  // Longer demonstrations, a wider range: 8 keypoints give 401 samples each, [2, 16].
+  mimic::ViteOptions o;
+  o.dims = 2;
+  o.keypoints = 8;
+  auto longer = make("num_states = \"bic\"");
+  longer.fit(mimic::generate_vite(o));
+  EXPECT_EQ(nlohmann::json::parse(longer.inspect())["bic"].size(), 15u);
 }
 
 // The counter sees allocations made inside the plugin (so a zero above means something).

@@ -45,10 +45,8 @@ TEST(LwprPlugin, SaysWhetherTheFieldCountWasMatched) {
   EXPECT_NE(four.front().find("w_gen search"), std::string::npos) << four.front();
   const auto [one, got1] = stages_of(1);  // two outputs of VITE-3 keep more than one field
   ASSERT_FALSE(one.empty());
-  if (got1 != 1)
-    EXPECT_NE(one.back().find("cannot be matched"), std::string::npos) << one.back();
-  else
-    EXPECT_NE(one.back().find("matched"), std::string::npos) << one.back();
+  EXPECT_EQ(one.back().find("cannot be matched") != std::string::npos, got1 != 1) << one.back();
+  EXPECT_EQ(one.back().find("= 1 matched") != std::string::npos, got1 == 1) << one.back();
 }
 
 TEST(LwprPlugin, StepGivesVelocityPositionAndLikelihood) {
