@@ -32,6 +32,18 @@ struct DemoSet {
     for (const auto& d : demos) n += d.length();
     return n;
   }
+  /// The demonstrations' mean end point (D): where the motion is to come to rest.
+  Eigen::VectorXd mean_end() const {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(dim());
+    for (const auto& d : demos) g += d.position.rightCols(1);
+    return empty() ? g : Eigen::VectorXd(g / static_cast<double>(size()));
+  }
+  /// The demonstrations' mean duration t_T - t_1 (s).
+  double mean_duration() const {
+    double T = 0.0;
+    for (const auto& d : demos) T += d.t(d.t.size() - 1) - d.t(0);
+    return empty() ? 0.0 : T / static_cast<double>(size());
+  }
   /// Every demonstrated position side by side, D x N, demonstration after demonstration.
   Eigen::MatrixXd all_positions() const { return stacked(&Demonstration::position); }
   /// Every demonstrated velocity side by side, D x N.

@@ -22,6 +22,12 @@ inline double distance_to_demonstrations(const DemoSet& demos, const Eigen::Vect
   return nearest;
 }
 
+/// The largest side of the demonstrations' bounding box: the scale of "near the end".
+inline double extent(const DemoSet& demos) {
+  const Eigen::MatrixXd all = demos.all_positions();
+  return (all.rowwise().maxCoeff() - all.rowwise().minCoeff()).maxCoeff();
+}
+
 /// The width of the demonstrated path: the largest distance from a sample of one demonstration
 /// to the nearest sample of another. A point closer than this to some demonstrated sample is
 /// as much "on the path" as the demonstrations are on each other's.

@@ -22,7 +22,9 @@
 
 #include "core/data/mat_loader.hpp"
 #include "core/eval/dtw.hpp"
+#include "core/runtime/data_source.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "demo_path.hpp"
 #include "plugins.hpp"
 
 namespace mimic::test {
@@ -53,14 +55,6 @@ struct Rollout {
   double arrival = 0;
 };
 
-inline double median_interval(const DemoSet& s) {
-  std::vector<double> d;
-  for (const auto& demo : s.demos)
-    for (Eigen::Index k = 1; k < demo.t.size(); ++k) d.push_back(demo.t(k) - demo.t(k - 1));
-  std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-  return d[d.size() / 2];
-}
-
 /// Fits `c` on `train` and rolls out from every demonstration of `test`.
 inline std::vector<Rollout> held_out_rollouts(const RealDataCase& c, const DemoSet& train,
                                               const DemoSet& test, const std::string& shape,
@@ -72,14 +66,11 @@ inline std::vector<Rollout> held_out_rollouts(const RealDataCase& c, const DemoS
   encoder.fit(train);
   const int K = encoder.info().num_components;
 
-  Eigen::VectorXd goal = Eigen::VectorXd::Zero(train.dim());
-  for (const auto& d : train.demos) goal += d.position.rightCols(1);
-  goal /= static_cast<double>(train.size());
-  const Eigen::MatrixXd all = train.all_positions();
-  const double extent = (all.rowwise().maxCoeff() - all.rowwise().minCoeff()).maxCoeff();
+  const Eigen::VectorXd goal = train.mean_end();
+  const double scale = extent(train);
 
   ReproductionOptions o;
-  o.dt = median_interval(train);
+  o.dt = median_sample_interval(train);  // the host's reproduction.dt = "data"
   Eigen::Index longest = 0;
   for (const auto& d : test.demos) longest = std::max(longest, d.length());
   o.steps = static_cast<int64_t>(c.duration_factor * static_cast<double>(longest));
@@ -93,7 +84,7 @@ inline std::vector<Rollout> held_out_rollouts(const RealDataCase& c, const DemoS
     Rollout r;
     r.shape = shape;
     r.test_demo = test_indices[a];
-    r.extent = extent;
+    r.extent = scale;
     r.num_components = K;
     r.end_distance = (x.rightCols(1) - goal).norm();
     r.end_speed = attempts[a].velocity.rightCols(1).norm();
@@ -101,11 +92,11 @@ inline std::vector<Rollout> held_out_rollouts(const RealDataCase& c, const DemoS
     r.dtwd = w.cost;
     Eigen::Index reached = 0;
     for (const auto& [i, j] : w.path)
-      if ((x.col(i) - demo.col(j)).norm() < 0.05 * extent) reached = std::max(reached, j);
+      if ((x.col(i) - demo.col(j)).norm() < 0.05 * scale) reached = std::max(reached, j);
     r.progress = static_cast<double>(reached + 1) / static_cast<double>(demo.cols());
     r.arrival = INFINITY;
     for (Eigen::Index k = 0; k < x.cols(); ++k)
-      if ((x.col(k) - goal).norm() < 0.05 * extent) {
+      if ((x.col(k) - goal).norm() < 0.05 * scale) {
         r.arrival = static_cast<double>(k) / static_cast<double>(demo.cols());
         break;
       }

@@ -16,6 +16,7 @@
 #include "core/data/vite.hpp"
 #include "core/eval/metrics.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "demo_path.hpp"
 #include "plugins.hpp"
 
 namespace mimic::test {
@@ -85,13 +86,11 @@ inline ViteScores evaluate_on_vite(const ViteCase& c, int first_seed, int last_s
     const double spread1 = demos_spread(positions, metric_m1);
     const double spread2 = demos_spread(positions, metric_m2);
     const double jerk = mean_demo_jerk(positions, vo.dt);
-    const Eigen::MatrixXd all = demos.all_positions();
-    const double extent = (all.rowwise().maxCoeff() - all.rowwise().minCoeff()).maxCoeff();
-    Eigen::VectorXd end = Eigen::VectorXd::Zero(c.dims);
-    for (const auto& p : positions) end += p.rightCols(1) / static_cast<double>(positions.size());
+    const double scale = extent(demos);
+    const Eigen::VectorXd end = demos.mean_end();
     for (const auto& a : reproduce(encoder, controller, robot, o)) {
-      scores.end_distance.push_back((a.position.rightCols(1) - end).norm() / extent);
-      scores.end_speed.push_back(a.velocity.rightCols(1).norm() / extent);
+      scores.end_distance.push_back((a.position.rightCols(1) - end).norm() / scale);
+      scores.end_speed.push_back(a.velocity.rightCols(1).norm() / scale);
       scores.m1.push_back(metric_m1(a.position, positions) / spread1);
       scores.m2.push_back(metric_m2(a.position, positions) / spread2);
       scores.m3.push_back(metric_m3(a.position, vo.dt) / jerk);

@@ -107,14 +107,8 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
     m.end_occupancy(m.num_states() - 1) = 1.0;
   m.end_occupancy /= m.end_occupancy.sum();
   m.num_demos = static_cast<int>(demos.size());
-  m.goal = Eigen::VectorXd::Zero(m.dim);
-  m.mean_duration = 0.0;
-  for (const auto& d : demos.demos) {
-    m.goal += d.position.rightCols(1);
-    m.mean_duration += d.t(d.t.size() - 1) - d.t(0);
-  }
-  m.goal /= static_cast<double>(demos.size());
-  m.mean_duration /= static_cast<double>(demos.size());
+  m.goal = demos.mean_end();
+  m.mean_duration = demos.mean_duration();
 
   // W of Eq. (4).
   m.workspace = sdk::workspace_box(config.box, demos);

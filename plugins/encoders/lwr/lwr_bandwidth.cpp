@@ -67,15 +67,14 @@ struct HeldOut {
   /// [0.01, 10] standard deviations without bounds in the solver (bounds made Ceres evaluate
   /// the Jacobian about seven times per iteration).
   static Eigen::VectorXd widths(const Eigen::VectorXd& u, const Eigen::VectorXd& sigma) {
-    const double lo = std::log(0.01), hi = std::log(10.0);
-    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    return (mid + half * u.array().tanh()).exp().matrix().cwiseProduct(sigma);
+    return (kLogMid + kLogHalf * u.array().tanh()).exp().matrix().cwiseProduct(sigma);
   }
   static Eigen::VectorXd parameters_of(const Eigen::VectorXd& log_b) {
-    const double lo = std::log(0.01), hi = std::log(10.0);
-    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    return ((log_b.array() - mid) / half).max(-1 + 1e-9).min(1 - 1e-9).atanh().matrix();
+    return ((log_b.array() - kLogMid) / kLogHalf).max(-1 + 1e-9).min(1 - 1e-9).atanh().matrix();
   }
+  // log 0.01 and log 10: the centre and half-width of the range of log b.
+  static constexpr double kLogMid = 0.5 * (-4.605170185988091 + 2.302585092994046);
+  static constexpr double kLogHalf = 0.5 * (2.302585092994046 + 4.605170185988091);
 };
 
 }  // namespace

@@ -20,8 +20,7 @@ TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::P
   m.reference = alignment.reference;
   const Eigen::VectorXd& t = alignment.aligned.demos.front().t;
   m.duration = t(t.size() - 1) - t(0);
-  m.goal = Eigen::VectorXd::Zero(m.dim);
-  for (const auto& d : demos.demos) m.goal += d.position.rightCols(1) / double(demos.size());
+  m.goal = demos.mean_end();
   const Eigen::Index T = t.size();
   const auto M = static_cast<Eigen::Index>(alignment.aligned.size());
   if (M * T < config.em.num_states)

@@ -40,8 +40,7 @@ Retrieval::Retrieval(const TgmrModel& m, bool hold_at_end, double terminal_rate)
       duration_(m.duration),
       hold_at_end_(hold_at_end),
       approach_rate_(m.duration > 0 ? terminal_rate / m.duration : 0.0),
-      goal_(m.goal),
-      x_(Eigen::VectorXd::Zero(m.dim)) {
+      goal_(m.goal) {
   table_t_ = Eigen::VectorXd::LinSpaced(kTableSize, 0.0, m.duration);
   table_min_.resize(kTableSize);
   for (int g = 0; g < kTableSize; ++g) {
@@ -73,7 +72,6 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   using sdk::fail;
   if (const mimic_status s = sdk::read_position(now, out, D_, diff_, "tgmr", err); s != MIMIC_OK)
     return s;
-  x_ = diff_;
 
   const bool held = hold_at_end_ && t_ >= duration_;
   const double t = held ? duration_ : t_;
@@ -82,11 +80,11 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   llt_.compute(cov_x_);
   if (llt_.info() != Eigen::Success || !out_.allFinite())
     return fail(err, MIMIC_E_NUMERIC, "tgmr", "step: GMR produced a non-finite or singular target");
-  diff_ -= out_.head(D_);  // x - x̂(t)
   if (held) {  // x̂ = g, ẋ̂ = -(terminal_rate / T)(x - g): a first-order approach to the end
     out_.head(D_) = goal_;
-    out_.tail(D_).noalias() = -approach_rate_ * (x_ - goal_);
+    out_.tail(D_).noalias() = -approach_rate_ * (diff_ - goal_);
   }
+  diff_ -= out_.head(D_);  // x - x̂
   llt_.matrixL().solveInPlace(diff_);
   double log_det = 0.0;
   for (int d = 0; d < D_; ++d) log_det += 2.0 * std::log(llt_.matrixLLT()(d, d));

@@ -8,7 +8,8 @@
 // ẋ̂ = -(terminal_rate / T)(x - g): a frozen time has no velocity of its own, and the first-order
 // approach brings the robot to rest at the end even where the adaptive stiffness of Eq. (4) is
 // near zero. (x̂(T) itself, GMR at the edge of the trained range, lies up to 7 % of the extent
-// from the demonstrations' end on 7-D VITE data.) L(x) keeps the conditional Gaussian at T.
+// from the demonstrations' end on 7-D VITE data.) L(x) is then read against g with the
+// conditional covariance at T, so κP too vanishes at the goal.
 //
 // Log-likelihood for the adaptive stiffness of Eq. (4) (documented choice; the paper only says
 // TGMR uses the same controller): the conditional Gaussian of x given t,
@@ -56,8 +57,8 @@ class Retrieval {
   double t_ = 0.0;
   double duration_;
   bool hold_at_end_;
-  double approach_rate_;      ///< terminal_rate / T (1/s)
-  Eigen::VectorXd goal_, x_;  ///< D
+  double approach_rate_;  ///< terminal_rate / T (1/s)
+  Eigen::VectorXd goal_;  ///< D
 };
 
 }  // namespace mimic::tgmr
