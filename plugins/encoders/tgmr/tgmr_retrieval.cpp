@@ -41,6 +41,9 @@ Retrieval::Retrieval(const TgmrModel& m, bool hold_at_end, double terminal_rate)
       hold_at_end_(hold_at_end),
       approach_rate_(m.duration > 0 ? terminal_rate / m.duration : 0.0),
       goal_(m.goal) {
+  // An LLT constructed with a size leaves its status unset, and the retrieval is moved into
+  // place (which copies it): factor once so that every member is initialised.
+  llt_.compute(Eigen::MatrixXd::Identity(D_, D_));
   table_t_ = Eigen::VectorXd::LinSpaced(kTableSize, 0.0, m.duration);
   table_min_.resize(kTableSize);
   for (int g = 0; g < kTableSize; ++g) {
