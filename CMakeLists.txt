@@ -1,7 +1,7 @@
 # mimic: learning and reproducing gestures by imitation with HMM + GMR dynamical systems
 # (Calinon et al.). One host, plugins through a plain C ABI. See README.md.
 cmake_minimum_required(VERSION 3.25)
-project(mimic VERSION 0.1.0 LANGUAGES C CXX)
+project(mimic VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

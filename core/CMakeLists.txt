@@ -24,6 +24,7 @@ mimic_core_library(mimic_runtime DIR runtime
   LIBRARIES mimic_sdk mimic_eval mimic_data Boost::filesystem ${CMAKE_DL_LIBS} spdlog::spdlog
             nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(mimic_runtime PRIVATE
+  MIMIC_VERSION="${PROJECT_VERSION}"
   MIMIC_BUILD_DIR="${CMAKE_BINARY_DIR}"
   MIMIC_BUILD_PLUGIN_DIR="${MIMIC_BUILD_PLUGIN_DIR}"
   MIMIC_INSTALL_PLUGIN_DIR="${MIMIC_INSTALL_PLUGIN_DIR}")

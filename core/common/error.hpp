@@ -14,7 +14,8 @@ enum class ErrorKind {
   numeric = 3,
   io = 4,
   unsupported = 5,
-  internal = 6
+  internal = 6,
+  cancelled = 7  ///< the user asked for a stop (Ctrl-C): not a failure of the input
 };
 
 /// An error with a kind and a message that names what failed and what was expected,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
@@ -32,26 +33,6 @@ nlohmann::json read_json(const fs::path& p) {
 }
 
 }  // namespace
-
-StabilitySettings stability_settings(const toml::table& doc, double dt,
-                                     const std::string& controller_id) {
-  StabilitySettings s;
-  s.dt = dt;
-  s.kv = 1.0 / dt;
-  s.kp_max = 0.0;
-  const toml::table* c = doc["controller"].as_table();
-  if (c && controller_id == "adaptive_pd") {
-    const bool fixed = (*c)["gain"].value_or(std::string("adaptive")) == "fixed";
-    s.kp_max = fixed ? (*c)["kp"].value_or(0.0) : (*c)["kp_max"].value_or(2000.0);
-    if (auto kv = (*c)["kv"].value<double>()) s.kv = *kv;
-    // adaptive_pd caps its adaptive κP at the deadbeat gain (2 - κV Δt)/Δt² (the plugin's
-    // euler_stability.hpp): analyse the stiffness the controller can actually reach.
-    if (!fixed) s.kp_max = std::min(s.kp_max, (2.0 - s.kv * dt) / (dt * dt));
-  }
-  if (const toml::table* e = doc["encoder"].as_table())
-    s.target_position = (*e)["target_position"].value_or(std::string("gmr_on_desired_velocity"));
-  return s;
-}
 
 void write_stability(const fs::path& run_dir, const nlohmann::json& report, bool plots) {
   write_file_atomically(run_dir / "stability.json", report.dump(2) + "\n");
@@ -90,21 +71,24 @@ void write_stability(const fs::path& run_dir, const nlohmann::json& report, bool
 }
 
 nlohmann::json analyze_run(const fs::path& run_dir) {
+  const fs::path file = run_dir / "state_space.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) {
+    (void)read_json(run_dir / "metrics.json");  // a clear error when this is no run folder
+    throw Error(file.string() +
+                ": absent: this run's encoder offers no " MIMIC_EXT_ENCODER_STATE_SPACE
+                ", so there are no linear systems to analyse");
+  }
+  std::vector<LinearState> states;
+  StabilitySettings settings;
+  try {
+    std::tie(states, settings) = state_space_from_json(read_json(file), file.string());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": malformed: " + e.what(), ErrorKind::io);
+  }
+  const nlohmann::json report = stability_report(states, settings);
   const toml::table doc = read_pipeline_file(run_dir / "pipeline.toml");
-  const nlohmann::json metrics = read_json(run_dir / "metrics.json");
-  const nlohmann::json inspect = read_json(run_dir / "inspect.json");
-  if (!inspect.value("state_space", false))
-    throw Error((run_dir / "inspect.json").string() +
-                ": this encoder's Gaussians are not a dynamical system ẋ = f(x) (no "
-                "\"state_space\": true), so there are no poles to analyse");
-  if (!metrics.contains("dt")) throw Error((run_dir / "metrics.json").string() + ": no \"dt\"");
-  if (!metrics.contains("controller") || !metrics["controller"].is_string())
-    throw Error((run_dir / "metrics.json").string() + ": no \"controller\"");
-  const StabilitySettings s = stability_settings(doc, metrics["dt"].get<double>(),
-                                                 metrics["controller"].get<std::string>());
-  nlohmann::json report = stability_report(inspect, s);
-  const bool plots = doc["output"]["plots"].value_or(true);
-  write_stability(run_dir, report, plots);
+  write_stability(run_dir, report, doc["output"]["plots"].value_or(true));
   return report;
 }
 

@@ -1,12 +1,27 @@
 #include "core/runtime/handles.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cstring>
 #include <exception>
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/runtime/cancellation.hpp"
+
+#ifndef MIMIC_VERSION
+#define MIMIC_VERSION "0.0.0"
+#endif
 
 namespace mimic {
+
+struct HostContext {
+  mimic_host table{};
+  std::string plugin_path;
+  std::string label;                     ///< "hmm", prefixes the plugin's log lines
+  const ProgressFn* progress = nullptr;  ///< set during fit only
+  std::exception_ptr error;              ///< raised by the progress callback, rethrown after
+};
 
 namespace {
 
@@ -16,79 +31,42 @@ mimic_error empty_error() {
   return e;
 }
 
+HostContext& context_of(const mimic_host* h) { return *static_cast<HostContext*>(h->context); }
+
+// The host table's functions. None lets an exception into the plugin.
+void host_log(const mimic_host* h, int32_t level, const char* message) noexcept {
+  try {
+    const auto l = level <= MIMIC_LOG_DEBUG     ? spdlog::level::debug
+                   : level == MIMIC_LOG_INFO    ? spdlog::level::info
+                   : level == MIMIC_LOG_WARNING ? spdlog::level::warn
+                                                : spdlog::level::err;
+    spdlog::log(l, "{}: {}", context_of(h).label, message ? message : "");
+  } catch (...) {
+  }
+}
+
+int32_t host_progress(const mimic_host* h, const char* stage, int64_t done, int64_t total,
+                      double value) noexcept {
+  HostContext& c = context_of(h);
+  if (c.progress && *c.progress && !c.error) {
+    try {
+      (*c.progress)(stage ? stage : "", done, total, value);
+    } catch (...) {
+      c.error = std::current_exception();
+    }
+  }
+  return (cancel_requested() || c.error) ? 1 : 0;
+}
+
+int32_t host_cancelled(const mimic_host*) noexcept { return cancel_requested() ? 1 : 0; }
+
+const void* host_get_extension(const mimic_host*, const char*) noexcept { return nullptr; }
+
 template <class Api>
 const Api* api_of(const Plugin& p) {
   return static_cast<const Api*>(p.descriptor->api);
 }
 
-}  // namespace
-
-PluginInstance::PluginInstance(std::shared_ptr<const Plugin> plugin, mimic_kind expected_kind)
-    : plugin_(std::move(plugin)) {
-  if (!plugin_) throw Error("no plugin given");
-  if (plugin_->kind != expected_kind)
-    throw Error(plugin_->describe() + ": is not a " + kind_name(expected_kind) + " plugin");
-}
-
-void PluginInstance::check(mimic_status status, const mimic_error& err,
-                           const char* operation) const {
-  if (status == MIMIC_OK) return;
-  std::string message(err.message, strnlen(err.message, sizeof err.message));
-  if (message.empty()) message = "failed with status " + std::to_string(status) + " and no message";
-  const ErrorKind kind =
-      (status >= 1 && status <= 6) ? static_cast<ErrorKind>(status) : ErrorKind::internal;
-  throw Error(plugin_->describe() + ": " + operation + ": " + message, kind);
-}
-
-// ---- encoder ----
-
-EncoderHandle::EncoderHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml)
-    : PluginInstance(std::move(plugin), MIMIC_KIND_ENCODER),
-      api_(api_of<mimic_encoder_api>(*plugin_)) {
-  mimic_error err = empty_error();
-  check(api_->create(config_toml.c_str(), &self_, &err), err, "create");
-  if (!self_) throw Error(plugin_->describe() + ": create returned no instance");
-}
-
-EncoderHandle::~EncoderHandle() { api_->destroy(self_); }
-
-void EncoderHandle::fit(const DemoSet& demos, const ProgressFn& progress) {
-  std::vector<mimic_demo> views;
-  views.reserve(demos.size());
-  for (const Demonstration& d : demos.demos)
-    views.push_back({d.length(), d.t.data(), d.position.data(), d.velocity.data()});
-  mimic_demo_set set{sizeof(mimic_demo_set), demos.dim(), static_cast<int64_t>(views.size()),
-                     views.data()};
-  // The callback never lets an exception into the plugin: it is kept and rethrown after fit.
-  struct Context {
-    const ProgressFn* fn;
-    std::exception_ptr error;
-  } context{&progress, nullptr};
-  mimic_progress p{&context,
-                   [](void* c, const char* stage, int64_t done, int64_t total, double value) {
-                     auto* ctx = static_cast<Context*>(c);
-                     if (!*ctx->fn || ctx->error) return;
-                     try {
-                       (*ctx->fn)(stage ? stage : "", done, total, value);
-                     } catch (...) {
-                       ctx->error = std::current_exception();
-                     }
-                   }};
-  mimic_error err = empty_error();
-  const mimic_status status = api_->fit(self_, &set, &p, &err);
-  if (context.error) std::rethrow_exception(context.error);
-  check(status, err, "fit");
-}
-
-void EncoderHandle::reset(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
-                          double dt) {
-  mimic_state s{static_cast<int32_t>(position.size()), position.data(),
-                velocity.size() ? velocity.data() : nullptr, 0.0};
-  mimic_error err = empty_error();
-  check(api_->reset(self_, &s, dt, &err), err, "reset");
-}
-
-namespace {
 /// A mimic_writer callback: never throws into the plugin, reports failure as non-zero.
 int32_t append_to_string(void* context, const char* bytes, size_t size) noexcept {
   try {
@@ -98,11 +76,140 @@ int32_t append_to_string(void* context, const char* bytes, size_t size) noexcept
     return 1;
   }
 }
+
+mimic_writer string_writer(std::string& out) {
+  mimic_writer w{};
+  w.struct_size = sizeof w;
+  w.context = &out;
+  w.write = append_to_string;
+  return w;
+}
+
+mimic_state state_view(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity) {
+  mimic_state s{};
+  s.struct_size = sizeof s;
+  s.dim = static_cast<int32_t>(position.size());
+  s.position = position.data();
+  s.velocity = velocity.size() ? velocity.data() : nullptr;
+  return s;
+}
+
 }  // namespace
+
+PluginInstance::PluginInstance(std::shared_ptr<const Plugin> plugin, mimic_kind expected_kind)
+    : plugin_(std::move(plugin)) {
+  if (!plugin_) throw Error("no plugin given");
+  if (plugin_->kind != expected_kind)
+    throw Error(plugin_->describe() + ": is not a " + kind_name(expected_kind) + " plugin");
+  host_ = std::make_unique<HostContext>();
+  host_->plugin_path = plugin_->path.string();
+  host_->label = plugin_->id;
+  mimic_host& t = host_->table;
+  t.struct_size = sizeof t;
+  t.abi_major = MIMIC_ABI_MAJOR;
+  t.abi_minor = MIMIC_ABI_MINOR;
+  t.name = "mimic";
+  t.version = MIMIC_VERSION;
+  t.plugin_path = host_->plugin_path.c_str();
+  t.context = host_.get();
+  t.log = host_log;
+  t.progress = host_progress;
+  t.cancelled = host_cancelled;
+  t.get_extension = host_get_extension;
+}
+
+PluginInstance::~PluginInstance() {
+  if (destroy_) destroy_(self_);
+}
+
+void PluginInstance::create(const std::string& config_toml) {
+  mimic_error err = empty_error();
+  check(plugin_->factory->create(plugin_->kind, plugin_->id.c_str(), &host_->table,
+                                 config_toml.c_str(), &self_, &err),
+        err, "create");
+  if (!self_) throw Error(plugin_->describe() + ": create returned no instance");
+}
+
+void PluginInstance::set_progress(const ProgressFn* progress) {
+  host_->progress = progress;
+  host_->error = nullptr;
+}
+
+void PluginInstance::rethrow_progress_error() {
+  host_->progress = nullptr;
+  if (auto e = host_->error) {
+    host_->error = nullptr;
+    std::rethrow_exception(e);
+  }
+}
+
+void PluginInstance::check(mimic_status status, const mimic_error& err,
+                           const char* operation) const {
+  if (status == MIMIC_OK) return;
+  std::string message(err.message, strnlen(err.message, sizeof err.message));
+  if (message.empty()) message = "failed with status " + std::to_string(status) + " and no message";
+  const ErrorKind kind =
+      (status >= 1 && status <= 7) ? static_cast<ErrorKind>(status) : ErrorKind::internal;
+  throw Error(plugin_->describe() + ": " + operation + ": " + message, kind);
+}
+
+mimic_capability_set PluginInstance::capabilities() const {
+  mimic_capability_set c{};
+  c.struct_size = sizeof c;
+  mimic_error err = empty_error();
+  check(capabilities_(self_, &c, &err), err, "capabilities");
+  return c;
+}
+
+const void* PluginInstance::extension(const char* id) const { return get_extension_(self_, id); }
+
+// ---- encoder ----
+
+EncoderHandle::EncoderHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml)
+    : PluginInstance(std::move(plugin), MIMIC_KIND_ENCODER),
+      api_(api_of<mimic_encoder_api>(*plugin_)) {
+  destroy_ = api_->destroy;
+  get_extension_ = api_->get_extension;
+  capabilities_ = api_->capabilities;
+  create(config_toml);
+}
+
+void EncoderHandle::fit(const DemoSet& demos, const ProgressFn& progress) {
+  std::vector<mimic_demo> views;
+  views.reserve(demos.size());
+  for (const Demonstration& d : demos.demos) {
+    mimic_demo v{};
+    v.struct_size = sizeof v;
+    v.length = d.length();
+    v.t = d.t.data();
+    v.position = d.position.data();
+    v.velocity = d.velocity.data();
+    views.push_back(v);
+  }
+  mimic_demo_set set{};
+  set.struct_size = sizeof set;
+  set.dim = demos.dim();
+  set.count = static_cast<int64_t>(views.size());
+  set.demo_stride = sizeof(mimic_demo);
+  set.demos = views.data();
+  // The callback never lets an exception into the plugin: it is kept and rethrown after fit.
+  set_progress(&progress);
+  mimic_error err = empty_error();
+  const mimic_status status = api_->fit(self_, &set, &err);
+  rethrow_progress_error();
+  check(status, err, "fit");
+}
+
+void EncoderHandle::reset(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
+                          double dt) {
+  const mimic_state s = state_view(position, velocity);
+  mimic_error err = empty_error();
+  check(api_->reset(self_, &s, dt, &err), err, "reset");
+}
 
 std::string EncoderHandle::save() {
   std::string out;
-  mimic_writer w{&out, append_to_string};
+  const mimic_writer w = string_writer(out);
   mimic_error err = empty_error();
   check(api_->save(self_, &w, &err), err, "save");
   return out;
@@ -115,7 +222,7 @@ void EncoderHandle::load(std::string_view bytes) {
 
 std::string EncoderHandle::inspect() {
   std::string out;
-  mimic_writer w{&out, append_to_string};
+  const mimic_writer w = string_writer(out);
   mimic_error err = empty_error();
   check(api_->inspect(self_, &w, &err), err, "inspect");
   return out;
@@ -129,34 +236,113 @@ mimic_encoder_info EncoderHandle::info() {
   return i;
 }
 
+std::optional<std::vector<LinearState>> EncoderHandle::linear_states() {
+  const auto* ext =
+      static_cast<const mimic_encoder_state_space*>(extension(MIMIC_EXT_ENCODER_STATE_SPACE));
+  if (!ext) return std::nullopt;
+  if (ext->struct_size < sizeof(mimic_encoder_state_space) || !ext->num_states || !ext->state)
+    throw Error(plugin_->describe() + ": " MIMIC_EXT_ENCODER_STATE_SPACE " table is malformed");
+  const int D = info().dim;
+  const int K = ext->num_states(self_);
+  if (K < 1) throw Error(plugin_->describe() + ": state_space: no states");
+  std::vector<LinearState> out;
+  for (int i = 0; i < K; ++i) {
+    LinearState s;
+    s.mean.resize(2 * D);
+    s.covariance.resize(2 * D, 2 * D);
+    s.A.resize(D, D);
+    s.b.resize(D);
+    s.P.resize(D, D);
+    s.Q.resize(D, D);
+    s.r.resize(D);
+    mimic_linear_state v{};
+    v.struct_size = sizeof v;
+    v.dim = D;
+    v.mean = s.mean.data();
+    v.covariance = s.covariance.data();
+    v.A = s.A.data();
+    v.b = s.b.data();
+    v.P = s.P.data();
+    v.Q = s.Q.data();
+    v.r = s.r.data();
+    mimic_error err = empty_error();
+    check(ext->state(self_, i, &v, &err), err, "state_space.state");
+    s.weight = v.weight;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Eigen::VectorXd EncoderHandle::field_velocity(const Eigen::VectorXd& x) {
+  const auto* ext =
+      static_cast<const mimic_encoder_state_space*>(extension(MIMIC_EXT_ENCODER_STATE_SPACE));
+  if (!ext || !ext->velocity)
+    throw Error(plugin_->describe() + ": offers no " MIMIC_EXT_ENCODER_STATE_SPACE,
+                ErrorKind::unsupported);
+  Eigen::VectorXd v(x.size());
+  mimic_error err = empty_error();
+  check(ext->velocity(self_, x.data(), static_cast<int32_t>(x.size()), v.data(), &err), err,
+        "state_space.velocity");
+  return v;
+}
+
+std::optional<double> EncoderHandle::score(const Demonstration& trajectory) {
+  const auto* ext = static_cast<const mimic_encoder_score*>(extension(MIMIC_EXT_ENCODER_SCORE));
+  if (!ext) return std::nullopt;
+  if (ext->struct_size < sizeof(mimic_encoder_score) || !ext->score)
+    throw Error(plugin_->describe() + ": " MIMIC_EXT_ENCODER_SCORE " table is malformed");
+  mimic_demo v{};
+  v.struct_size = sizeof v;
+  v.length = trajectory.length();
+  v.t = trajectory.t.data();
+  v.position = trajectory.position.data();
+  v.velocity = trajectory.velocity.data();
+  mimic_score s{};
+  s.struct_size = sizeof s;
+  mimic_error err = empty_error();
+  check(ext->score(self_, &v, trajectory.dim(), &s, &err), err, "score");
+  return s.log_likelihood;
+}
+
 // ---- controller ----
 
 ControllerHandle::ControllerHandle(std::shared_ptr<const Plugin> plugin,
                                    const std::string& config_toml)
     : PluginInstance(std::move(plugin), MIMIC_KIND_CONTROLLER),
       api_(api_of<mimic_controller_api>(*plugin_)) {
-  mimic_error err = empty_error();
-  check(api_->create(config_toml.c_str(), &self_, &err), err, "create");
-  if (!self_) throw Error(plugin_->describe() + ": create returned no instance");
+  destroy_ = api_->destroy;
+  get_extension_ = api_->get_extension;
+  capabilities_ = api_->capabilities;
+  create(config_toml);
 }
-
-ControllerHandle::~ControllerHandle() { api_->destroy(self_); }
 
 void ControllerHandle::reset(int dim, double dt) {
   mimic_error err = empty_error();
   check(api_->reset(self_, dim, dt, &err), err, "reset");
 }
 
+std::optional<mimic_gain_range> ControllerHandle::gain_range(double dt) {
+  const auto* ext =
+      static_cast<const mimic_controller_gain_range*>(extension(MIMIC_EXT_CONTROLLER_GAIN_RANGE));
+  if (!ext) return std::nullopt;
+  if (ext->struct_size < sizeof(mimic_controller_gain_range) || !ext->gain_range)
+    throw Error(plugin_->describe() + ": " MIMIC_EXT_CONTROLLER_GAIN_RANGE " table is malformed");
+  mimic_gain_range g{};
+  g.struct_size = sizeof g;
+  mimic_error err = empty_error();
+  check(ext->gain_range(self_, dt, &g, &err), err, "gain_range");
+  return g;
+}
+
 // ---- robot ----
 
 RobotHandle::RobotHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml)
     : PluginInstance(std::move(plugin), MIMIC_KIND_ROBOT), api_(api_of<mimic_robot_api>(*plugin_)) {
-  mimic_error err = empty_error();
-  check(api_->create(config_toml.c_str(), &self_, &err), err, "create");
-  if (!self_) throw Error(plugin_->describe() + ": create returned no instance");
+  destroy_ = api_->destroy;
+  get_extension_ = api_->get_extension;
+  capabilities_ = api_->capabilities;
+  create(config_toml);
 }
-
-RobotHandle::~RobotHandle() { api_->destroy(self_); }
 
 mimic_robot_info RobotHandle::info() {
   mimic_robot_info i{};
@@ -167,10 +353,19 @@ mimic_robot_info RobotHandle::info() {
 }
 
 void RobotHandle::reset(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity) {
-  mimic_state s{static_cast<int32_t>(position.size()), position.data(),
-                velocity.size() ? velocity.data() : nullptr, 0.0};
+  const mimic_state s = state_view(position, velocity);
   mimic_error err = empty_error();
   check(api_->reset(self_, &s, &err), err, "reset");
+}
+
+void check_compatible(const EncoderHandle& encoder, const ControllerHandle& controller) {
+  const mimic_capabilities provides = encoder.capabilities().provides;
+  const mimic_capabilities needs = controller.capabilities().needs;
+  const mimic_capabilities missing = needs & ~provides;
+  if (missing)
+    throw Error(controller.plugin().describe() + " needs " + capability_names(missing) +
+                ", which " + encoder.plugin().describe() + " does not provide (it provides " +
+                capability_names(provides) + ")");
 }
 
 }  // namespace mimic

@@ -1,14 +1,17 @@
-// C++ handles over the C ABI: one instance of a plugin, created from its
-// configuration, released on destruction. Off-RT calls throw mimic::Error with
-// the plugin's message prefixed by its kind, id and path; the real-time calls
-// forward the status as is, so the loop can decide what to do.
+// C++ handles over the C ABI: one instance of a plugin, created through its library's
+// factory with a host table of its own (log, progress, cancellation, its path), released on
+// destruction. Off-RT calls throw mimic::Error with the plugin's message prefixed by its
+// kind, id and path; the real-time calls forward the status as is, so the loop can decide
+// what to do. Extensions are reached here and nowhere else.
 #pragma once
 
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/data/demonstration.hpp"
 #include "core/runtime/plugin_library.hpp"
@@ -18,27 +21,60 @@ namespace mimic {
 /// progress(stage, done, total, value)
 using ProgressFn = std::function<void(const char*, int64_t, int64_t, double)>;
 
+/// The host table of one instance and what it points to (defined in handles.cpp).
+struct HostContext;
+
 /// Shared part of the three handles: the plugin it came from and the instance.
 class PluginInstance {
  public:
   PluginInstance(std::shared_ptr<const Plugin> plugin, mimic_kind expected_kind);
+  ~PluginInstance();
+  PluginInstance(const PluginInstance&) = delete;
+  PluginInstance& operator=(const PluginInstance&) = delete;
+
   const Plugin& plugin() const { return *plugin_; }
   const std::string& id() const { return plugin_->id; }
   /// Throws mimic::Error "<describe>: <operation>: <message>" when status != OK.
   void check(mimic_status status, const mimic_error& err, const char* operation) const;
+  /// The instance's capabilities with its configuration.
+  mimic_capability_set capabilities() const;
+  /// The extension `id`, or nullptr.
+  const void* extension(const char* id) const;
 
  protected:
+  /// Creates the instance through the library's factory.
+  void create(const std::string& config_toml);
+  void set_progress(const ProgressFn* progress);
+  /// Rethrows an exception the progress callback raised (kept out of the plugin).
+  void rethrow_progress_error();
+
   std::shared_ptr<const Plugin> plugin_;
   void* self_ = nullptr;
+  // The common head of the three api tables.
+  void (*destroy_)(void*) = nullptr;
+  const void* (*get_extension_)(void*, const char*) = nullptr;
+  mimic_status (*capabilities_)(void*, mimic_capability_set*, mimic_error*) = nullptr;
+
+ private:
+  std::unique_ptr<HostContext> host_;
+};
+
+/// One state of mimic.encoder.state_space/1, in Eigen form.
+struct LinearState {
+  double weight = 0.0;
+  Eigen::VectorXd mean;        ///< 2D
+  Eigen::MatrixXd covariance;  ///< 2D x 2D
+  Eigen::MatrixXd A;           ///< ẋ = A x + b
+  Eigen::VectorXd b;
+  Eigen::MatrixXd P, Q;  ///< x̂ = P x + Q ẋ + r
+  Eigen::VectorXd r;
 };
 
 class EncoderHandle : public PluginInstance {
  public:
   EncoderHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml);
-  ~EncoderHandle();
-  EncoderHandle(const EncoderHandle&) = delete;
-  EncoderHandle& operator=(const EncoderHandle&) = delete;
 
+  /// Throws mimic::Error of kind `cancelled` when the host's stop was requested meanwhile.
   void fit(const DemoSet& demos, const ProgressFn& progress = {});
   /// velocity may be empty (at rest).
   void reset(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity, double dt);
@@ -52,6 +88,13 @@ class EncoderHandle : public PluginInstance {
   std::string inspect();
   mimic_encoder_info info();
 
+  /// mimic.encoder.state_space/1: every state, or nullopt when the encoder has no such view.
+  std::optional<std::vector<LinearState>> linear_states();
+  /// f(x) of the model's autonomous dynamics; needs the state-space extension.
+  Eigen::VectorXd field_velocity(const Eigen::VectorXd& x);
+  /// mimic.encoder.score/1: log p(trajectory | model), or nullopt without the extension.
+  std::optional<double> score(const Demonstration& trajectory);
+
  private:
   const mimic_encoder_api* api_;
 };
@@ -59,9 +102,6 @@ class EncoderHandle : public PluginInstance {
 class ControllerHandle : public PluginInstance {
  public:
   ControllerHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml);
-  ~ControllerHandle();
-  ControllerHandle(const ControllerHandle&) = delete;
-  ControllerHandle& operator=(const ControllerHandle&) = delete;
 
   void reset(int dim, double dt);
   /// Real-time.
@@ -69,6 +109,8 @@ class ControllerHandle : public PluginInstance {
                     mimic_command& out, mimic_error& err) noexcept {
     return api_->step(self_, &now, &target, dt, &out, &err);
   }
+  /// mimic.controller.gain_range/1 at dt, or nullopt without the extension.
+  std::optional<mimic_gain_range> gain_range(double dt);
 
  private:
   const mimic_controller_api* api_;
@@ -77,9 +119,6 @@ class ControllerHandle : public PluginInstance {
 class RobotHandle : public PluginInstance {
  public:
   RobotHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml);
-  ~RobotHandle();
-  RobotHandle(const RobotHandle&) = delete;
-  RobotHandle& operator=(const RobotHandle&) = delete;
 
   mimic_robot_info info();
   void reset(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity);
@@ -95,5 +134,9 @@ class RobotHandle : public PluginInstance {
  private:
   const mimic_robot_api* api_;
 };
+
+/// Throws mimic::Error naming both plugins when the encoder does not provide what the
+/// controller needs (their instances' capabilities, i.e. with their configurations).
+void check_compatible(const EncoderHandle& encoder, const ControllerHandle& controller);
 
 }  // namespace mimic

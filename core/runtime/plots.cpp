@@ -10,8 +10,6 @@
 #include <sstream>
 
 #include "core/common/atomic_file.hpp"
-#include "core/math/forward_variable.hpp"
-#include "core/math/gmr.hpp"
 
 namespace mimic {
 
@@ -60,7 +58,7 @@ bool render_gnuplot(const fs::path& dir, const std::string& name) {
 
 void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
                      const std::vector<Attempt>& attempts, const std::string& inspect_json,
-                     const std::string& title) {
+                     const std::string& title, const FieldFn& field_velocity) {
   const fs::path dir = run_dir / "plots";
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -179,27 +177,12 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
   g2 << "unset multiplot\n";
   write_file_atomically(dir / "gains.gp", g2.str());
 
-  // Vector field of the basic model (Eq. 2) for D = 2: ẋ̂(x) with spatial weights on a grid
-  // (the forward variable depends on the path, so a field can only show the spatial reading).
+  // Vector field of the model's autonomous dynamics for D = 2, f(x) on a grid, as the encoder
+  // computes it (mimic.encoder.state_space/1: for hmm, Eq. (2) with spatial weights; the
+  // forward variable depends on the path, so a field can only show the spatial reading).
   bool field = false;
   if (D == 2) {
-    const auto j = nlohmann::json::parse(inspect_json, nullptr, false);
-    if (j.is_object() && j.value("state_space", false) && j.contains("gaussians") &&
-        !j["gaussians"].empty()) {
-      std::vector<math::Gaussian> states;
-      Eigen::VectorXd log_pi(static_cast<Eigen::Index>(j["gaussians"].size()));
-      for (const auto& g : j["gaussians"]) {
-        math::Gaussian s{Eigen::VectorXd(4), Eigen::MatrixXd(4, 4)};
-        for (int r = 0; r < 4; ++r) {
-          s.mean(r) = g["mean"][r].get<double>();
-          for (int c = 0; c < 4; ++c) s.covariance(r, c) = g["covariance"][r][c].get<double>();
-        }
-        log_pi(static_cast<Eigen::Index>(states.size())) =
-            std::log(std::max(g.value("weight", 1.0), 1e-300));
-        states.push_back(std::move(s));
-      }
-      const math::Gmr gmr(states, {0, 1}, {2, 3});
-      auto ws = gmr.make_workspace();
+    if (field_velocity) {
       Eigen::MatrixXd all(2, 0);
       for (const auto& d : demos.demos) {
         all.conservativeResize(2, all.cols() + d.length());
@@ -211,14 +194,12 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
       const double arrow = 0.6 * (hi - lo).maxCoeff() / n;
       write_file_atomically(dir / "field.dat", [&](std::ostream& out) {
         out << "# x1 x2 dx1 dx2 (arrows scaled to a common length; speed in column 5)\n";
-        Eigen::VectorXd lb(gmr.num_components()), h(gmr.num_components()), v(2), x(2);
+        Eigen::VectorXd x(2);
         for (int a = 0; a < n; ++a)
           for (int b = 0; b < n; ++b) {
             x << lo(0) - pad(0) + (hi(0) - lo(0) + 2 * pad(0)) * a / (n - 1),
                 lo(1) - pad(1) + (hi(1) - lo(1) + 2 * pad(1)) * b / (n - 1);
-            gmr.input_log_densities(x, lb, ws);
-            math::spatial_weights(log_pi, lb, h);
-            gmr.predict(x, h, v, nullptr, ws);
+            const Eigen::VectorXd v = field_velocity(x);  // the encoder's f(x), through the ABI
             const double speed = v.norm();
             if (!(speed > 0) || !std::isfinite(speed)) continue;
             out << x(0) << ' ' << x(1) << ' ' << arrow * v(0) / speed << ' ' << arrow * v(1) / speed

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,14 @@ bool gnuplot_available();
 /// <name>.png on success. Returns false (with a warning) when gnuplot fails or is absent.
 bool render_gnuplot(const std::filesystem::path& dir, const std::string& name);
 
+/// The encoder's autonomous field f(x) (D = 2), or empty when it offers none.
+using FieldFn = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
+
 /// Trajectories (demos, reproductions, 1-σ ellipses of the position marginal
 /// of the Gaussians in `inspect_json`), κP(t), log-likelihood L(t) and weights h(t).
 /// `title` heads the trajectories plot (the pipeline and its plugins).
 void write_run_plots(const std::filesystem::path& run_dir, const DemoSet& demos,
                      const std::vector<Attempt>& attempts, const std::string& inspect_json,
-                     const std::string& title = "");
+                     const std::string& title = "", const FieldFn& field_velocity = {});
 
 }  // namespace mimic

@@ -63,16 +63,17 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path)
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
       try {
-        auto plugin = load_plugin(f);
-        auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
-          return p->kind == plugin->kind && p->id == plugin->id;
-        });
-        if (same != plugins_.end()) {
-          warnings_.push_back(plugin->describe() + " is shadowed by " + (*same)->path.string() +
-                              ", found earlier on the search path");
-          continue;
+        for (auto& plugin : load_library(f)) {
+          auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
+            return p->kind == plugin->kind && p->id == plugin->id;
+          });
+          if (same != plugins_.end()) {
+            warnings_.push_back(plugin->describe() + " is shadowed by " + (*same)->path.string() +
+                                ", found earlier on the search path");
+            continue;
+          }
+          plugins_.push_back(std::move(plugin));
         }
-        plugins_.push_back(std::move(plugin));
       } catch (const std::exception& e) {
         failures_.push_back({f, e.what()});
       }
@@ -84,11 +85,19 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
                                                    std::string_view id_or_path) const {
   const std::string wanted(id_or_path);
   if (wanted.size() > 3 && wanted.compare(wanted.size() - 3, 3, ".so") == 0) {
-    auto plugin = load_plugin(wanted);
-    if (plugin->kind != kind)
-      throw Error(wanted + ": is a " + kind_name(plugin->kind) + " plugin, expected a " +
-                  kind_name(kind) + " plugin");
-    return plugin;
+    std::shared_ptr<const Plugin> found;
+    std::string kinds;
+    for (auto& plugin : load_library(wanted)) {
+      kinds += (kinds.empty() ? "" : ", ") + kind_name(plugin->kind) + " '" + plugin->id + "'";
+      if (plugin->kind != kind) continue;
+      if (found)
+        throw Error(wanted + ": holds several " + kind_name(kind) +
+                    " plugins; name one by its id and put the file on the search path");
+      found = plugin;
+    }
+    if (!found)
+      throw Error(wanted + ": holds " + kinds + ", expected a " + kind_name(kind) + " plugin");
+    return found;
   }
   for (const auto& p : plugins_)
     if (p->kind == kind && p->id == wanted) return p;

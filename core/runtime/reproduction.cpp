@@ -22,7 +22,7 @@ void fail_step(const PluginInstance& who, const char* what, const mimic_error& e
   if (message.empty()) message = "status " + std::to_string(status);
   throw Error(who.plugin().describe() + ": " + what + " failed at attempt " +
                   std::to_string(attempt + 1) + ", step " + std::to_string(step) + ": " + message,
-              status >= 1 && status <= 6 ? static_cast<ErrorKind>(status) : ErrorKind::internal);
+              status >= 1 && status <= 7 ? static_cast<ErrorKind>(status) : ErrorKind::internal);
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
 
     // Buffers of the loop, all allocated here.
     Eigen::VectorXd x(D), v(D), x_hat(D), v_hat(D), acc(D), h(std::max(K, 1));
-    mimic_state_buffer buffer{D, D, x.data(), v.data(), 0.0};
+    mimic_state_buffer buffer{sizeof(mimic_state_buffer), D, D, x.data(), v.data(), 0.0};
     mimic_target target{};
     target.struct_size = sizeof target;
     target.dim = D;
@@ -81,7 +81,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
                       buffer.dim, D);
         fail_step(robot, "read_state", e, a, k, MIMIC_E_ARGUMENT);
       }
-      const mimic_state now{D, x.data(), v.data(), buffer.t};
+      const mimic_state now{sizeof(mimic_state), D, x.data(), v.data(), buffer.t};
       out.t(k) = static_cast<double>(k) * o.dt;
       out.position.col(k) = x;
       out.velocity.col(k) = v;

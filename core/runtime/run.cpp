@@ -144,12 +144,18 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     throw Error(out_dir.string() + ": cannot create the run folder: " + ec.message(),
                 ErrorKind::io);
 
+  // The plugins first: their configurations and capabilities are checked before any data is
+  // read or model fitted.
+  EncoderHandle encoder(p.encoder_lib, section_toml(p.encoder));
+  ControllerHandle controller(p.controller_lib, section_toml(p.controller));
+  RobotHandle robot(p.robot_lib, section_toml(p.robot));
+  check_compatible(encoder, controller);
+
   result.demos = load_demonstrations(p);
   const DemoSet& demos = result.demos;
   spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
                demos.source.empty() ? *p.data["source"].value<std::string>() : demos.source);
 
-  EncoderHandle encoder(p.encoder_lib, section_toml(p.encoder));
   if (p.encoder_model.empty()) {
     auto last_report = std::chrono::steady_clock::now();
     const auto t0 = std::chrono::steady_clock::now();
@@ -171,8 +177,6 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   const mimic_encoder_info info = encoder.info();
   check_dimension(demos, info.dim, "the encoder's model");
 
-  ControllerHandle controller(p.controller_lib, section_toml(p.controller));
-  RobotHandle robot(p.robot_lib, section_toml(p.robot));
   const mimic_robot_info robot_info = robot.info();
   if (robot_info.dim != 0 && robot_info.dim != demos.dim())
     throw Error(p.robot_lib->describe() + ": command space has dimension " +
@@ -250,30 +254,31 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   write_file_atomically(out_dir / "inspect.json", inspect + "\n");
   write_file_atomically(out_dir / "metrics.json", result.metrics_json);
   const bool plots = *p.output["plots"].value<bool>();
+  // The model as linear systems (mimic.encoder.state_space/1), where the encoder offers it:
+  // state_space.json, the stability analysis (Sec. II-A, Appendix A) and the field plot.
+  const auto states = encoder.linear_states();
   if (plots) {
+    FieldFn field;
+    if (states) field = [&](const Eigen::VectorXd& x) { return encoder.field_velocity(x); };
     try {
       write_run_plots(out_dir, result.demos, result.attempts, inspect,
                       p.name + ": " + encoder.id() + " + " + controller.id() + ", " +
                           std::to_string(demos.size()) + " demonstrations in " +
-                          std::to_string(demos.dim()) + "-D");
+                          std::to_string(demos.dim()) + "-D",
+                      field);
     } catch (const std::exception& e) {
       spdlog::warn("plots: skipped after an error (check {}'s inspect output): {}", encoder.id(),
                    e.what());
     }
   }
-  // Stability of the model's linear systems (Sec. II-A, Appendix A): stability.json.
-  const nlohmann::json inspect_json = nlohmann::json::parse(inspect, nullptr, false);
-  if (!inspect_json.is_discarded() && !inspect_json.value("state_space", false)) {
-    spdlog::info("stability analysis: skipped ({} gives no state-space Gaussians, Eq. 2)",
-                 encoder.id());
-  } else if (!inspect_json.is_discarded()) {
-    try {
-      const toml::table resolved = parse_pipeline_text(p.to_toml(), p.origin);
-      const StabilitySettings settings = stability_settings(resolved, options.dt, controller.id());
-      write_stability(out_dir, stability_report(inspect_json, settings), plots);
-    } catch (const std::exception& e) {
-      spdlog::warn("stability analysis: skipped ({}'s inspect output): {}", encoder.id(), e.what());
-    }
+  if (!states) {
+    spdlog::info("stability analysis: skipped ({} offers no {})", encoder.id(),
+                 MIMIC_EXT_ENCODER_STATE_SPACE);
+  } else {
+    const StabilitySettings settings = stability_settings(controller, options.dt);
+    write_file_atomically(out_dir / "state_space.json",
+                          state_space_json(*states, settings).dump(1) + "\n");
+    write_stability(out_dir, stability_report(*states, settings), plots);
   }
   spdlog::info("mean M1 = {:.4g}, M2 = {:.4g}, M3 = {:.4g}, M5 = {:.3g} s", s1 / n, s2 / n, s3 / n,
                s5 / n);

@@ -11,7 +11,9 @@
 #include <type_traits>
 
 #include "core/common/error.hpp"
-#include "mimic/abi.h"
+#include "core/sdk/config.hpp"
+#include "core/sdk/host.hpp"
+#include "mimic/plugin.h"
 
 namespace mimic::sdk {
 
@@ -74,14 +76,98 @@ void copy_sized(S* dst, const S& src) noexcept {
   dst->struct_size = size;
 }
 
-/// What every kind's Export template shares: the plugin's params_toml (set once by make(),
-/// read by create to fill absent keys) and the checked cast from the ABI's void* instance.
+/// What every C++ plugin class derives from (through Encoder, Controller or Robot): the host
+/// table of its instance, attached by the SDK right after construction.
+class PluginBase {
+ public:
+  virtual ~PluginBase() = default;
+  const Host& host() const { return host_; }
+  void attach_host(const mimic_host* host) { host_ = Host(host); }
+
+ private:
+  Host host_;
+};
+
+/// One plugin of a library: its descriptor and how to create an instance of it.
+struct Registration {
+  mimic_plugin descriptor;
+  mimic_status (*create)(const mimic_host* host, const char* config, void** self, mimic_error* err);
+};
+
+/// The library's factory over the registrations of MIMIC_EXPORT_PLUGINS (static storage,
+/// one per .so: the SDK is linked into each plugin with hidden visibility).
+const mimic_library* library_table(const Registration* items, uint32_t count) noexcept;
+
+/// Optional static members of a plugin class: `static constexpr mimic_capabilities
+/// kProvides` (an encoder's outputs) and `kNeeds` (a controller's inputs).
+template <class T>
+constexpr mimic_capabilities declared_provides() {
+  if constexpr (requires { T::kProvides; })
+    return T::kProvides;
+  else
+    return 0;
+}
+template <class T>
+constexpr mimic_capabilities declared_needs() {
+  if constexpr (requires { T::kNeeds; })
+    return T::kNeeds;
+  else
+    return 0;
+}
+
+/// What every kind's Export template shares: the plugin's id and params_toml (set once by
+/// registration(), read by create to fill absent keys and prefix messages), the checked cast
+/// from the ABI's void* instance, and create itself.
 template <class T>
 struct ExportCommon {
+  static inline const char* id = "plugin";
   static inline const char* params = "";
   static T* self(void* p) {
     if (!p) throw Error("null instance");
     return static_cast<T*>(p);
+  }
+  /// `section` ("encoder", ...) prefixes configuration messages.
+  static mimic_status create(const char* section, const mimic_host* host, const char* config,
+                             void** out, mimic_error* err) noexcept {
+    return guarded(err, id, "create", [&] {
+      if (!out) throw Error("no output pointer");
+      if (host && host->struct_size < sizeof(mimic_host))
+        throw Error("the host's table is smaller than ABI 2.0's mimic_host");
+      T* instance = new T(Config(config ? config : "", section, params));
+      instance->attach_host(host);
+      *out = instance;
+    });
+  }
+  /// The instance's capabilities: the declared ones, narrowed by an optional
+  /// `void capabilities(mimic_capability_set&) const` of T once its configuration is known.
+  static mimic_status capabilities(void* p, mimic_capability_set* out, mimic_error* err) noexcept {
+    return guarded(err, id, "capabilities", [&] {
+      if (!out || out->struct_size < sizeof(uint32_t)) throw Error("null or unsized argument");
+      mimic_capability_set c{};
+      c.struct_size = sizeof c;
+      c.provides = declared_provides<T>();
+      c.needs = declared_needs<T>();
+      if constexpr (requires(const T& t) { t.capabilities(c); }) self(p)->capabilities(c);
+      copy_sized(out, c);
+    });
+  }
+  static mimic_plugin descriptor(mimic_kind kind, const char* plugin_id, const char* version,
+                                 const char* summary, const char* params_toml,
+                                 mimic_capabilities provides, mimic_capabilities needs,
+                                 const void* api) {
+    id = plugin_id;
+    params = params_toml ? params_toml : "";
+    mimic_plugin d{};
+    d.struct_size = sizeof d;
+    d.kind = kind;
+    d.id = plugin_id;
+    d.version = version;
+    d.summary = summary;
+    d.params_toml = params;
+    d.provides = provides;
+    d.needs = needs;
+    d.api = api;
+    return d;
   }
 };
 
@@ -96,16 +182,12 @@ inline void write_all(const mimic_writer* out, std::string_view bytes) {
 
 #define MIMIC_SDK_EXPORT extern "C" __attribute__((visibility("default")))
 
-/// The one entry symbol of a C++ plugin: its api table (built by Export<Class, id>::make) and
-/// descriptor, both static. Used by MIMIC_EXPORT_ENCODER, _CONTROLLER and _ROBOT.
-#define MIMIC_SDK_DEFINE_ENTRY(Export, Class, ApiType, kind, id, version, summary, params_toml) \
-  namespace {                                                                                   \
-  constexpr char kMimicPluginId[] = id;                                                         \
-  }                                                                                             \
-  MIMIC_SDK_EXPORT const mimic_plugin* mimic_plugin_entry(void) {                               \
-    static const ApiType api = Export<Class, kMimicPluginId>::make(params_toml);                \
-    static const mimic_plugin plugin = {                                                        \
-        MIMIC_ABI_MAJOR, MIMIC_ABI_MINOR, sizeof(mimic_plugin), kind, kMimicPluginId,           \
-        version,         summary,         params_toml,          &api};                          \
-    return &plugin;                                                                             \
+/// The one entry symbol of a C++ plugin library holding one or several plugins:
+///   MIMIC_EXPORT_PLUGINS(MIMIC_ENCODER(Hmm, "hmm", "1.2.0", "summary", kParams),
+///                        MIMIC_CONTROLLER(Pd, "pd", "1.0.0", "summary", kPdParams))
+/// MIMIC_EXPORT_ENCODER / _CONTROLLER / _ROBOT export a library of one plugin.
+#define MIMIC_EXPORT_PLUGINS(...)                                              \
+  MIMIC_SDK_EXPORT const mimic_library* mimic_plugin_entry(void) {             \
+    static const ::mimic::sdk::Registration items[] = {__VA_ARGS__};           \
+    return ::mimic::sdk::library_table(items, sizeof items / sizeof items[0]); \
   }

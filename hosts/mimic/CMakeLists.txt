@@ -9,6 +9,7 @@ add_custom_command(OUTPUT ${embedded}
   COMMENT "Embedding the default pipeline")
 add_executable(mimic main.cpp commands.cpp ${embedded})
 target_include_directories(mimic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mimic PRIVATE MIMIC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mimic PRIVATE mimic_runtime CLI11::CLI11 spdlog::spdlog mimic_warnings)
 install(TARGETS mimic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Building the host builds every plugin, so the build tree is a complete plugin path.

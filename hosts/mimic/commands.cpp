@@ -114,10 +114,13 @@ int describe(const std::string& id, const std::vector<fs::path>& dirs) {
     if (p->id != id) continue;
     found = true;
     const ParamSchema schema = ParamSchema::parse(p->params_toml, p->describe());
-    std::printf("%s '%s' %s (ABI %u.%u)\n  %s\n  %s\n\n[%s] parameters (plugin = \"%s\"):\n%s\n",
-                kind_name(p->kind).c_str(), p->id.c_str(), p->version.c_str(), p->abi_major,
-                p->abi_minor, p->summary.c_str(), p->path.string().c_str(),
-                kind_name(p->kind).c_str(), p->id.c_str(), schema.describe().c_str());
+    std::printf(
+        "%s '%s' %s (ABI %u.%u)\n  %s\n  %s\n  provides: %s\n  needs: %s\n\n"
+        "[%s] parameters (plugin = \"%s\"):\n%s\n",
+        kind_name(p->kind).c_str(), p->id.c_str(), p->version.c_str(), p->abi_major, p->abi_minor,
+        p->summary.c_str(), p->path.string().c_str(), capability_names(p->provides).c_str(),
+        capability_names(p->needs).c_str(), kind_name(p->kind).c_str(), p->id.c_str(),
+        schema.describe().c_str());
   }
   if (!found)
     throw Error("no plugin or pipeline section '" + id +

@@ -9,6 +9,9 @@
 #include <exception>
 
 #include "commands.hpp"
+#include "core/common/error.hpp"
+#include "core/runtime/cancellation.hpp"
+#include "mimic/abi.h"
 
 int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("mimic");
@@ -17,6 +20,9 @@ int main(int argc, char** argv) {
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug
 
   CLI::App app{"mimic: learning gestures by imitation with HMM, GMR and dynamical systems"};
+  app.set_version_flag("--version", std::string("mimic ") + MIMIC_VERSION + " (plugin ABI " +
+                                        std::to_string(MIMIC_ABI_MAJOR) + "." +
+                                        std::to_string(MIMIC_ABI_MINOR) + ")");
   app.require_subcommand(1);
   app.fallthrough();  // --plugin-dir and -q may follow the subcommand too
   std::vector<std::filesystem::path> plugin_dirs;
@@ -53,11 +59,19 @@ int main(int argc, char** argv) {
   }
   if (quiet) spdlog::set_level(spdlog::level::warn);
   run_args.plugin_dirs = plugin_dirs;
+  mimic::install_interrupt_handler();  // Ctrl-C: plugins stop their long work cleanly
   try {
     if (*run) return mimic::host::run(run_args);
     if (*plugins) return mimic::host::plugins(plugin_dirs);
     if (*analyze) return mimic::host::analyze(analyze_dir);
     if (*describe) return mimic::host::describe(describe_id, plugin_dirs);
+  } catch (const mimic::Error& e) {
+    if (e.kind() == mimic::ErrorKind::cancelled) {
+      std::fprintf(stderr, "mimic: stopped: %s\n", e.what());
+      return 130;  // as a shell reports SIGINT
+    }
+    std::fprintf(stderr, "mimic: error: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mimic: error: %s\n", e.what());
     return 1;

@@ -83,7 +83,8 @@ void time_steps(benchmark::State& state, const char* encoder_id, const std::stri
   Eigen::Index k = 0;
   mimic_status status = MIMIC_OK;
   for (auto _ : state) {
-    const mimic_state now{D, demo.position.col(k).data(), demo.velocity.col(k).data(), 0.0};
+    const mimic_state now{sizeof(mimic_state), D, demo.position.col(k).data(),
+                          demo.velocity.col(k).data(), 0.0};
     status |= encoder.step(now, 0.003, target, err);
     status |= controller.step(now, target, 0.003, command, err);
     benchmark::DoNotOptimize(acc.data());

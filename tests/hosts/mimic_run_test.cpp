@@ -312,3 +312,64 @@ TEST(MimicRun, Fig3PipelinesRunOnVITEAndOnACsvOfAnotherDimension) {
   EXPECT_EQ(count, 5);  // hmm, tgmr, lwr, lwpr, dmp
   fs::remove_all(source);
 }
+
+// ABI 2.0: a plugin the host knows nothing of gets the stability report and the field plot
+// from its extensions alone (mimic.encoder.state_space/1, mimic.controller.gain_range/1).
+TEST(MimicRun, AFixtureEncoderGetsStabilityAndAFieldPlotFromItsExtensionsAlone) {
+  const fs::path out = scratch("extensions");
+  const std::string dir = std::string(MIMIC_FIXTURE_DIR) + "/linear_system";
+  fs::create_directories(out);
+  std::ofstream(out / "linear.toml")
+      << "[data]\nsource = \"vite\"\ndims = 2\n[encoder]\nplugin = \"linear_system\"\nrate = 2.5\n"
+         "[controller]\nplugin = \"fixed_gains\"\nkp = 40.0\n";
+  const Result r = host("run -q --plugin-dir " + dir + " --out " + (out / "run").string() + " " +
+                        (out / "linear.toml").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto report = nlohmann::json::parse(slurp(out / "run" / "stability.json"));
+  ASSERT_EQ(report["states"].size(), 1u);
+  for (const auto& p : report["states"][0]["basic"]["poles"]) {  // eig(-2.5 I)
+    EXPECT_NEAR(p[0].get<double>(), -2.5, 1e-9);
+    EXPECT_NEAR(p[1].get<double>(), 0.0, 1e-9);
+  }
+  EXPECT_DOUBLE_EQ(report["kp_max"].get<double>(), 40.0);  // from the controller's gain range
+  EXPECT_NE(report["gains_from"].get<std::string>().find("fixed_gains"), std::string::npos);
+  std::ifstream field(out / "run" / "plots" / "field.dat");
+  int arrows = 0;
+  for (std::string line; std::getline(field, line);)
+    if (!line.empty() && line[0] != '#') ++arrows;
+  EXPECT_EQ(arrows, 25 * 25);  // f(x) at every point of the grid (none falls on the goal)
+  // `mimic analyze` redoes the same report from the run folder alone.
+  const std::string before = slurp(out / "run" / "stability.json");
+  ASSERT_EQ(host("analyze " + (out / "run").string()).code, 0);
+  EXPECT_EQ(slurp(out / "run" / "stability.json"), before);
+  fs::remove_all(out);
+}
+
+// Capabilities are checked when the pipeline is resolved: before the (here missing) data file
+// is read, with both plugins and the missing capability named.
+TEST(MimicRun, AMissingCapabilityIsRefusedBeforeAnyDataIsRead) {
+  const fs::path out = scratch("capability");
+  fs::create_directories(out);
+  std::ofstream(out / "p.toml") << "[data]\nsource = \"csv\"\npath = \"missing.csv\"\n"
+                                   "[encoder]\nplugin = \"dmp\"\n[controller]\nplugin = \""
+                                << MIMIC_FIXTURE_DIR << "/mimic_controller_needs_covariance.so\"\n";
+  Result r = host("run -q --out " + (out / "run").string() + " " + (out / "p.toml").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("controller 'needs_covariance'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("needs position_covariance, which encoder 'dmp'"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("missing.csv"), std::string::npos) << r.output;
+  // dmp with adaptive_pd's default adaptive gain (dmp has no likelihood) is refused the same way.
+  std::ofstream(out / "dmp.toml") << "[data]\nsource = \"csv\"\npath = \"missing.csv\"\n"
+                                     "[encoder]\nplugin = \"dmp\"\n";
+  r = host("run -q --out " + (out / "run").string() + " " + (out / "dmp.toml").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("needs log_likelihood"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
+TEST(MimicVersion, PrintsTheHostAndAbiVersions) {
+  const Result r = host("--version");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("plugin ABI 2.0"), std::string::npos) << r.output;
+}

@@ -1,36 +1,23 @@
-/* Compiled as C11 with -Wall -Wextra -Wpedantic -Werror: the ABI is plain C.
- * Reports the struct sizes a C compiler gives, for the C++ side to compare. */
-#include "mimic/mimic.h"
+/* Compiled as C11 with -Wall -Wextra -Wpedantic -Werror: the ABI is plain C. Pins the 2.0
+ * layout (abi_layout.h) for a C compiler, and reports what it computes for the C++ side. */
+#include "abi_layout.h"
 
 _Static_assert(sizeof(int32_t) == 4, "fixed-width types");
 _Static_assert(MIMIC_ERROR_MESSAGE_SIZE == sizeof(((mimic_error*)0)->message), "error buffer");
 
-size_t mimic_test_c_sizeof(int which);
-size_t mimic_test_c_sizeof(int which) {
-  switch (which) {
-    case 0:
-      return sizeof(mimic_plugin);
-    case 1:
-      return sizeof(mimic_encoder_api);
-    case 2:
-      return sizeof(mimic_controller_api);
-    case 3:
-      return sizeof(mimic_robot_api);
-    case 4:
-      return sizeof(mimic_target);
-    case 5:
-      return sizeof(mimic_demo_set);
-    case 6:
-      return sizeof(mimic_command);
-    case 7:
-      return sizeof(mimic_state);
-    case 8:
-      return sizeof(mimic_state_buffer);
-    case 9:
-      return offsetof(mimic_plugin, api);
-    case 10:
-      return offsetof(mimic_target, valid);
-    default:
-      return 0;
-  }
-}
+#if UINTPTR_MAX == 0xffffffffffffffffu
+#define PIN_SIZE(S, n) _Static_assert(sizeof(S) == n, "size of " #S);
+#define PIN_FIELD(S, f, o) _Static_assert(offsetof(S, f) == o, "offset of " #S "." #f);
+MIMIC_ABI_STRUCTS(PIN_SIZE)
+MIMIC_ABI_FIELDS(PIN_FIELD)
+#endif
+
+#define C_SIZE(S, n) sizeof(S),
+#define C_FIELD(S, f, o) offsetof(S, f),
+static const size_t c_sizes[] = {MIMIC_ABI_STRUCTS(C_SIZE) 0};
+static const size_t c_offsets[] = {MIMIC_ABI_FIELDS(C_FIELD) 0};
+
+const size_t* mimic_test_c_sizes(void);
+const size_t* mimic_test_c_offsets(void);
+const size_t* mimic_test_c_sizes(void) { return c_sizes; }
+const size_t* mimic_test_c_offsets(void) { return c_offsets; }

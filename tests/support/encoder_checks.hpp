@@ -46,7 +46,7 @@ struct StepBuffers {
     target.velocity_covariance = cov_v.data();
     target.weights = h.data();
     target.weights_capacity = K;
-    now = {D, x.data(), v.data(), 0.0};
+    now = {sizeof(mimic_state), D, x.data(), v.data(), 0.0};
   }
   Eigen::VectorXd x, v, x_hat, v_hat;
   std::vector<double> cov_x, cov_v, h;

@@ -41,8 +41,12 @@ min = 0.0
 doc = "Damping κV of Eq. (3); \"inverse_dt\" is the paper's κV = 1/Δt (Eq. 4)"
 )toml";
 
-class AdaptivePd final : public mimic::sdk::Controller {
+class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainRange {
  public:
+  /// ẋ̂ always; x̂ for the position term; L(x) for the adaptive κP (Eq. 4).
+  static constexpr mimic_capabilities kNeeds =
+      MIMIC_CAP_TARGET_VELOCITY | MIMIC_CAP_TARGET_POSITION | MIMIC_CAP_LOG_LIKELIHOOD;
+
   explicit AdaptivePd(const mimic::sdk::Config& c)
       : kp_max_(c.get_double("kp_max", 2000.0)),
         fixed_gain_(c.get_string("gain", "adaptive") == "fixed"),
@@ -59,25 +63,30 @@ class AdaptivePd final : public mimic::sdk::Controller {
       throw mimic::Error("controller: gains must be >= 0");
   }
 
-  /// Rejects gains for which the Euler step diverges (euler_stability.hpp): a damping with
-  /// κV·Δt >= 2, or a fixed stiffness at or above (4 - 2 κV·Δt)/Δt². The adaptive stiffness is
-  /// capped in step instead, so that the paper's κP_max works at any control period.
-  void reset(int dim, double dt) override {
+  /// With a fixed gain there is no L(x) to read; with κP = 0, no x̂ either.
+  void capabilities(mimic_capability_set& c) const {
+    if (fixed_gain_) c.needs &= ~MIMIC_CAP_LOG_LIKELIHOOD;
+    if (fixed_gain_ && kp_fixed_ == 0.0) c.needs &= ~MIMIC_CAP_TARGET_POSITION;
+  }
+
+  /// mimic.controller.gain_range/1: κV, and κP between 0 and κP_max capped at the deadbeat
+  /// gain (adaptive), or the fixed κP. The cap is computed here and nowhere else.
+  mimic_gain_range gain_range(double dt) const override {
+    check_gains(dt);
     const double kv = kv_inverse_dt_ ? 1.0 / dt : kv_fixed_;
-    if (!(kv * dt < 2.0)) {
-      std::ostringstream m;
-      m << "controller.kv = " << kv << " at dt = " << dt << " s: κV·Δt = " << kv * dt
-        << ", the Euler step diverges (expected kv < 2/Δt = " << 2.0 / dt << ")";
-      throw mimic::Error(m.str());
+    mimic_gain_range g{};
+    g.kv_min = g.kv_max = kv;
+    if (fixed_gain_) {
+      g.kp_min = g.kp_max = kp_fixed_;
+    } else {
+      g.kp_min = 0.0;
+      g.kp_max = std::min(kp_max_, mimic::adaptive_pd::euler_stiffness_cap(kv, dt));
     }
-    const double limit = mimic::adaptive_pd::euler_stiffness_limit(kv, dt);
-    if (fixed_gain_ && !(kp_fixed_ < limit)) {
-      std::ostringstream m;
-      m << "controller.kp = " << kp_fixed_ << " at dt = " << dt
-        << " s: the Euler step diverges at that stiffness (expected kp < " << limit
-        << ", i.e. (4 - 2 κV·Δt)/Δt²)";
-      throw mimic::Error(m.str());
-    }
+    return g;
+  }
+
+  void reset(int dim, double dt) override {
+    check_gains(dt);
     dim_ = dim;
   }
 
@@ -114,6 +123,27 @@ class AdaptivePd final : public mimic::sdk::Controller {
   }
 
  private:
+  /// Rejects gains for which the Euler step diverges (euler_stability.hpp): a damping with
+  /// κV·Δt >= 2, or a fixed stiffness at or above (4 - 2 κV·Δt)/Δt². The adaptive stiffness is
+  /// capped in step instead, so that the paper's κP_max works at any control period.
+  void check_gains(double dt) const {
+    const double kv = kv_inverse_dt_ ? 1.0 / dt : kv_fixed_;
+    if (!(kv * dt < 2.0)) {
+      std::ostringstream m;
+      m << "controller.kv = " << kv << " at dt = " << dt << " s: κV·Δt = " << kv * dt
+        << ", the Euler step diverges (expected kv < 2/Δt = " << 2.0 / dt << ")";
+      throw mimic::Error(m.str());
+    }
+    const double limit = mimic::adaptive_pd::euler_stiffness_limit(kv, dt);
+    if (fixed_gain_ && !(kp_fixed_ < limit)) {
+      std::ostringstream m;
+      m << "controller.kp = " << kp_fixed_ << " at dt = " << dt
+        << " s: the Euler step diverges at that stiffness (expected kp < " << limit
+        << ", i.e. (4 - 2 κV·Δt)/Δt²)";
+      throw mimic::Error(m.str());
+    }
+  }
+
   double kp_max_;
   bool fixed_gain_;
   double kp_fixed_;
@@ -125,7 +155,7 @@ class AdaptivePd final : public mimic::sdk::Controller {
 }  // namespace
 
 MIMIC_EXPORT_CONTROLLER(
-    AdaptivePd, "adaptive_pd", "1.0.0",
+    AdaptivePd, "adaptive_pd", "1.1.0",
     "Extended model (Eq. 3): PD tracking of the target with likelihood-adaptive "
     "stiffness (Eq. 4)",
     kParams)

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "mimic/mimic.h"
 
@@ -19,11 +20,14 @@ static void set_error(mimic_error* err, const char* message) {
   if (err) snprintf(err->message, sizeof err->message, "velocity: %s", message);
 }
 
-static mimic_status velocity_create(const char* config_toml, void** self, mimic_error* err) {
+/* [main] plugin.h: the library's create, for its one plugin. */
+static mimic_status velocity_create(mimic_kind kind, const char* id, const mimic_host* host,
+                                    const char* config_toml, void** self, mimic_error* err) {
   velocity_controller* c;
+  (void)host;        /* logs nothing, reports no progress */
   (void)config_toml; /* no parameters */
-  if (!self) {
-    set_error(err, "create: null output pointer");
+  if (!self || !id || kind != MIMIC_KIND_CONTROLLER || strcmp(id, "velocity") != 0) {
+    set_error(err, "create: this library holds only the controller 'velocity'");
     return MIMIC_E_ARGUMENT;
   }
   c = (velocity_controller*)calloc(1, sizeof *c);
@@ -36,6 +40,25 @@ static mimic_status velocity_create(const char* config_toml, void** self, mimic_
 }
 
 static void velocity_destroy(void* self) { free(self); }
+
+/* [any] No extensions. */
+static const void* velocity_get_extension(void* self, const char* id) {
+  (void)self;
+  (void)id;
+  return NULL;
+}
+
+/* [main] Needs the desired velocity, whatever its (empty) configuration. */
+static mimic_status velocity_capabilities(void* self, mimic_capability_set* out, mimic_error* err) {
+  (void)self;
+  if (!out || out->struct_size < sizeof *out) {
+    set_error(err, "capabilities: null or unsized argument");
+    return MIMIC_E_ARGUMENT;
+  }
+  out->provides = 0;
+  out->needs = MIMIC_CAP_TARGET_VELOCITY;
+  return MIMIC_OK;
+}
 
 static mimic_status velocity_reset(void* self, int32_t dim, double dt, mimic_error* err) {
   velocity_controller* c = (velocity_controller*)self;
@@ -73,20 +96,31 @@ static mimic_status velocity_step(void* self, const mimic_state* now, const mimi
   return MIMIC_OK;
 }
 
-static const mimic_controller_api velocity_api = {sizeof(mimic_controller_api), velocity_create,
-                                                  velocity_destroy, velocity_reset, velocity_step};
+static const mimic_controller_api velocity_api = {
+    sizeof(mimic_controller_api), velocity_destroy, velocity_get_extension,
+    velocity_capabilities,        velocity_reset,   velocity_step};
 
 static const mimic_plugin velocity_plugin = {
-    MIMIC_ABI_MAJOR,
-    MIMIC_ABI_MINOR,
     sizeof(mimic_plugin),
     MIMIC_KIND_CONTROLLER,
     "velocity",
     "1.0.0",
     "Basic model (Eq. 1): the next velocity is the encoder's desired velocity",
     "",
+    0,
+    MIMIC_CAP_TARGET_VELOCITY,
     &velocity_api};
 
-__attribute__((visibility("default"))) const mimic_plugin* mimic_plugin_entry(void) {
-  return &velocity_plugin;
+static uint32_t velocity_count(void) { return 1; }
+
+static const mimic_plugin* velocity_descriptor(uint32_t index) {
+  return index == 0 ? &velocity_plugin : NULL;
+}
+
+static const mimic_library velocity_library = {MIMIC_ABI_MAJOR,       MIMIC_ABI_MINOR,
+                                               sizeof(mimic_library), velocity_count,
+                                               velocity_descriptor,   velocity_create};
+
+__attribute__((visibility("default"))) const mimic_library* mimic_plugin_entry(void) {
+  return &velocity_library;
 }

@@ -77,7 +77,7 @@ class RidgeResidual final : public ceres::CostFunction {
 
 }  // namespace
 
-DmpModel fit_model(const DemoSet& demos, const DmpConfig& config, const sdk::Progress& progress) {
+DmpModel fit_model(const DemoSet& demos, const DmpConfig& config, const sdk::Host& host) {
   if (demos.empty()) throw Error("no demonstrations", ErrorKind::argument);
   DmpModel m;
   m.dim = demos.dim();
@@ -164,7 +164,7 @@ DmpModel fit_model(const DemoSet& demos, const DmpConfig& config, const sdk::Pro
   m.solver_iterations = static_cast<int>(summary.iterations.size());
   m.residual_rms = std::sqrt((H * m.centers.transpose() - attractors.transpose()).squaredNorm() /
                              static_cast<double>(N));
-  progress.report("least_squares", 1, 1, m.residual_rms);
+  host.progress("least_squares", 1, 1, m.residual_rms);
   return m;
 }
 

@@ -30,7 +30,7 @@ struct DmpModel {
 
 /// Appendix B: attractors x̂_n = ẍ_n/κP + ẋ_n κV/κP + x_n for every training sample, kernel
 /// weights H from the canonical system, and Φ = argmin ||H Φ - X̂||² (+ ridge) with Ceres.
-DmpModel fit_model(const DemoSet& demos, const DmpConfig& config, const sdk::Progress& progress);
+DmpModel fit_model(const DemoSet& demos, const DmpConfig& config, const sdk::Host& host);
 
 nlohmann::json model_to_json(const DmpModel& m);
 DmpModel model_from_json(const nlohmann::json& j);

@@ -10,22 +10,42 @@
 #include "hmm_fit.hpp"
 #include "hmm_model.hpp"
 #include "hmm_retrieval.hpp"
+#include "hmm_state_space.hpp"
 
 namespace mimic::hmm {
 
-class HmmEncoder final : public sdk::ModelEncoder<HmmModel> {
+class HmmEncoder final : public sdk::ModelEncoder<HmmModel>,
+                         public sdk::StateSpace,
+                         public sdk::Score {
  public:
+  static constexpr mimic_capabilities kProvides =
+      MIMIC_CAP_TARGET_POSITION | MIMIC_CAP_TARGET_VELOCITY | MIMIC_CAP_POSITION_COVARIANCE |
+      MIMIC_CAP_VELOCITY_COVARIANCE | MIMIC_CAP_LOG_LIKELIHOOD | MIMIC_CAP_WEIGHTS;
+
   explicit HmmEncoder(const sdk::Config& c)
       : ModelEncoder(kModelFormat, kModelVersion), config_(parse_config(c)) {}
 
-  void fit(const DemoSet& demos, const sdk::Progress& progress) override {
-    use(fit_model(demos, config_, progress));
+  void fit(const DemoSet& demos, const sdk::Host& host) override {
+    use(fit_model(demos, config_, host));
   }
 
   mimic_status step(const mimic_state& now, double dt, mimic_target& out,
                     mimic_error* err) noexcept override {
     if (!retrieval_) return sdk::fail(err, MIMIC_E_STATE, "hmm", "step before fit or load");
     return retrieval_->step(now, dt, out, err);
+  }
+
+  // mimic.encoder.state_space/1 and mimic.encoder.score/1 (hmm_state_space.hpp).
+  int num_states() const override { return model().num_states(); }
+  sdk::LinearState linear_state(int i) const override {
+    return hmm::linear_state(model(), *retrieval_, config_, i);
+  }
+  Eigen::VectorXd field_velocity(const Eigen::VectorXd& x) const override {
+    (void)model();  // throws before fit or load
+    return retrieval_->field_velocity(x);
+  }
+  double score(const Demonstration& trajectory) const override {
+    return trajectory_log_likelihood(model(), trajectory);
   }
 
   std::string inspect() const override {
@@ -46,7 +66,6 @@ class HmmEncoder final : public sdk::ModelEncoder<HmmModel> {
       gaussians.push_back(state);
     }
     j["gaussians"] = gaussians;
-    j["state_space"] = true;  // ẋ̂ = GMR(ẋ | x) over these Gaussians, Eq. (2)
     j["goal"] = sdk::to_json(model_->goal);
     j["log_likelihood_min"] = retrieval_->bounds().min;
     j["log_likelihood_max"] = retrieval_->bounds().max;
@@ -72,7 +91,7 @@ class HmmEncoder final : public sdk::ModelEncoder<HmmModel> {
 }  // namespace mimic::hmm
 
 MIMIC_EXPORT_ENCODER(
-    mimic::hmm::HmmEncoder, "hmm", "1.1.0",
+    mimic::hmm::HmmEncoder, "hmm", "1.2.0",
     "HMM over [x, xdot] + GMR with forward-variable weights (Calinon et al., Sec. II), ending at "
     "rest at the demonstrations' end",
     mimic::hmm::params())

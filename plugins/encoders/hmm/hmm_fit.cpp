@@ -28,11 +28,11 @@ struct Fitted {
 };
 
 Fitted fit_one(const std::vector<Eigen::MatrixXd>& sequences, const HmmConfig& config, int K,
-               const sdk::Progress& progress) {
+               const sdk::Host& host) {
   math::HmmOptions o = config.em;
   o.num_states = K;
   o.on_iteration = [&](int iteration, double ll) {
-    progress.report("baum_welch", iteration, o.max_iterations, ll);
+    host.progress("baum_welch", iteration, o.max_iterations, ll);
   };
   auto [hmm, report] = math::fit_hmm(sequences, o);
   return {std::move(hmm), std::move(report)};
@@ -40,7 +40,7 @@ Fitted fit_one(const std::vector<Eigen::MatrixXd>& sequences, const HmmConfig& c
 
 }  // namespace
 
-HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Progress& progress) {
+HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Host& host) {
   if (demos.empty()) throw Error("no demonstrations");
   const auto sequences = joint_sequences(demos);
   int64_t N = 0;
@@ -51,7 +51,7 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
   m.num_samples = N;
   Fitted best;
   if (config.num_states > 0) {
-    best = fit_one(sequences, config, config.num_states, progress);
+    best = fit_one(sequences, config, config.num_states, host);
   } else {
     // Sec. V: BIC = -2 LL + n_p ln N, lowest wins.
     const int bic_max =
@@ -61,11 +61,11 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
     double best_bic = std::numeric_limits<double>::infinity();
     for (int K = config.bic_min; K <= bic_max; ++K) {
       if (K > N) break;
-      Fitted f = fit_one(sequences, config, K, progress);
+      Fitted f = fit_one(sequences, config, K, host);
       const double b =
           math::bic(f.report.log_likelihood, math::hmm_num_parameters(K, 2 * m.dim), N);
       m.bic.push_back({K, b, f.report.log_likelihood, f.report.iterations});
-      progress.report("bic", K - config.bic_min + 1, bic_max - config.bic_min + 1, b);
+      host.progress("bic", K - config.bic_min + 1, bic_max - config.bic_min + 1, b);
       if (b < best_bic) {
         best_bic = b;
         best = std::move(f);
@@ -75,14 +75,13 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Pro
       throw Error("num_states = \"bic\": no K of bic_range fits " + std::to_string(N) + " samples");
     m.bic_at_range_top =
         best.hmm.states.size() == static_cast<std::size_t>(bic_max) && bic_max > config.bic_min;
-    // Said through the host's log (the progress channel is all ABI 1.0 has).
     const std::string chosen =
         "num_states = \"bic\" chose K = " + std::to_string(best.hmm.states.size()) + " of [" +
         std::to_string(config.bic_min) + ", " + std::to_string(bic_max) + "]";
-    progress.report(m.bic_at_range_top
-                        ? (chosen + ", the top of bic_range: the range may be too narrow").c_str()
-                        : chosen.c_str(),
-                    1, 1, best_bic);
+    if (m.bic_at_range_top)
+      host.warn(chosen + ", the top of bic_range: the range may be too narrow");
+    else
+      host.info(chosen);
   }
   m.hmm = std::move(best.hmm);
   m.iterations = best.report.iterations;

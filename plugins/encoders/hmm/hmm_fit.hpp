@@ -13,6 +13,6 @@ namespace mimic::hmm {
 /// Each demonstration as ξ = [x; ẋ], 2D x T.
 std::vector<Eigen::MatrixXd> joint_sequences(const DemoSet& demos);
 
-HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Progress& progress);
+HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Host& host);
 
 }  // namespace mimic::hmm

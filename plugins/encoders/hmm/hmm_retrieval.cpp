@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
+#include "core/common/error.hpp"
 #include "core/math/gaussian.hpp"
 #include "core/sdk/boundary.hpp"
 #include "core/sdk/encoder_step.hpp"
@@ -143,6 +145,18 @@ void Retrieval::anchor_position_target(const Eigen::VectorXd& u) noexcept {
     u_.noalias() = terminal_systems_[k].A_inverse * u;
     x_hat_ += h_(i) * (goal_ + u_ - ws_x_.conditional_means.col(i));
   }
+}
+
+Eigen::VectorXd Retrieval::field_velocity(const Eigen::VectorXd& x) const {
+  if (x.size() != D_)
+    throw Error("point has dimension " + std::to_string(x.size()) +
+                " but the model has D = " + std::to_string(D_));
+  auto ws = velocity_given_position_.make_workspace();
+  Eigen::VectorXd log_b(K_), h(K_), v(D_);
+  velocity_given_position_.input_log_densities(x, log_b, ws);
+  math::spatial_weights(log_pi_, log_b, h);
+  velocity_given_position_.predict(x, h, v, nullptr, ws);  // Eq. (2)
+  return v;
 }
 
 void Retrieval::reset() noexcept {

@@ -46,6 +46,11 @@ class Retrieval {
   mimic_status step(const mimic_state& now, double dt, mimic_target& out,
                     mimic_error* err) noexcept;
 
+  /// Eq. (2) at x with spatial weights h_i ∝ π_i N(x; μ_i^x, Σ_i^x): the autonomous field the
+  /// field plot draws (the forward variable depends on the path, so a field cannot show it).
+  /// Allocates; not for the control loop.
+  Eigen::VectorXd field_velocity(const Eigen::VectorXd& x) const;
+
   const math::LikelihoodBounds& bounds() const { return bounds_; }
   int fallbacks() const { return fallbacks_; }  ///< steps whose forward variable underflowed
   double forward_likelihood_scale() const { return forward_likelihood_scale_; }  ///< β

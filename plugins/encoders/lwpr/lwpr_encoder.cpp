@@ -17,10 +17,13 @@ namespace mimic::lwpr {
 
 class LwprEncoder final : public sdk::ModelEncoder<LwprModel> {
  public:
+  static constexpr mimic_capabilities kProvides =
+      MIMIC_CAP_TARGET_POSITION | MIMIC_CAP_TARGET_VELOCITY | MIMIC_CAP_LOG_LIKELIHOOD;
+
   explicit LwprEncoder(const sdk::Config& c)
       : ModelEncoder(kModelFormat, kModelVersion), config_(parse_config(c)) {}
 
-  void fit(const DemoSet& demos, const sdk::Progress& progress) override {
+  void fit(const DemoSet& demos, const sdk::Host& host) override {
     const Eigen::MatrixXd X = demos.all_positions(), Y = demos.all_velocities();
     if (X.cols() < 2) throw Error("LWPR needs at least 2 samples", ErrorKind::argument);
     math::LwprOptions options = config_.options;
@@ -31,28 +34,25 @@ class LwprEncoder final : public sdk::ModelEncoder<LwprModel> {
       const int K = config_.num_receptive_fields;
       auto fit = math::fit_lwpr_with_field_count(
           X, Y, K, config_.passes, options, 16, [&](int done, int total, double w, int count) {
-            progress.report(("w_gen search (" + std::to_string(count) +
-                             " fields at w_gen = " + std::to_string(w) + ")")
-                                .c_str(),
-                            done, total, w);
+            host.progress(("w_gen search (" + std::to_string(count) +
+                           " fields at w_gen = " + std::to_string(w) + ")")
+                              .c_str(),
+                          done, total, w);
           });
       m.lwpr = fit.model.data();
       m.w_gen = fit.w_gen;
       m.nmse = fit.report.nmse;
       const int got = math::lwpr_field_count(fit.model);
-      // Said through the host's log (the progress channel is all ABI 1.0 has): a field count
-      // that no w_gen in (0, w_prune) gives is not silently replaced by another.
-      progress.report(got == K
-                          ? ("num_receptive_fields = " + std::to_string(K) + " matched").c_str()
-                          : ("num_receptive_fields = " + std::to_string(K) +
-                             " cannot be matched: no w_gen in (0, w_prune) gives it, kept the "
-                             "closest, " +
-                             std::to_string(got) + " fields")
-                                .c_str(),
-                      1, 1, fit.w_gen);
+      // A field count that no w_gen in (0, w_prune) gives is not silently replaced by another.
+      if (got == K)
+        host.info("num_receptive_fields = " + std::to_string(K) + " matched");
+      else
+        host.warn("num_receptive_fields = " + std::to_string(K) +
+                  " cannot be matched: no w_gen in (0, w_prune) gives it, kept the closest, " +
+                  std::to_string(got) + " fields");
     } else {
       auto [model, report] = math::fit_lwpr(X, Y, config_.passes, options, [&](int pass, double e) {
-        progress.report("pass", pass, config_.passes, e);
+        host.progress("pass", pass, config_.passes, e);
       });
       m.lwpr = model.data();
       m.w_gen = options.w_gen;

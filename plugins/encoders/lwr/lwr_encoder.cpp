@@ -16,10 +16,13 @@ namespace mimic::lwr {
 
 class LwrEncoder final : public sdk::ModelEncoder<LwrModel> {
  public:
+  static constexpr mimic_capabilities kProvides =
+      MIMIC_CAP_TARGET_POSITION | MIMIC_CAP_TARGET_VELOCITY | MIMIC_CAP_LOG_LIKELIHOOD;
+
   explicit LwrEncoder(const sdk::Config& c)
       : ModelEncoder(kModelFormat, kModelVersion), config_(parse_config(c)) {}
 
-  void fit(const DemoSet& demos, const sdk::Progress& progress) override {
+  void fit(const DemoSet& demos, const sdk::Host& host) override {
     LwrModel m;
     m.dim = demos.dim();
     m.positions = demos.all_positions();
@@ -35,9 +38,9 @@ class LwrEncoder final : public sdk::ModelEncoder<LwrModel> {
     m.bandwidth = config_.bandwidth * position_scale(m);
     if (config_.fit_bandwidth) {
       fit_bandwidth(m, config_, [&](int iteration, int max_iterations, double cost) {
-        progress.report("bandwidth fit (Ceres iteration)", iteration, max_iterations, cost);
+        host.progress("bandwidth fit (Ceres iteration)", iteration, max_iterations, cost);
       });
-      progress.report("bandwidth fit done (held-out error)", 1, 1, m.fit.final_error);
+      host.progress("bandwidth fit done (held-out error)", 1, 1, m.fit.final_error);
     }
     m.workspace = sdk::workspace_box(config_.box, demos);
     m.log_likelihood_min = likelihood_min(m);

@@ -13,11 +13,16 @@ namespace mimic::tgmr {
 
 class TgmrEncoder final : public sdk::ModelEncoder<TgmrModel> {
  public:
+  static constexpr mimic_capabilities kProvides =
+      MIMIC_CAP_TARGET_POSITION | MIMIC_CAP_TARGET_VELOCITY | MIMIC_CAP_POSITION_COVARIANCE |
+      MIMIC_CAP_VELOCITY_COVARIANCE | MIMIC_CAP_LOG_LIKELIHOOD | MIMIC_CAP_WEIGHTS |
+      MIMIC_CAP_PHASE;
+
   explicit TgmrEncoder(const sdk::Config& c)
       : ModelEncoder(kModelFormat, kModelVersion), config_(parse_config(c)) {}
 
-  void fit(const DemoSet& demos, const sdk::Progress& progress) override {
-    use(fit_model(demos, config_, progress));
+  void fit(const DemoSet& demos, const sdk::Host& host) override {
+    use(fit_model(demos, config_, host));
   }
 
   mimic_status step(const mimic_state& now, double dt, mimic_target& out,

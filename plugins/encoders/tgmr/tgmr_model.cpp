@@ -13,7 +13,7 @@ namespace mimic::tgmr {
 using sdk::json_vector;
 using sdk::to_json;
 
-TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::Progress& progress) {
+TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::Host& host) {
   const Alignment alignment = align_demonstrations(demos, config.alignment);
   TgmrModel m;
   m.dim = demos.dim();
@@ -42,7 +42,7 @@ TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::P
 
   math::EmOptions em = config.em;
   em.on_iteration = [&](int iteration, double ll) {
-    progress.report("em", iteration, em.max_iterations, ll);
+    host.progress("em", iteration, em.max_iterations, ll);
   };
   auto [gmm, report] = math::fit_gmm(data, em);
   m.gmm = std::move(gmm);

@@ -31,7 +31,7 @@ struct TgmrModel {
 };
 
 /// Aligns the demonstrations by DTW, pools [t - t_0; x; ẋ] and fits the GMM.
-TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::Progress& progress);
+TgmrModel fit_model(const DemoSet& demos, const TgmrConfig& config, const sdk::Host& host);
 
 nlohmann::json model_to_json(const TgmrModel& m);
 /// Checks every member (sizes, finiteness, priors a distribution, SPD covariances).

@@ -6,8 +6,10 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "core/runtime/cancellation.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
+#include "log_capture.hpp"
 #include "plugins.hpp"
 
 namespace fs = std::filesystem;
@@ -41,7 +43,17 @@ TEST(Loader, RejectsAnotherAbiMajorNamingBothVersionsAndTheFile) {
   const std::string message = load_error(path);
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
   EXPECT_NE(message.find("ABI 99.3"), std::string::npos) << message;
-  EXPECT_NE(message.find("ABI 1.0"), std::string::npos) << message;
+  EXPECT_NE(message.find("ABI 2.0"), std::string::npos) << message;
+}
+
+// A plugin built against ABI 1.0 returned its descriptor from the same entry symbol, with
+// abi_major and abi_minor first: refused with both versions and the file named.
+TEST(Loader, RefusesAnAbi1PluginNamingBothVersions) {
+  const fs::path path = kFixtures / "mimic_controller_abi1_plugin.so";
+  const std::string message = load_error(path);
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("built for mimic ABI 1.0"), std::string::npos) << message;
+  EXPECT_NE(message.find("this host speaks ABI 2.0"), std::string::npos) << message;
 }
 
 TEST(Loader, RejectsALibraryWithoutTheEntrySymbol) {
@@ -93,7 +105,7 @@ TEST(Loader, AnErrorFromStepIsReportedWithItsStatusAndMessage) {
   mimic::ControllerHandle controller(plugin, "");
   controller.reset(2, 0.01);
   double x[2] = {0, 0}, v[2] = {0, 0}, acc[2];
-  mimic_state now{2, x, v, 0.0};
+  mimic_state now{sizeof(mimic_state), 2, x, v, 0.0};
   mimic_target target{};
   target.struct_size = sizeof target;
   target.dim = 2;
@@ -154,4 +166,154 @@ TEST(Loader, SearchPathPutsPluginDirsFirstThenTheEnvironment) {
   EXPECT_EQ(path[2], fs::weakly_canonical(MIMIC_BUILD_PLUGIN_DIR));
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// ---- ABI 2.0: factories, capabilities, the host table, extensions ----
+
+namespace {
+const fs::path kLinearSystem = kFixtures / "linear_system" / "mimic_encoder_linear_system.so";
+
+mimic::DemoSet two_line_demos() {
+  mimic::DemoSet set;
+  for (int m = 0; m < 2; ++m) {
+    mimic::Demonstration d;
+    d.t = Eigen::VectorXd::LinSpaced(50, 0.0, 0.49);
+    d.position.resize(2, 50);
+    d.velocity.resize(2, 50);
+    for (int k = 0; k < 50; ++k) {
+      d.position.col(k) << 1.0 - k / 49.0, 0.5 * m - 0.5 * m * k / 49.0;
+      d.velocity.col(k) << -1.0 / 0.49, -0.5 * m / 0.49;
+    }
+    set.demos.push_back(d);
+  }
+  return set;
+}
+}  // namespace
+
+TEST(Loader, OneLibraryMayHoldSeveralPluginsOfDifferentKinds) {
+  const auto plugins = mimic::load_library(kLinearSystem);
+  ASSERT_EQ(plugins.size(), 2u);
+  EXPECT_EQ(plugins[0]->kind, MIMIC_KIND_ENCODER);
+  EXPECT_EQ(plugins[0]->id, "linear_system");
+  EXPECT_EQ(plugins[1]->kind, MIMIC_KIND_CONTROLLER);
+  EXPECT_EQ(plugins[1]->id, "fixed_gains");
+  // The declared capabilities, extensions included, come with the descriptor.
+  EXPECT_TRUE(plugins[0]->provides & MIMIC_CAP_STATE_SPACE);
+  EXPECT_TRUE(plugins[0]->provides & MIMIC_CAP_SCORE);
+  EXPECT_TRUE(plugins[1]->provides & MIMIC_CAP_GAIN_RANGE);
+  // A registry over its folder finds both; load_plugin asks which one.
+  const mimic::PluginRegistry registry({kLinearSystem.parent_path()});
+  EXPECT_EQ(registry.plugins().size(), 2u);
+  EXPECT_EQ(registry.find(MIMIC_KIND_CONTROLLER, kLinearSystem.string())->id, "fixed_gains");
+  const std::string message = load_error(kLinearSystem);
+  EXPECT_NE(message.find("holds several plugins"), std::string::npos) << message;
+}
+
+TEST(Loader, AnInstanceKnowsItsPathThroughTheHostTableAndLogsIntoTheHostsLog) {
+  const auto plugins = mimic::load_library(kLinearSystem);
+  mimic::EncoderHandle encoder(plugins[0], "");
+  mimic::test::LogCapture log;
+  encoder.fit(two_line_demos());
+  EXPECT_EQ(log.last_with("fitted"),
+            "info: linear_system: fitted; loaded from " + fs::absolute(kLinearSystem).string());
+}
+
+// The controller's needs are checked against the encoder's provides, both with their
+// configurations, and the message names both plugins and what is missing.
+TEST(Capabilities, AMissingCapabilityNamesBothPluginsAndWhatIsMissing) {
+  const auto& registry = mimic::test::build_registry();
+  mimic::EncoderHandle dmp(registry.find(MIMIC_KIND_ENCODER, "dmp"), "");
+  mimic::ControllerHandle needs(
+      mimic::load_plugin(kFixtures / "mimic_controller_needs_covariance.so"), "");
+  try {
+    mimic::check_compatible(dmp, needs);
+    FAIL() << "dmp gives no covariance";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("controller 'needs_covariance'"), std::string::npos) << m;
+    EXPECT_NE(m.find("encoder 'dmp'"), std::string::npos) << m;
+    EXPECT_NE(m.find("needs position_covariance"), std::string::npos) << m;
+  }
+  mimic::EncoderHandle hmm(registry.find(MIMIC_KIND_ENCODER, "hmm"), "");
+  EXPECT_NO_THROW(mimic::check_compatible(hmm, needs));
+}
+
+TEST(Capabilities, AdaptivePdNeedsTheLikelihoodOnlyWithTheAdaptiveGain) {
+  const auto& registry = mimic::test::build_registry();
+  const auto pd = registry.find(MIMIC_KIND_CONTROLLER, "adaptive_pd");
+  mimic::EncoderHandle dmp(registry.find(MIMIC_KIND_ENCODER, "dmp"), "");
+  mimic::ControllerHandle adaptive(pd, "");
+  EXPECT_TRUE(adaptive.capabilities().needs & MIMIC_CAP_LOG_LIKELIHOOD);
+  EXPECT_THROW(mimic::check_compatible(dmp, adaptive), Error);
+  mimic::ControllerHandle fixed(pd, "gain = \"fixed\"\nkp = 100.0");
+  EXPECT_FALSE(fixed.capabilities().needs & MIMIC_CAP_LOG_LIKELIHOOD);
+  EXPECT_NO_THROW(mimic::check_compatible(dmp, fixed));
+}
+
+// Ctrl-C during a fit: the host's progress answers "stop", the plugin unwinds, the handle
+// throws a `cancelled` error, and the instance keeps what it had (here: no model).
+TEST(Cancellation, AFitCancelledThroughTheHostTableStopsCleanly) {
+  const auto plugins = mimic::load_library(kLinearSystem);
+  mimic::EncoderHandle encoder(plugins[0], "iterations = 1000000");
+  int reports = 0;
+  mimic::clear_cancel();
+  try {
+    encoder.fit(two_line_demos(), [&](const char*, int64_t, int64_t, double) {
+      if (++reports == 5) mimic::request_cancel();
+    });
+    FAIL() << "the fit ran to its end";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), mimic::ErrorKind::cancelled) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cancelled"), std::string::npos) << e.what();
+  }
+  mimic::clear_cancel();
+  EXPECT_EQ(reports, 5);                // it stopped at the report that asked
+  EXPECT_THROW(encoder.info(), Error);  // no half model
+  mimic::EncoderHandle again(plugins[0], "iterations = 3");
+  again.fit(two_line_demos());
+  EXPECT_EQ(again.info().dim, 2);
+}
+
+// Every shipped encoder with a long fit stops the same way (they all report through the
+// host table).
+TEST(Cancellation, ShippedEncodersStopAtTheirFirstProgressReport) {
+  for (const char* id : {"hmm", "tgmr", "dmp", "lwr", "lwpr"}) {
+    mimic::EncoderHandle encoder(mimic::test::find_plugin(MIMIC_KIND_ENCODER, id), "");
+    mimic::clear_cancel();
+    mimic::request_cancel();
+    try {
+      encoder.fit(two_line_demos());
+      ADD_FAILURE() << id << " ignored the stop";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), mimic::ErrorKind::cancelled) << id << ": " << e.what();
+    }
+    mimic::clear_cancel();
+  }
+}
+
+TEST(Extensions, AMissingExtensionIsNull) {
+  mimic::EncoderHandle dmp(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "dmp"), "");
+  EXPECT_EQ(dmp.extension(MIMIC_EXT_ENCODER_STATE_SPACE), nullptr);
+  EXPECT_EQ(dmp.extension("mimic.no_such/1"), nullptr);
+  EXPECT_EQ(dmp.extension(nullptr), nullptr);
+  mimic::ControllerHandle velocity(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "velocity"), "");
+  EXPECT_FALSE(velocity.gain_range(0.01).has_value());
+  EXPECT_EQ(velocity.capabilities().needs, MIMIC_CAP_TARGET_VELOCITY);
+}
+
+TEST(Extensions, AFixtureEncodersStateSpaceAndScoreComeThroughTheLoader) {
+  const auto plugins = mimic::load_library(kLinearSystem);
+  mimic::EncoderHandle encoder(plugins[0], "rate = 3.0");
+  const auto demos = two_line_demos();
+  encoder.fit(demos);
+  const auto states = encoder.linear_states();
+  ASSERT_TRUE(states.has_value());
+  ASSERT_EQ(states->size(), 1u);
+  EXPECT_TRUE((*states)[0].A.isApprox(-3.0 * Eigen::MatrixXd::Identity(2, 2)));
+  const Eigen::Vector2d x(0.3, 0.2);
+  EXPECT_TRUE(encoder.field_velocity(x).isApprox(-3.0 * (x - demos.mean_end())));
+  // The score ranks the trajectory the model describes above one going the other way.
+  mimic::Demonstration backwards = demos.demos[0];
+  backwards.velocity = -backwards.velocity;
+  EXPECT_GT(*encoder.score(demos.demos[0]), *encoder.score(backwards));
 }

@@ -16,7 +16,7 @@ namespace {
 struct Step {
   double x[3] = {0.1, -0.2, 0.3}, v[3] = {0.5, 0.0, -0.1};
   double x_hat[3] = {0.2, -0.1, 0.1}, v_hat[3] = {0.4, 0.2, 0.0}, acc[3] = {};
-  mimic_state now{3, x, v, 0.0};
+  mimic_state now{sizeof(mimic_state), 3, x, v, 0.0};
   mimic_target target{};
   mimic_command command{sizeof(mimic_command), 3, acc, 0, 0};
   mimic_error err{};
@@ -217,4 +217,25 @@ TEST(AdaptivePd, AdaptiveStiffnessIsCappedWhereTheEulerStepWouldDiverge) {
   EXPECT_LT(previous, 1e-9);  // deadbeat: the error is gone
   // Below the cap, Eq. (4) is untouched: at Δt = 0.003 s the cap is 1.1e5.
   EXPECT_DOUBLE_EQ(kp_at(-10.0), 2000.0);
+}
+
+// mimic.controller.gain_range/1: the stiffness the controller can actually reach, κP_max capped
+// at the deadbeat gain 1/Δt² (κV = 1/Δt) at a coarse control period; fixed gains as given. The
+// host's stability analysis reads these and computes no cap of its own.
+TEST(AdaptivePdGainRange, IsTheCappedKpMaxOrTheFixedGains) {
+  const auto plugin = mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "adaptive_pd");
+  mimic::ControllerHandle adaptive(plugin, "kp_max = 2000.0");
+  const auto fine = adaptive.gain_range(0.003);
+  ASSERT_TRUE(fine.has_value());
+  EXPECT_DOUBLE_EQ(fine->kp_min, 0.0);
+  EXPECT_DOUBLE_EQ(fine->kp_max, 2000.0);
+  EXPECT_DOUBLE_EQ(fine->kv_max, 1.0 / 0.003);
+  EXPECT_DOUBLE_EQ(adaptive.gain_range(0.05)->kp_max, 400.0);  // 1/0.05²
+  mimic::ControllerHandle fixed(plugin, "gain = \"fixed\"\nkp = 156.25\nkv = 25.0");
+  const auto g = fixed.gain_range(0.003);
+  EXPECT_DOUBLE_EQ(g->kp_min, 156.25);
+  EXPECT_DOUBLE_EQ(g->kp_max, 156.25);
+  EXPECT_DOUBLE_EQ(g->kv_min, 25.0);
+  // A configuration that cannot run at dt is refused there as in reset.
+  EXPECT_THROW(fixed.gain_range(0.1), mimic::Error);  // κV·Δt = 2.5
 }

@@ -23,7 +23,7 @@ TEST(Velocity, NextVelocityIsTheDesiredVelocity) {
   const double dt = 0.003;
   c.reset(2, dt);
   double x[2] = {1, 2}, v[2] = {0.3, -0.4}, v_hat[2] = {1.5, 0.5}, acc[2];
-  mimic_state now{2, x, v, 0};
+  mimic_state now{sizeof(mimic_state), 2, x, v, 0};
   mimic_target target{};
   target.struct_size = sizeof target;
   target.dim = 2;
@@ -42,7 +42,7 @@ TEST(Velocity, RejectsATargetWithoutVelocityAndAWrongDimension) {
   auto c = make();
   c.reset(2, 0.01);
   double x[2] = {}, v[2] = {}, acc[2];
-  mimic_state now{2, x, v, 0};
+  mimic_state now{sizeof(mimic_state), 2, x, v, 0};
   mimic_target target{};
   target.struct_size = sizeof target;
   target.dim = 2;
@@ -59,7 +59,7 @@ TEST(Velocity, StepAllocatesNothing) {
   auto c = make();
   c.reset(2, 0.01);
   double x[2] = {}, v[2] = {}, v_hat[2] = {1, 1}, acc[2];
-  mimic_state now{2, x, v, 0};
+  mimic_state now{sizeof(mimic_state), 2, x, v, 0};
   mimic_target target{};
   target.struct_size = sizeof target;
   target.dim = 2;

@@ -1,6 +1,8 @@
 // The hmm encoder, loaded through the loader: fit, real-time step, model files.
 #include <gtest/gtest.h>
 
+#include "log_capture.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -124,7 +126,11 @@ TEST(HmmPlugin, BicSelectsAndReportsItsCurve) {
 TEST(HmmPlugin, BicRangeScalesWithTheDataAndSaysWhenItChoseItsTop) {
   auto enc = make("num_states = \"bic\"");
   std::string last;
-  enc.fit(vite(2), [&](const char* stage, int64_t, int64_t, double) { last = stage; });
+  {
+    mimic::test::LogCapture log;
+    enc.fit(vite(2));
+    last = log.last_with("chose K");
+  }
   const auto j = nlohmann::json::parse(enc.inspect());
   ASSERT_EQ(j["bic"].size(), 7u);  // 201 samples per demonstration: [2, 8]
   EXPECT_EQ(j["bic"].back()["num_states"], 8);
@@ -133,10 +139,17 @@ TEST(HmmPlugin, BicRangeScalesWithTheDataAndSaysWhenItChoseItsTop) {
       << last;
   const bool top = enc.info().num_components == 8;
   EXPECT_EQ(j["bic_at_range_top"].get<bool>(), top);
-  EXPECT_EQ(last.find("too narrow") != std::string::npos, top) << last;
+  EXPECT_EQ(last.find("warning: hmm:") != std::string::npos &&
+                last.find("too narrow") != std::string::npos,
+            top)
+      << last;
   // A narrow range whose top wins says so.
   auto narrow = make("num_states = \"bic\"\nbic_range = [1, 2]");
-  narrow.fit(vite(2), [&](const char* stage, int64_t, int64_t, double) { last = stage; });
+  {
+    mimic::test::LogCapture log;
+    narrow.fit(vite(2));
+    last = log.last_with("chose K");
+  }
   EXPECT_EQ(last.find("too narrow") != std::string::npos, narrow.info().num_components == 2)
       << last;
   // Longer demonstrations, a wider range: 8 keypoints give 401 samples each, [2, 16].

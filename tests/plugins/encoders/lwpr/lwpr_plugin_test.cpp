@@ -3,6 +3,10 @@
 // tests/core/math/lwpr_test.cpp.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
+#include "log_capture.hpp"
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -32,21 +36,26 @@ TEST(LwprPlugin, MatchesTheTargetNumberOfReceptiveFieldsAsThePaperDid) {
 // A field count no w_gen gives is said, not silently replaced: the fit reports (through the
 // host's progress log) whether num_receptive_fields was matched, and the search's progress.
 TEST(LwprPlugin, SaysWhetherTheFieldCountWasMatched) {
-  auto stages_of = [](int K) {
+  // The search reports progress; the verdict goes into the host's log (mimic_host.log).
+  auto fit = [](int K) {
     auto enc = mimic::test::make_encoder("lwpr", "num_receptive_fields = " + std::to_string(K));
     std::vector<std::string> stages;
+    mimic::test::LogCapture log;
     enc.fit(vite(3), [&](const char* stage, int64_t, int64_t, double) { stages.push_back(stage); });
-    return std::make_pair(stages, enc.info().num_components);
+    return std::make_tuple(stages, log.last_with("num_receptive_fields"),
+                           enc.info().num_components);
   };
-  const auto [four, got4] = stages_of(4);
-  ASSERT_FALSE(four.empty());
+  const auto [stages4, said4, got4] = fit(4);
+  ASSERT_FALSE(stages4.empty());
   EXPECT_EQ(got4, 4);
-  EXPECT_NE(four.back().find("num_receptive_fields = 4 matched"), std::string::npos) << four.back();
-  EXPECT_NE(four.front().find("w_gen search"), std::string::npos) << four.front();
-  const auto [one, got1] = stages_of(1);  // two outputs of VITE-3 keep more than one field
-  ASSERT_FALSE(one.empty());
-  EXPECT_EQ(one.back().find("cannot be matched") != std::string::npos, got1 != 1) << one.back();
-  EXPECT_EQ(one.back().find("= 1 matched") != std::string::npos, got1 == 1) << one.back();
+  EXPECT_NE(said4.find("info: lwpr: num_receptive_fields = 4 matched"), std::string::npos) << said4;
+  EXPECT_NE(stages4.front().find("w_gen search"), std::string::npos) << stages4.front();
+  const auto [stages1, said1, got1] = fit(1);  // two outputs of VITE-3 keep more than one field
+  EXPECT_EQ(said1.find("warning: lwpr:") != std::string::npos &&
+                said1.find("cannot be matched") != std::string::npos,
+            got1 != 1)
+      << said1;
+  EXPECT_EQ(said1.find("= 1 matched") != std::string::npos, got1 == 1) << said1;
 }
 
 TEST(LwprPlugin, StepGivesVelocityPositionAndLikelihood) {

@@ -12,7 +12,7 @@ mimic::RobotHandle make(const std::string& config = "") {
 }
 struct Buffer {
   double x[4], v[4];
-  mimic_state_buffer b{4, 0, x, v, 0};
+  mimic_state_buffer b{sizeof(mimic_state_buffer), 4, 0, x, v, 0};
 };
 }  // namespace
 
