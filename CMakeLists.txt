@@ -37,6 +37,7 @@ add_subdirectory(interfaces)
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(hosts)
+include(MimicInstall)
 
 if(MIMIC_BUILD_TESTS)
   enable_testing()

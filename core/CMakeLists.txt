@@ -5,11 +5,13 @@ function(mimic_core_library name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${L_DIR}/*.cpp)
   if(sources)
     add_library(${name} STATIC ${sources})
-    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${name} PUBLIC ${L_LIBRARIES} PRIVATE mimic_warnings)
+    target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:include/mimic>)
+    target_link_libraries(${name} PUBLIC ${L_LIBRARIES} PRIVATE $<BUILD_INTERFACE:mimic_warnings>)
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:include/mimic>)
     target_link_libraries(${name} INTERFACE ${L_LIBRARIES})
   endif()
 endfunction()
@@ -18,11 +20,14 @@ mimic_core_library(mimic_common DIR common LIBRARIES Eigen3::Eigen)
 mimic_core_library(mimic_math DIR math LIBRARIES mimic_common Eigen3::Eigen)
 mimic_core_library(mimic_data DIR data LIBRARIES mimic_math PkgConfig::MATIO)
 mimic_core_library(mimic_eval DIR eval LIBRARIES mimic_data mimic_math)
-mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common mimic_math mimic_data tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json)
+# The plugin SDK (installed): the C ABI, errors and the math its headers name; the
+# demonstration container is a header of core/data, so it links nothing of data loading.
+mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common mimic_math
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+# The host's runtime reaches plugins through the C ABI only: it does not link the SDK.
 mimic_core_library(mimic_runtime DIR runtime
-  LIBRARIES mimic_sdk mimic_eval mimic_data Boost::filesystem ${CMAKE_DL_LIBS} spdlog::spdlog
-            nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  LIBRARIES mimic_interfaces mimic_eval mimic_data Boost::filesystem ${CMAKE_DL_LIBS}
+            spdlog::spdlog nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(mimic_runtime PRIVATE
   MIMIC_VERSION="${PROJECT_VERSION}"
   MIMIC_BUILD_DIR="${CMAKE_BINARY_DIR}"

@@ -87,3 +87,8 @@ endif()
 if(MIMIC_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# Out of tree, as a third party: install, find_package(mimic), pkg-config, run (issue 9).
+add_test(NAME Sdk.OutOfTreePluginsBuildAndRunAgainstTheInstall
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sdk.OutOfTreePluginsBuildAndRunAgainstTheInstall PROPERTIES TIMEOUT 600)

@@ -1,5 +1,7 @@
 #include "core/runtime/pipeline.hpp"
 
+#include <algorithm>
+
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -103,6 +105,43 @@ void apply_override(toml::table& doc, std::string_view assignment) {
   }
 }
 
+std::vector<std::string> apply_overrides(toml::table& doc,
+                                         const std::vector<std::string>& overrides) {
+  std::vector<std::string> notices;
+  for (const char* section : {"encoder", "controller", "robot"}) {
+    const std::string prefix = std::string(section) + ".";
+    std::string new_plugin;
+    std::vector<std::string> given;  // keys of this section the overrides set
+    for (const auto& o : overrides) {
+      const auto eq = o.find('=');
+      if (eq == std::string::npos || o.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string key = o.substr(prefix.size(), eq - prefix.size());
+      given.push_back(key);
+      if (key == "plugin") new_plugin = o.substr(eq + 1);
+    }
+    toml::table* t = doc[section].as_table();
+    if (new_plugin.empty() || !t) continue;
+    const std::string old_plugin = (*t)["plugin"].value_or(std::string());
+    if (old_plugin == new_plugin) continue;
+    std::vector<std::string> dropped;
+    for (const auto& [key, node] : *t) {
+      const std::string k(key.str());
+      if (k == "plugin" || std::find(given.begin(), given.end(), k) != given.end()) continue;
+      dropped.push_back(k);
+    }
+    std::string list;
+    for (const auto& k : dropped) {
+      t->erase(k);
+      list += (list.empty() ? "" : ", ") + k;
+    }
+    if (!dropped.empty())
+      notices.push_back("--set " + prefix + "plugin=" + new_plugin + ": dropped " + old_plugin +
+                        "'s keys (" + list + "); give them with --set to keep them");
+  }
+  for (const auto& o : overrides) apply_override(doc, o);
+  return notices;
+}
+
 Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
                           const fs::path& base_dir, const std::string& default_name,
                           const PluginRegistry& registry) {
@@ -126,7 +165,21 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
   if (p.name.empty()) p.name = default_name;
   p.top.insert_or_assign("name", p.name);
 
-  p.data = data_schema().resolve(section_of(doc, "data", origin), "data", origin);
+  const toml::table* data = section_of(doc, "data", origin);
+  p.data = data_schema().resolve(data, "data", origin);
+  // A key the source does not read is said, not silently ignored (dims with a CSV file).
+  if (data) {
+    const std::string source = *p.data["source"].value<std::string>();
+    const std::set<std::string> vite_only = {"dims", "keypoints", "noise", "seed", "dt"};
+    const std::set<std::string> file_only = {"path", "subsample", "velocity"};
+    for (const auto& [key, node] : *data) {
+      const std::string k(key.str());
+      const bool ignored = source == "vite" ? file_only.count(k) > 0 : vite_only.count(k) > 0;
+      if (ignored)
+        p.warnings.push_back(where(node, origin, "data." + k, &key) + ": [data] " + k +
+                             " is ignored with source = \"" + source + "\"");
+    }
+  }
   p.reproduction = reproduction_schema().resolve(section_of(doc, "reproduction", origin),
                                                  "reproduction", origin);
   p.perturbation = perturbation_schema().resolve(section_of(doc, "perturbation", origin),

@@ -26,6 +26,8 @@ struct Pipeline {
   std::string encoder_plugin, controller_plugin, robot_plugin;  ///< id or path to a .so
   std::string encoder_model;  ///< [encoder] model: a saved model to load instead of fitting
   std::shared_ptr<const Plugin> encoder_lib, controller_lib, robot_lib;
+  /// Things resolution noticed but that do not stop a run (a [data] key the source ignores).
+  std::vector<std::string> warnings;
 
   /// The fully resolved pipeline as a TOML document.
   std::string to_toml() const;
@@ -39,6 +41,11 @@ toml::table read_pipeline_file(const std::filesystem::path& file);
 /// Applies "section.key=value" (value parsed as TOML, else taken as a string).
 void apply_override(toml::table& doc, std::string_view assignment);
 
+/// Applies every override. One that names another plugin for a section
+/// (`--set encoder.plugin=dmp` on an hmm pipeline) swaps it: the old plugin's keys are dropped,
+/// unless also given as overrides, and each drop is returned as a notice for the log.
+std::vector<std::string> apply_overrides(toml::table& doc,
+                                         const std::vector<std::string>& overrides);
 /// Validates the document and resolves every section and plugin.
 Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
                           const std::filesystem::path& base_dir, const std::string& default_name,

@@ -20,6 +20,17 @@ namespace mimic {
 
 namespace fs = std::filesystem;
 
+namespace {
+/// Is `file` inside folder `dir` (both made canonical)?
+bool inside(const fs::path& file, const fs::path& dir) {
+  if (dir.empty()) return false;
+  std::error_code ec;
+  const fs::path f = fs::weakly_canonical(file, ec), d = fs::weakly_canonical(dir, ec);
+  const auto rel = f.lexically_relative(d);
+  return !rel.empty() && *rel.begin() != "..";
+}
+}  // namespace
+
 std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& plugin_dirs) {
   std::vector<fs::path> candidates(plugin_dirs.begin(), plugin_dirs.end());
   if (const char* env = std::getenv("MIMIC_PLUGIN_PATH")) {
@@ -32,12 +43,14 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& plugin_dir
       rest.remove_prefix(colon + 1);
     }
   }
-  candidates.emplace_back(MIMIC_BUILD_PLUGIN_DIR);
-  // The install prefix, relative to the running executable (<prefix>/bin/mimic), then as
-  // configured.
   std::error_code ec;
   boost::dll::fs::error_code bec;
   const fs::path exe(boost::dll::program_location(bec).string());
+  // The build tree's plugins, only for a program that runs from that build tree (the host and
+  // the tests there); an installed mimic never sees the tree it was built in.
+  if (!bec && inside(exe, MIMIC_BUILD_DIR)) candidates.emplace_back(MIMIC_BUILD_PLUGIN_DIR);
+  // The install prefix, relative to the running executable (<prefix>/bin/mimic), then as
+  // configured.
   if (!bec) candidates.push_back(exe.parent_path().parent_path() / "lib" / "mimic" / "plugins");
   candidates.emplace_back(MIMIC_INSTALL_PLUGIN_DIR);
 

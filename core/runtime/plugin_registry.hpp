@@ -3,7 +3,7 @@
 // Search order (first match wins, deterministically):
 //   1. --plugin-dir folders, in the order given;
 //   2. MIMIC_PLUGIN_PATH, a ':'-separated list of folders;
-//   3. the build tree's plugin folder (only for a program inside that build tree);
+//   3. the build tree's plugin folder (only for a program running from that build tree);
 //   4. the install prefix's plugin folder (<prefix>/lib/mimic/plugins).
 // Inside one folder, files named mimic_*.so are read in name order. A later
 // plugin with the same kind and id as an earlier one is shadowed, with a warning.

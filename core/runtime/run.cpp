@@ -156,6 +156,15 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
                demos.source.empty() ? *p.data["source"].value<std::string>() : demos.source);
 
+  // Everything that depends on the data's dimension is checked before the fit: the robot's
+  // command space, the start points and extra starts.
+  const mimic_robot_info robot_info = robot.info();
+  if (robot_info.dim != 0 && robot_info.dim != demos.dim())
+    throw Error(p.robot_lib->describe() + ": command space has dimension " +
+                std::to_string(robot_info.dim) +
+                " but the data has D = " + std::to_string(demos.dim()));
+  const ReproductionOptions options = reproduction_options(p, demos);
+
   if (p.encoder_model.empty()) {
     auto last_report = std::chrono::steady_clock::now();
     const auto t0 = std::chrono::steady_clock::now();
@@ -177,13 +186,6 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   const mimic_encoder_info info = encoder.info();
   check_dimension(demos, info.dim, "the encoder's model");
 
-  const mimic_robot_info robot_info = robot.info();
-  if (robot_info.dim != 0 && robot_info.dim != demos.dim())
-    throw Error(p.robot_lib->describe() + ": command space has dimension " +
-                std::to_string(robot_info.dim) +
-                " but the data has D = " + std::to_string(demos.dim()));
-
-  const ReproductionOptions options = reproduction_options(p, demos);
   spdlog::info("reproduction: {} attempt(s) of {} steps, dt = {:.6g} s", options.starts.size(),
                options.steps, options.dt);
   result.attempts = reproduce(encoder, controller, robot, options);

@@ -42,16 +42,20 @@ std::string Config::qualified(std::string_view key) const {
   return section_ + "." + std::string(key);
 }
 
-int64_t Config::get_int(std::string_view key, int64_t fallback) const {
-  const toml::node* n = find(key);
-  if (!n) return fallback;
+const toml::node& Config::required(std::string_view key) const {
+  if (const toml::node* n = find(key)) return *n;
+  throw Error(qualified(key) + ": absent, and the plugin's parameter schema gives no default",
+              ErrorKind::internal);
+}
+
+int64_t Config::get_int(std::string_view key) const {
+  const toml::node* n = &required(key);
   if (auto v = n->value_exact<int64_t>()) return *v;
   throw Error(qualified(key) + ": expected an integer");
 }
 
-double Config::get_double(std::string_view key, double fallback) const {
-  const toml::node* n = find(key);
-  if (!n) return fallback;
+double Config::get_double(std::string_view key) const {
+  const toml::node* n = &required(key);
   double v = 0.0;
   if (auto d = n->value_exact<double>()) {
     v = *d;
@@ -64,16 +68,14 @@ double Config::get_double(std::string_view key, double fallback) const {
   return v;
 }
 
-bool Config::get_bool(std::string_view key, bool fallback) const {
-  const toml::node* n = find(key);
-  if (!n) return fallback;
+bool Config::get_bool(std::string_view key) const {
+  const toml::node* n = &required(key);
   if (auto v = n->value_exact<bool>()) return *v;
   throw Error(qualified(key) + ": expected true or false");
 }
 
-std::string Config::get_string(std::string_view key, std::string_view fallback) const {
-  const toml::node* n = find(key);
-  if (!n) return std::string(fallback);
+std::string Config::get_string(std::string_view key) const {
+  const toml::node* n = &required(key);
   if (auto v = n->value_exact<std::string>()) return *v;
   throw Error(qualified(key) + ": expected a string");
 }

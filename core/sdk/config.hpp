@@ -12,10 +12,11 @@
 
 namespace mimic::sdk {
 
-/// Typed read access to a plugin's configuration. Every getter takes the
-/// documented default, so a plugin also works when created with an empty
-/// document (as in unit tests). A value of the wrong type is a mimic::Error
-/// naming `<section>.<key>` and the expected type.
+/// Typed read access to a plugin's configuration. A parameter has one default, in the plugin's
+/// schema (its params_toml: type, default, bounds, choices, doc), which fills every key the
+/// document leaves out; the getters take no default of their own, so none can drift from it.
+/// A value of the wrong type is a mimic::Error naming `<section>.<key>` and the expected type;
+/// a key without a value and without a default is an internal error (a schema without it).
 /// Throws mimic::Error: `<key>: "<value>" is not one of: <known>`.
 [[noreturn]] void throw_invalid_choice(const std::string& key, const std::string& value,
                                        const std::string& known);
@@ -31,17 +32,17 @@ class Config {
   bool has(std::string_view key) const;
   bool is_string(std::string_view key) const;
 
-  int64_t get_int(std::string_view key, int64_t fallback) const;
+  int64_t get_int(std::string_view key) const;
   /// Accepts integers too (2000 reads as 2000.0); NaN and ±inf are errors.
-  double get_double(std::string_view key, double fallback) const;
-  bool get_bool(std::string_view key, bool fallback) const;
-  std::string get_string(std::string_view key, std::string_view fallback) const;
+  double get_double(std::string_view key) const;
+  bool get_bool(std::string_view key) const;
+  std::string get_string(std::string_view key) const;
   /// An array of numbers; an empty vector when absent.
   std::vector<double> get_doubles(std::string_view key) const;
   /// The enumerator named by the string at `key`; an error lists the known names.
   template <class E>
-  E get_choice(std::string_view key, std::initializer_list<std::pair<const char*, E>> options,
-               std::string_view fallback) const;
+  E get_choice(std::string_view key,
+               std::initializer_list<std::pair<const char*, E>> options) const;
 
   /// Name as messages print it: "encoder.num_states".
   std::string qualified(std::string_view key) const;
@@ -49,14 +50,15 @@ class Config {
 
  private:
   const toml::node* find(std::string_view key) const;
+  const toml::node& required(std::string_view key) const;
   toml::table table_;
   std::string section_ = "config";
 };
 
 template <class E>
-E Config::get_choice(std::string_view key, std::initializer_list<std::pair<const char*, E>> options,
-                     std::string_view fallback) const {
-  const std::string v = get_string(key, fallback);
+E Config::get_choice(std::string_view key,
+                     std::initializer_list<std::pair<const char*, E>> options) const {
+  const std::string v = get_string(key);
   std::string known;
   for (const auto& [name, value] : options) {
     if (v == name) return value;

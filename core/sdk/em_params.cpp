@@ -41,22 +41,20 @@ doc = "What the regularization is relative to: the mean variance over all dimens
 }
 
 void read_em_options(const Config& c, math::EmOptions& em) {
-  const int64_t iterations = c.get_int("max_iterations", 200);
+  const int64_t iterations = c.get_int("max_iterations");
   if (iterations < 1 || iterations > 1000000)
     throw Error(c.qualified("max_iterations") + ": expected 1..1000000");
   em.max_iterations = static_cast<int>(iterations);
-  em.tolerance = c.get_double("tolerance", 1e-4);
+  em.tolerance = c.get_double("tolerance");
   if (em.tolerance < 0) throw Error(c.qualified("tolerance") + ": expected >= 0");
-  const int64_t seed = c.get_int("seed", 1);
+  const int64_t seed = c.get_int("seed");
   if (seed < 0) throw Error(c.qualified("seed") + ": expected >= 0");
   em.seed = static_cast<uint64_t>(seed);
-  em.regularization = c.get_double("regularization", 1e-2);
+  em.regularization = c.get_double("regularization");
   if (em.regularization < 0) throw Error(c.qualified("regularization") + ": expected >= 0");
-  em.ridge_scale =
-      c.get_choice<math::RidgeScale>("ridge_scale",
-                                     {{"mean_variance", math::RidgeScale::mean_variance},
-                                      {"per_dimension", math::RidgeScale::per_dimension}},
-                                     "mean_variance");
+  em.ridge_scale = c.get_choice<math::RidgeScale>(
+      "ridge_scale", {{"mean_variance", math::RidgeScale::mean_variance},
+                      {"per_dimension", math::RidgeScale::per_dimension}});
 }
 
 }  // namespace mimic::sdk

@@ -26,7 +26,7 @@ doc = "Upper corner of W (D values); empty = from the demonstrations"
 
 WorkspaceParams read_workspace_params(const Config& c) {
   WorkspaceParams w;
-  w.margin = c.get_double("workspace_margin", 0.25);
+  w.margin = c.get_double("workspace_margin");
   if (w.margin < 0) throw Error(c.qualified("workspace_margin") + ": expected >= 0");
   w.lower = c.get_doubles("workspace_lower");
   w.upper = c.get_doubles("workspace_upper");

@@ -14,7 +14,7 @@
 namespace mimic::sdk {
 
 struct WorkspaceParams {
-  double margin = 0.25;
+  double margin{};                   ///< workspace_margin (its default is in workspace_params())
   std::vector<double> lower, upper;  ///< empty = from the demonstrations
 };
 

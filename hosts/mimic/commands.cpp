@@ -52,8 +52,9 @@ int run(const RunArgs& args) {
     base_dir = fs::path(args.pipeline).parent_path();
     default_name = fs::path(args.pipeline).stem().string();
   }
-  for (const auto& o : args.overrides) apply_override(doc, o);
+  for (const auto& notice : apply_overrides(doc, args.overrides)) spdlog::info("{}", notice);
   const Pipeline pipeline = resolve_pipeline(doc, origin, base_dir, default_name, registry);
+  for (const auto& w : pipeline.warnings) spdlog::warn("{}", w);
 
   fs::path out = args.out;
   if (out.empty()) out = *pipeline.output["dir"].value<std::string>();

@@ -373,3 +373,40 @@ TEST(MimicVersion, PrintsTheHostAndAbiVersions) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("plugin ABI 2.0"), std::string::npos) << r.output;
 }
+
+// Checks before work: a start of another dimension than the data's is refused before the fit.
+TEST(MimicRun, AStartOfTheWrongDimensionIsRefusedBeforeTheFit) {
+  const fs::path out = scratch("dims");
+  const Result r =
+      host("run --out " + out.string() + " --set encoder.num_states=6 --set data.dims=3");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("extra_starts[0]: expected a point of 3 numbers"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("learned in"), std::string::npos) << r.output;  // no fit ran
+  fs::remove_all(out);
+}
+
+// --set encoder.plugin=ID swaps the encoder: the old plugin's keys go, with a notice, unless
+// they are given too; a [data] key the source ignores is a warning.
+TEST(MimicRun, SetPluginSwapsTheEncoderAndDropsTheOldKeys) {
+  const fs::path out = scratch("swap");
+  Result r = host("run --out " + out.string() +
+                  " --set encoder.plugin=dmp --set controller.gain=fixed --set controller.kp=100");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("--set encoder.plugin=dmp: dropped hmm's keys (num_states)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(slurp(out / "metrics.json").find("\"encoder\": \"dmp\""), std::string::npos);
+  // A key given with the swap is kept (and checked against the new plugin's schema).
+  r = host("run --out " + out.string() + " --set encoder.plugin=tgmr --set encoder.num_states=3");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("dropped"), std::string::npos) << r.output;
+  // data.dims with a CSV source: said, and the run goes on.
+  std::ofstream(out / "csv.toml") << "[data]\nsource = \"csv\"\npath = \""
+                                  << (out / "demos.csv").string() << "\"\ndims = 3\n";
+  r = host("run --out " + (out / "csv").string() + " " + (out / "csv.toml").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("[data] dims is ignored with source = \"csv\""), std::string::npos)
+      << r.output;
+  fs::remove_all(out);
+}

@@ -48,16 +48,16 @@ class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainR
       MIMIC_CAP_TARGET_VELOCITY | MIMIC_CAP_TARGET_POSITION | MIMIC_CAP_LOG_LIKELIHOOD;
 
   explicit AdaptivePd(const mimic::sdk::Config& c)
-      : kp_max_(c.get_double("kp_max", 2000.0)),
-        fixed_gain_(c.get_string("gain", "adaptive") == "fixed"),
-        kp_fixed_(c.get_double("kp", 0.0)),
+      : kp_max_(c.get_double("kp_max")),
+        fixed_gain_(c.get_string("gain") == "fixed"),
+        kp_fixed_(c.get_double("kp")),
         kv_inverse_dt_(!c.has("kv") || c.is_string("kv")),
-        kv_fixed_(kv_inverse_dt_ ? 0.0 : c.get_double("kv", 0.0)) {
-    const std::string gain = c.get_string("gain", "adaptive");
+        kv_fixed_(kv_inverse_dt_ ? 0.0 : c.get_double("kv")) {
+    const std::string gain = c.get_string("gain");
     if (gain != "adaptive" && gain != "fixed")
       throw mimic::Error("controller.gain: expected \"adaptive\" or \"fixed\", got \"" + gain +
                          "\"");
-    if (c.is_string("kv") && c.get_string("kv", "") != "inverse_dt")
+    if (c.is_string("kv") && c.get_string("kv") != "inverse_dt")
       throw mimic::Error("controller.kv: expected a number or \"inverse_dt\"");
     if (kp_max_ < 0 || kp_fixed_ < 0 || kv_fixed_ < 0)
       throw mimic::Error("controller: gains must be >= 0");

@@ -73,31 +73,29 @@ doc = "Ridge λ of the least squares for μ_i^x (Ceres), relative to the mean di
 
 DmpConfig parse_config(const sdk::Config& c) {
   DmpConfig d;
-  d.mode = c.get_choice<Mode>("mode", {{"discrete", Mode::discrete}, {"periodic", Mode::periodic}},
-                              "discrete");
-  const int64_t K = c.get_int("num_basis", 4);
+  d.mode = c.get_choice<Mode>("mode", {{"discrete", Mode::discrete}, {"periodic", Mode::periodic}});
+  const int64_t K = c.get_int("num_basis");
   if (K < 1 || K > 10000)
     throw Error(c.qualified("num_basis") + ": expected 1..10000, got " + std::to_string(K));
   d.num_basis = static_cast<int>(K);
-  d.alpha = c.get_double("alpha", 0.0);
+  d.alpha = c.get_double("alpha");
   if (d.alpha < 0) throw Error(c.qualified("alpha") + ": expected >= 0 (0 = from the data)");
-  d.final_phase = c.get_double("final_phase", 0.01);
+  d.final_phase = c.get_double("final_phase");
   if (!(d.final_phase > 0 && d.final_phase < 1))
     throw Error(c.qualified("final_phase") + ": expected in (0, 1)");
-  d.period = c.get_double("period", 0.0);
+  d.period = c.get_double("period");
   if (d.period < 0) throw Error(c.qualified("period") + ": expected > 0 seconds");
   if (d.mode == Mode::periodic && !(d.period > 0))
     throw Error(c.qualified("period") +
                 ": missing; mode = \"periodic\" needs the period T in seconds (> 0)");
-  d.kv = c.get_double("kv", 25.0);
+  d.kv = c.get_double("kv");
   if (!(d.kv > 0)) throw Error(c.qualified("kv") + ": expected > 0");
-  d.width = c.get_double("width", 1.0);
+  d.width = c.get_double("width");
   if (!(d.width > 0)) throw Error(c.qualified("width") + ": expected > 0");
-  d.spacing = c.get_choice<Spacing>("spacing", {{"time", Spacing::time}, {"phase", Spacing::phase}},
-                                    "time");
-  d.goal_from_demos =
-      c.get_choice<bool>("goal", {{"demonstrations", true}, {"fit", false}}, "demonstrations");
-  d.ridge = c.get_double("ridge", 0.0);
+  d.spacing =
+      c.get_choice<Spacing>("spacing", {{"time", Spacing::time}, {"phase", Spacing::phase}});
+  d.goal_from_demos = c.get_choice<bool>("goal", {{"demonstrations", true}, {"fit", false}});
+  d.ridge = c.get_double("ridge");
   if (d.ridge < 0) throw Error(c.qualified("ridge") + ": expected >= 0");
   return d;
 }

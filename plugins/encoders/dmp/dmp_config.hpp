@@ -16,17 +16,19 @@ enum class Spacing {
   phase,  ///< equally spaced in s between 1 and 0, as printed in Appendix B
 };
 
+/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
+/// schema (params()) fills: the schema holds each default, once.
 struct DmpConfig {
-  Mode mode = Mode::discrete;
-  int num_basis = 4;          ///< K kernels
-  double alpha = 0.0;         ///< decay of ṡ = -α s; 0 = from the demonstrations' duration
-  double final_phase = 0.01;  ///< s at the end of the mean demonstration when alpha = 0
-  double period = 0.0;        ///< T of ṡ = 2π/T (s), periodic mode
-  double kv = 25.0;           ///< κV; κP = κV² / 4 (critically damped)
-  double width = 1.0;         ///< kernel standard deviation / centre spacing
-  Spacing spacing = Spacing::time;
-  double ridge = 0.0;           ///< λ of the least squares, relative to mean(diag(HᵀH))
-  bool goal_from_demos = true;  ///< discrete: μ_K^x = the demonstrations' mean final position
+  Mode mode{};
+  int num_basis{};       ///< K kernels
+  double alpha{};        ///< decay of ṡ = -α s; 0 = from the demonstrations' duration
+  double final_phase{};  ///< s at the end of the mean demonstration when alpha = 0
+  double period{};       ///< T of ṡ = 2π/T (s), periodic mode
+  double kv{};           ///< κV; κP = κV² / 4 (critically damped)
+  double width{};        ///< kernel standard deviation / centre spacing
+  Spacing spacing{};
+  double ridge{};          ///< λ of the least squares, relative to mean(diag(HᵀH))
+  bool goal_from_demos{};  ///< discrete: μ_K^x = the demonstrations' mean final position
 };
 
 /// Reads and checks the configuration; errors name the key (num_basis = 0, negative width,

@@ -109,17 +109,17 @@ int auto_bic_max(double mean_samples) {
 HmmConfig parse_config(const sdk::Config& c) {
   HmmConfig h;
   if (c.is_string("num_states")) {
-    if (c.get_string("num_states", "") != "bic")
+    if (c.get_string("num_states") != "bic")
       throw Error(c.qualified("num_states") + ": expected an integer >= 1 or \"bic\"");
     h.num_states = 0;
   } else {
-    const int64_t k = c.get_int("num_states", 4);
+    const int64_t k = c.get_int("num_states");
     if (k < 1 || k > 1000)
       throw Error(c.qualified("num_states") + ": expected 1..1000, got " + std::to_string(k));
     h.num_states = static_cast<int>(k);
   }
   if (!c.has("bic_range") || c.is_string("bic_range")) {
-    if (c.get_string("bic_range", "auto") != "auto")
+    if (c.get_string("bic_range") != "auto")
       throw Error(c.qualified("bic_range") + ": expected [min, max] or \"auto\"");
     h.bic_min = 2;
     h.bic_max = kAutoBicMax;
@@ -133,58 +133,47 @@ HmmConfig parse_config(const sdk::Config& c) {
     h.bic_max = static_cast<int>(range[1]);
   }
 
-  const std::string init = c.get_string("init", "kmeans");
+  const std::string init = c.get_string("init");
   h.em.standardize_kmeans = init == "kmeans_standardized";
-  h.em.init =
-      c.get_choice<math::EmOptions::Init>("init",
-                                          {{"kmeans", math::EmOptions::Init::kmeans},
-                                           {"kmeans_standardized", math::EmOptions::Init::kmeans},
-                                           {"kbins", math::EmOptions::Init::kbins}},
-                                          "kmeans");
+  h.em.init = c.get_choice<math::EmOptions::Init>(
+      "init", {{"kmeans", math::EmOptions::Init::kmeans},
+               {"kmeans_standardized", math::EmOptions::Init::kmeans},
+               {"kbins", math::EmOptions::Init::kbins}});
   h.em.topology = c.get_choice<math::Topology>(
       "topology",
-      {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}},
-      "left_right");
+      {{"ergodic", math::Topology::ergodic}, {"left_right", math::Topology::left_right}});
   sdk::read_em_options(c, h.em);
 
-  h.weights = c.get_choice<Weights>(
-      "weights", {{"forward", Weights::forward}, {"spatial", Weights::spatial}}, "forward");
-  h.spatial_priors = c.get_bool("spatial_priors", true);
+  h.weights = c.get_choice<Weights>("weights",
+                                    {{"forward", Weights::forward}, {"spatial", Weights::spatial}});
+  h.spatial_priors = c.get_bool("spatial_priors");
   h.target_position = c.get_choice<TargetPosition>(
-      "target_position",
-      {{"gmr_on_velocity", TargetPosition::gmr_on_velocity},
-       {"gmr_on_desired_velocity", TargetPosition::gmr_on_desired_velocity},
-       {"weighted_centers", TargetPosition::weighted_centers}},
-      "gmr_on_desired_velocity");
+      "target_position", {{"gmr_on_velocity", TargetPosition::gmr_on_velocity},
+                          {"gmr_on_desired_velocity", TargetPosition::gmr_on_desired_velocity},
+                          {"weighted_centers", TargetPosition::weighted_centers}});
   h.likelihood = c.get_choice<Likelihood>(
-      "likelihood", {{"closest", Likelihood::closest}, {"mixture", Likelihood::mixture}},
-      "closest");
-  h.workspace = c.get_choice<Workspace>(
-      "workspace", {{"demos", Workspace::demos}, {"box", Workspace::box}}, "box");
+      "likelihood", {{"closest", Likelihood::closest}, {"mixture", Likelihood::mixture}});
+  h.workspace =
+      c.get_choice<Workspace>("workspace", {{"demos", Workspace::demos}, {"box", Workspace::box}});
   h.likelihood_min = c.get_choice<LikelihoodMin>(
-      "likelihood_min", {{"closest", LikelihoodMin::closest}, {"paper", LikelihoodMin::paper}},
-      "closest");
-  h.convergence = c.get_choice<Convergence>("convergence",
-                                            {{"terminal", Convergence::terminal},
-                                             {"none", Convergence::none},
-                                             {"all_states", Convergence::all_states},
-                                             {"lyapunov", Convergence::lyapunov}},
-                                            "terminal");
-  h.duration =
-      c.get_choice<HmmConfig::Duration>("duration",
-                                        {{"demonstrated", HmmConfig::Duration::demonstrated},
-                                         {"geometric", HmmConfig::Duration::geometric}},
-                                        "demonstrated");
-  h.terminal_rate = c.get_double("terminal_rate", 4.0);
+      "likelihood_min", {{"closest", LikelihoodMin::closest}, {"paper", LikelihoodMin::paper}});
+  h.convergence = c.get_choice<Convergence>("convergence", {{"terminal", Convergence::terminal},
+                                                            {"none", Convergence::none},
+                                                            {"all_states", Convergence::all_states},
+                                                            {"lyapunov", Convergence::lyapunov}});
+  h.duration = c.get_choice<HmmConfig::Duration>(
+      "duration", {{"demonstrated", HmmConfig::Duration::demonstrated},
+                   {"geometric", HmmConfig::Duration::geometric}});
+  h.terminal_rate = c.get_double("terminal_rate");
   if (!(h.terminal_rate >= 0))
     throw Error(c.qualified("terminal_rate") + ": expected a number >= 0");
   if (!c.has("forward_likelihood_scale") || c.is_string("forward_likelihood_scale")) {
-    if (c.get_string("forward_likelihood_scale", "per_state") != "per_state")
+    if (c.get_string("forward_likelihood_scale") != "per_state")
       throw Error(c.qualified("forward_likelihood_scale") +
                   ": expected a number in [0, 1] or \"per_state\"");
     h.forward_likelihood_scale = kPerStateScale;
   } else {
-    h.forward_likelihood_scale = c.get_double("forward_likelihood_scale", 1.0);
+    h.forward_likelihood_scale = c.get_double("forward_likelihood_scale");
     if (!(h.forward_likelihood_scale >= 0 && h.forward_likelihood_scale <= 1))
       throw Error(c.qualified("forward_likelihood_scale") +
                   ": expected a number in [0, 1] or \"per_state\"");

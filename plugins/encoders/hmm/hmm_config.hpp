@@ -33,25 +33,27 @@ inline constexpr int kAutoBicMax = -1;          ///< bic_range = "auto"
 /// mean_samples / 25 within [8, 30].
 int auto_bic_max(double mean_samples);
 
+/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
+/// schema (params()) fills: the schema holds each default, once.
 struct HmmConfig {
-  int num_states = 4;                      ///< 0 = choose by BIC over bic_range
-  int bic_min = 2, bic_max = kAutoBicMax;  ///< kAutoBicMax: bic_range = "auto", from the data
-  math::HmmOptions em;  ///< init, topology, iterations, tolerance, seed, regularization
-  Weights weights = Weights::forward;
-  bool spatial_priors = true;
-  TargetPosition target_position = TargetPosition::gmr_on_desired_velocity;
-  Likelihood likelihood = Likelihood::closest;
-  Workspace workspace = Workspace::box;
-  LikelihoodMin likelihood_min = LikelihoodMin::closest;
-  Convergence convergence = Convergence::terminal;
+  int num_states{};          ///< 0 = choose by BIC over bic_range
+  int bic_min{}, bic_max{};  ///< bic_max = kAutoBicMax: bic_range = "auto", from the data
+  math::HmmOptions em;       ///< init, topology, iterations, tolerance, seed, regularization
+  Weights weights{};
+  bool spatial_priors{};
+  TargetPosition target_position{};
+  Likelihood likelihood{};
+  Workspace workspace{};
+  LikelihoodMin likelihood_min{};
+  Convergence convergence{};
   /// The terminal states contract at least at terminal_rate / (mean demonstration duration).
-  double terminal_rate = 4.0;
+  double terminal_rate{};
   /// β: the forward variable weighs the observations as N(x)^β against the transitions;
   /// kPerStateScale = K / (mean samples per demonstration), resolved with the model.
-  double forward_likelihood_scale = kPerStateScale;
+  double forward_likelihood_scale{};
   /// The states' durations: geometric (a_ii alone, the paper) or with the Gaussian duration
   /// of the demonstrations (core/math/state_duration.hpp).
-  enum class Duration { geometric, demonstrated } duration = Duration::demonstrated;
+  enum class Duration { geometric, demonstrated } duration{};
   sdk::WorkspaceParams box;  ///< the box W when workspace = box
 };
 

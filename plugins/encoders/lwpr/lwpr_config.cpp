@@ -101,26 +101,26 @@ doc = "Seed of the shuffled order of the passes"
 
 LwprConfig parse_config(const sdk::Config& c) {
   LwprConfig l;
-  const int64_t passes = c.get_int("passes", 10);
+  const int64_t passes = c.get_int("passes");
   if (passes < 1 || passes > 100000) throw Error(c.qualified("passes") + ": expected 1..100000");
   l.passes = static_cast<int>(passes);
-  const int64_t fields = c.get_int("num_receptive_fields", 0);
+  const int64_t fields = c.get_int("num_receptive_fields");
   if (fields < 0 || fields > 100000)
     throw Error(c.qualified("num_receptive_fields") + ": expected 0..100000");
   l.num_receptive_fields = static_cast<int>(fields);
   math::LwprOptions& o = l.options;
-  o.w_gen = c.get_double("w_gen", 0.1);
-  o.w_prune = c.get_double("w_prune", 1.0);
-  o.init_D = c.get_double("init_D", 25.0);
-  o.init_alpha = c.get_double("init_alpha", 50.0);
-  o.penalty = c.get_double("penalty", 1e-6);
-  o.diag_only = c.get_bool("diag_only", false);
-  o.meta = c.get_bool("meta", false);
-  o.init_lambda = c.get_double("init_lambda", 0.999);
-  o.final_lambda = c.get_double("final_lambda", 0.99999);
-  o.tau_lambda = c.get_double("tau_lambda", 0.9999);
-  o.add_threshold = c.get_double("add_threshold", 0.5);
-  const int64_t seed = c.get_int("seed", 1);
+  o.w_gen = c.get_double("w_gen");
+  o.w_prune = c.get_double("w_prune");
+  o.init_D = c.get_double("init_D");
+  o.init_alpha = c.get_double("init_alpha");
+  o.penalty = c.get_double("penalty");
+  o.diag_only = c.get_bool("diag_only");
+  o.meta = c.get_bool("meta");
+  o.init_lambda = c.get_double("init_lambda");
+  o.final_lambda = c.get_double("final_lambda");
+  o.tau_lambda = c.get_double("tau_lambda");
+  o.add_threshold = c.get_double("add_threshold");
+  const int64_t seed = c.get_int("seed");
   if (seed < 0) throw Error(c.qualified("seed") + ": expected >= 0");
   o.seed = static_cast<uint64_t>(seed);
   try {

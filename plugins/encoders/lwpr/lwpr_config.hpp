@@ -11,11 +11,13 @@ namespace mimic::lwpr {
 /// The parameter schema (TOML).
 const char* params();
 
+/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
+/// schema (params()) fills: the schema holds each default, once.
 struct LwprConfig {
-  math::LwprOptions options;     ///< the algorithm's parameters (normalisation set from the data)
-  int passes = 10;               ///< shuffled passes over the data (the paper: 10)
-  int num_receptive_fields = 0;  ///< target field count (0: keep w_gen as given)
-  sdk::WorkspaceParams box;      ///< W of Eq. (4)
+  math::LwprOptions options;   ///< the algorithm's parameters (normalisation set from the data)
+  int passes{};                ///< shuffled passes over the data (the paper: 10)
+  int num_receptive_fields{};  ///< target field count (0: keep w_gen as given)
+  sdk::WorkspaceParams box;    ///< W of Eq. (4)
 };
 
 /// Reads and checks the configuration; errors name the key.

@@ -45,28 +45,26 @@ doc = "Ridge on the local regression's slopes, relative to the total kernel weig
 LwrConfig parse_config(const sdk::Config& c) {
   LwrConfig l;
   if (c.is_string("bandwidth")) {
-    if (c.get_string("bandwidth", "fit") != "fit")
+    if (c.get_string("bandwidth") != "fit")
       throw Error(c.qualified("bandwidth") + ": expected a number > 0 or \"fit\"");
     l.fit_bandwidth = true;
-    l.bandwidth = c.get_double("bandwidth_init", 0.3);
+    l.bandwidth = c.get_double("bandwidth_init");
   } else {
     l.fit_bandwidth = false;
-    l.bandwidth = c.get_double("bandwidth", 0.3);
+    l.bandwidth = c.get_double("bandwidth");
   }
   if (!(l.bandwidth > 0))
     throw Error(c.qualified(l.fit_bandwidth ? "bandwidth_init" : "bandwidth") +
                 ": expected a width > 0 (a fraction of each dimension's standard deviation), got " +
                 std::to_string(l.bandwidth));
-  l.cross_validation =
-      c.get_choice<CrossValidation>("cross_validation",
-                                    {{"leave_one_demo_out", CrossValidation::leave_one_demo_out},
-                                     {"leave_one_out", CrossValidation::leave_one_out}},
-                                    "leave_one_demo_out");
-  const int64_t points = c.get_int("cv_points", 200);
+  l.cross_validation = c.get_choice<CrossValidation>(
+      "cross_validation", {{"leave_one_demo_out", CrossValidation::leave_one_demo_out},
+                           {"leave_one_out", CrossValidation::leave_one_out}});
+  const int64_t points = c.get_int("cv_points");
   if (points < 1 || points > 1000000)
     throw Error(c.qualified("cv_points") + ": expected 1..1000000");
   l.cv_points = static_cast<int>(points);
-  l.ridge = c.get_double("ridge", 1e-6);
+  l.ridge = c.get_double("ridge");
   if (l.ridge < 0) throw Error(c.qualified("ridge") + ": expected >= 0");
   l.box = sdk::read_workspace_params(c);
   return l;

@@ -12,12 +12,14 @@ const char* params();
 
 enum class CrossValidation { leave_one_out, leave_one_demo_out };
 
+/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
+/// schema (params()) fills: the schema holds each default, once.
 struct LwrConfig {
-  bool fit_bandwidth = true;  ///< bandwidth = "fit"
-  double bandwidth = 0.3;     ///< kernel width / each dimension's std (given, or the fit's start)
-  CrossValidation cross_validation = CrossValidation::leave_one_demo_out;
-  int cv_points = 200;       ///< samples whose held-out error the fit minimises
-  double ridge = 1e-6;       ///< on the local slopes, relative to the total kernel weight
+  bool fit_bandwidth{};  ///< bandwidth = "fit"
+  double bandwidth{};    ///< kernel width / each dimension's std (given, or the fit's start)
+  CrossValidation cross_validation{};
+  int cv_points{};           ///< samples whose held-out error the fit minimises
+  double ridge{};            ///< on the local slopes, relative to the total kernel weight
   sdk::WorkspaceParams box;  ///< W of Eq. (4)
 };
 

@@ -51,25 +51,24 @@ doc = "With after_end = \"hold\": the rate of the approach to g, in units of 1/T
 
 TgmrConfig parse_config(const sdk::Config& c) {
   TgmrConfig t;
-  const int64_t K = c.get_int("num_states", 4);
+  const int64_t K = c.get_int("num_states");
   if (K < 1 || K > 1000)
     throw Error(c.qualified("num_states") + ": expected 1..1000, got " + std::to_string(K));
   t.em.num_states = static_cast<int>(K);
   t.em.init = c.get_choice<math::EmOptions::Init>(
       "init",
-      {{"time_split", math::EmOptions::Init::kbins}, {"kmeans", math::EmOptions::Init::kmeans}},
-      "time_split");
+      {{"time_split", math::EmOptions::Init::kbins}, {"kmeans", math::EmOptions::Init::kmeans}});
   sdk::read_em_options(c, t.em);
-  const int64_t iterations = c.get_int("alignment_iterations", 3);
+  const int64_t iterations = c.get_int("alignment_iterations");
   if (iterations < 1 || iterations > 100)
     throw Error(c.qualified("alignment_iterations") + ": expected 1..100");
   t.alignment.iterations = static_cast<int>(iterations);
-  const int64_t smoothing = c.get_int("alignment_smoothing", 5);
+  const int64_t smoothing = c.get_int("alignment_smoothing");
   if (smoothing < 1 || smoothing > 10000)
     throw Error(c.qualified("alignment_smoothing") + ": expected 1..10000");
   t.alignment.smoothing = static_cast<int>(smoothing);
-  t.hold_at_end = c.get_choice<bool>("after_end", {{"hold", true}, {"extrapolate", false}}, "hold");
-  t.terminal_rate = c.get_double("terminal_rate", 4.0);
+  t.hold_at_end = c.get_choice<bool>("after_end", {{"hold", true}, {"extrapolate", false}});
+  t.terminal_rate = c.get_double("terminal_rate");
   if (!(t.terminal_rate >= 0)) throw Error(c.qualified("terminal_rate") + ": expected >= 0");
   t.box = sdk::read_workspace_params(c);
   return t;

@@ -12,12 +12,14 @@ namespace mimic::tgmr {
 /// The parameter schema (TOML).
 const char* params();
 
+/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
+/// schema (params()) fills: the schema holds each default, once.
 struct TgmrConfig {
   math::EmOptions em;  ///< num_states, init, iterations, tolerance, seed, ridge
   AlignmentOptions alignment;
-  sdk::WorkspaceParams box;    ///< W of Eq. (4)
-  bool hold_at_end = true;     ///< after_end: t stays at the duration T
-  double terminal_rate = 4.0;  ///< then x̂ = g, ẋ̂ = -(terminal_rate / T)(x - g)
+  sdk::WorkspaceParams box;  ///< W of Eq. (4)
+  bool hold_at_end{};        ///< after_end: t stays at the duration T
+  double terminal_rate{};    ///< then x̂ = g, ẋ̂ = -(terminal_rate / T)(x - g)
 };
 
 /// Reads and checks the configuration; errors name the key.

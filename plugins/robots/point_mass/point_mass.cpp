@@ -40,12 +40,12 @@ doc = "semi_implicit_euler: x uses the updated velocity (paper, footnote 4); exp
 class PointMass final : public mimic::sdk::Robot {
  public:
   explicit PointMass(const mimic::sdk::Config& c)
-      : configured_dim_(static_cast<int>(c.get_int("dim", 0))),
+      : configured_dim_(static_cast<int>(c.get_int("dim"))),
         lower_(c.get_doubles("lower")),
         upper_(c.get_doubles("upper")),
-        semi_implicit_(c.get_string("integrator", "semi_implicit_euler") != "explicit_euler") {
+        semi_implicit_(c.get_string("integrator") != "explicit_euler") {
     if (configured_dim_ < 0) throw mimic::Error("robot.dim: expected >= 0");
-    const std::string integrator = c.get_string("integrator", "semi_implicit_euler");
+    const std::string integrator = c.get_string("integrator");
     if (integrator != "semi_implicit_euler" && integrator != "explicit_euler")
       throw mimic::Error(
           "robot.integrator: expected \"semi_implicit_euler\" or \"explicit_euler\"");
