@@ -304,6 +304,74 @@ std::optional<double> EncoderHandle::score(const Demonstration& trajectory) {
   return s.log_likelihood;
 }
 
+const mimic_encoder_task_parameters* EncoderHandle::task_parameters() {
+  if (task_parameters_) return task_parameters_;
+  const auto* ext = static_cast<const mimic_encoder_task_parameters*>(
+      extension(MIMIC_EXT_ENCODER_TASK_PARAMETERS));
+  if (!ext)
+    throw Error(plugin_->describe() + ": offers no " MIMIC_EXT_ENCODER_TASK_PARAMETERS,
+                ErrorKind::unsupported);
+  if (ext->struct_size < sizeof(mimic_encoder_task_parameters) || !ext->set_demo_frames ||
+      !ext->set_frames || !ext->update_frame)
+    throw Error(plugin_->describe() + ": " MIMIC_EXT_ENCODER_TASK_PARAMETERS " table is malformed");
+  task_parameters_ = ext;
+  return ext;
+}
+
+namespace {
+/// The ABI views of frames (valid while `frames` lives).
+std::vector<mimic_frame> frame_views(const std::vector<EncoderHandle::Frame>& frames) {
+  std::vector<mimic_frame> views;
+  for (const auto& f : frames) {
+    mimic_frame v{};
+    v.struct_size = sizeof v;
+    v.dim = static_cast<int32_t>(f.b.size());
+    v.A = f.A.data();
+    v.b = f.b.data();
+    views.push_back(v);
+  }
+  return views;
+}
+mimic_frame_set frame_set(const std::vector<mimic_frame>& views) {
+  mimic_frame_set s{};
+  s.struct_size = sizeof s;
+  s.count = static_cast<int32_t>(views.size());
+  s.frame_stride = sizeof(mimic_frame);
+  s.frames = views.data();
+  return s;
+}
+}  // namespace
+
+void EncoderHandle::set_demo_frames(const std::vector<std::vector<Frame>>& per_demo) {
+  const auto* ext = task_parameters();
+  std::vector<std::vector<mimic_frame>> views;
+  std::vector<mimic_frame_set> sets;
+  for (const auto& frames : per_demo) views.push_back(frame_views(frames));
+  for (const auto& v : views) sets.push_back(frame_set(v));
+  mimic_error err = empty_error();
+  check(ext->set_demo_frames(self_, sets.data(), static_cast<int64_t>(sets.size()),
+                             sizeof(mimic_frame_set), &err),
+        err, "set_demo_frames");
+}
+
+void EncoderHandle::set_frames(const std::vector<Frame>& frames) {
+  const auto* ext = task_parameters();
+  const auto views = frame_views(frames);
+  const mimic_frame_set set = frame_set(views);
+  mimic_error err = empty_error();
+  check(ext->set_frames(self_, &set, &err), err, "set_frames");
+}
+
+mimic_status EncoderHandle::update_frame(int index, const Frame& frame, mimic_error& err) noexcept {
+  if (!task_parameters_) return MIMIC_E_STATE;  // set_frames first (it looks the table up)
+  mimic_frame v{};
+  v.struct_size = sizeof v;
+  v.dim = static_cast<int32_t>(frame.b.size());
+  v.A = frame.A.data();
+  v.b = frame.b.data();
+  return task_parameters_->update_frame(self_, index, &v, &err);
+}
+
 // ---- controller ----
 
 ControllerHandle::ControllerHandle(std::shared_ptr<const Plugin> plugin,

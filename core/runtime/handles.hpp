@@ -40,6 +40,8 @@ class PluginInstance {
   mimic_capability_set capabilities() const;
   /// The extension `id`, or nullptr.
   const void* extension(const char* id) const;
+  /// The plugin's instance pointer, the `self` of an extension's functions.
+  const void* instance() const { return self_; }
 
  protected:
   /// Creates the instance through the library's factory.
@@ -95,8 +97,21 @@ class EncoderHandle : public PluginInstance {
   /// mimic.encoder.score/1: log p(trajectory | model), or nullopt without the extension.
   std::optional<double> score(const Demonstration& trajectory);
 
+  /// mimic.encoder.task_parameters/1 (throws mimic::Error(unsupported) without it).
+  struct Frame {
+    Eigen::MatrixXd A;  ///< D x D orientation
+    Eigen::VectorXd b;  ///< D position
+  };
+  void set_demo_frames(const std::vector<std::vector<Frame>>& per_demo);
+  void set_frames(const std::vector<Frame>& frames);
+  /// Real-time: forwards to the plugin (A and b must outlive the call only).
+  mimic_status update_frame(int index, const Frame& frame, mimic_error& err) noexcept;
+
  private:
+  const mimic_encoder_task_parameters* task_parameters();
+
   const mimic_encoder_api* api_;
+  const mimic_encoder_task_parameters* task_parameters_ = nullptr;
 };
 
 class ControllerHandle : public PluginInstance {

@@ -36,6 +36,26 @@ DemoSet to_demo_set(const mimic_demo_set& view) {
   return set;
 }
 
+std::vector<Frame> to_frames(const mimic_frame_set& set, const std::string& label) {
+  if (set.struct_size < sizeof(mimic_frame_set))
+    throw Error(label + ": frame set smaller than ABI 2.0's mimic_frame_set");
+  if (set.count < 1 || !set.frames) throw Error(label + ": no frames");
+  if (set.frame_stride < static_cast<int64_t>(sizeof(mimic_frame)))
+    throw Error(label + ": frame_stride is smaller than ABI 2.0's mimic_frame");
+  std::vector<Frame> out;
+  for (int32_t j = 0; j < set.count; ++j) {
+    const mimic_frame& f = *MIMIC_FRAME_AT(&set, j);
+    const std::string at = label + ": frame " + std::to_string(j + 1);
+    if (f.struct_size < sizeof(mimic_frame)) throw Error(at + ": struct_size too small");
+    if (f.dim < 1 || !f.A || !f.b) throw Error(at + ": no A or b");
+    Frame frame{Eigen::Map<const Eigen::MatrixXd>(f.A, f.dim, f.dim),
+                Eigen::Map<const Eigen::VectorXd>(f.b, f.dim)};
+    if (!frame.A.allFinite() || !frame.b.allFinite()) throw Error(at + ": not finite");
+    out.push_back(std::move(frame));
+  }
+  return out;
+}
+
 namespace {
 void write_matrix(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, double* out,
                   const char* what) {

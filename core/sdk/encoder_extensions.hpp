@@ -6,12 +6,15 @@
 
 #include <Eigen/Core>
 #include <cstring>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #include "core/data/demonstration.hpp"
 #include "core/sdk/boundary.hpp"
 #include "mimic/ext/score.h"
 #include "mimic/ext/state_space.h"
+#include "mimic/ext/task_parameters.h"
 
 namespace mimic::sdk {
 
@@ -45,14 +48,38 @@ class Score {
   virtual double score(const Demonstration& trajectory) const = 0;
 };
 
+/// A landmark frame {A, b} (ext/task_parameters.h).
+struct Frame {
+  Eigen::MatrixXd A;  ///< D x D orientation
+  Eigen::VectorXd b;  ///< D position
+};
+
+/// Landmark frames for fitting, for a reproduction and, in real time, moving ones.
+class TaskParameters {
+ public:
+  virtual ~TaskParameters() = default;
+  /// P of the fitted model (0 before fit or load).
+  virtual int num_frames() const = 0;
+  /// frames[m]: the P frames of demonstration m of the next fit.
+  virtual void set_demo_frames(std::vector<std::vector<Frame>> frames) = 0;
+  /// The reproduction's P frames; sizes what update_frame writes into.
+  virtual void set_frames(std::vector<Frame> frames) = 0;
+  /// Real-time: frame `index` moved. No allocation.
+  virtual mimic_status update_frame(int index, const mimic_frame& frame,
+                                    mimic_error* err) noexcept = 0;
+};
+
 Demonstration to_demonstration(const mimic_demo& view, int dim, const std::string& label);
+/// Copies a frame set (checked sizes, finite values).
+std::vector<Frame> to_frames(const mimic_frame_set& set, const std::string& label);
 /// Writes `s` into the caller's struct (checked sizes; NULL buffers skipped).
 void write_linear_state(const LinearState& s, mimic_linear_state& out);
 
 template <class T>
 constexpr mimic_capabilities encoder_extension_bits() {
   return (std::is_base_of_v<StateSpace, T> ? MIMIC_CAP_STATE_SPACE : 0) |
-         (std::is_base_of_v<Score, T> ? MIMIC_CAP_SCORE : 0);
+         (std::is_base_of_v<Score, T> ? MIMIC_CAP_SCORE : 0) |
+         (std::is_base_of_v<TaskParameters, T> ? MIMIC_CAP_TASK_PARAMETERS : 0);
 }
 
 template <class T>
@@ -107,6 +134,45 @@ const void* encoder_extension(const char* id) noexcept {
           });
         }};
     if (std::strcmp(id, MIMIC_EXT_ENCODER_SCORE) == 0) return &table;
+  }
+  if constexpr (std::is_base_of_v<TaskParameters, T>) {
+    static const mimic_encoder_task_parameters table = {
+        sizeof(mimic_encoder_task_parameters),
+        [](void* p) -> int32_t {
+          try {
+            return p ? static_cast<T*>(p)->num_frames() : 0;
+          } catch (...) {
+            return 0;
+          }
+        },
+        [](void* p, const mimic_frame_set* sets, int64_t num_demos, int64_t stride,
+           mimic_error* err) {
+          return guarded(err, ExportCommon<T>::id, "set_demo_frames", [&] {
+            if (!p || (!sets && num_demos > 0) || num_demos < 0) throw Error("null argument");
+            if (num_demos > 0 && stride < static_cast<int64_t>(sizeof(mimic_frame_set)))
+              throw Error("set_stride is smaller than ABI 2.0's mimic_frame_set");
+            std::vector<std::vector<Frame>> all;
+            for (int64_t m = 0; m < num_demos; ++m)
+              all.push_back(to_frames(*reinterpret_cast<const mimic_frame_set*>(
+                                          reinterpret_cast<const char*>(sets) + m * stride),
+                                      "demonstration " + std::to_string(m + 1)));
+            static_cast<T*>(p)->set_demo_frames(std::move(all));
+          });
+        },
+        [](void* p, const mimic_frame_set* frames, mimic_error* err) {
+          return guarded(err, ExportCommon<T>::id, "set_frames", [&] {
+            if (!p || !frames) throw Error("null argument");
+            static_cast<T*>(p)->set_frames(to_frames(*frames, "reproduction"));
+          });
+        },
+        [](void* p, int32_t index, const mimic_frame* frame, mimic_error* err) {
+          return guarded(err, ExportCommon<T>::id, "update_frame", [&]() -> mimic_status {
+            if (!p || !frame || frame->struct_size < sizeof(mimic_frame) || !frame->A || !frame->b)
+              return fail(err, MIMIC_E_ARGUMENT, ExportCommon<T>::id, "update_frame: bad frame");
+            return static_cast<T*>(p)->update_frame(index, *frame, err);
+          });
+        }};
+    if (std::strcmp(id, MIMIC_EXT_ENCODER_TASK_PARAMETERS) == 0) return &table;
   }
   return nullptr;
 }

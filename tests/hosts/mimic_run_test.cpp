@@ -410,3 +410,14 @@ TEST(MimicRun, SetPluginSwapsTheEncoderAndDropsTheOldKeys) {
       << r.output;
   fs::remove_all(out);
 }
+
+// A robot plugin written in plain C with the kinematics extension runs the default pipeline in
+// its joint space (the 2-D VITE data read as two joint angles).
+TEST(MimicRun, APlainCRobotWithKinematicsRunsAPipeline) {
+  const fs::path out = scratch("arm");
+  const Result r = host("run -q --out " + out.string() +
+                        " --set robot.plugin=" + MIMIC_FIXTURE_DIR + "/mimic_robot_planar_arm.so");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(slurp(out / "metrics.json").find("\"robot\": \"planar_arm\""), std::string::npos);
+  fs::remove_all(out);
+}

@@ -1,6 +1,8 @@
 // The loader: real plugins from the build tree, and fixtures built to be broken.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -192,18 +194,20 @@ mimic::DemoSet two_line_demos() {
 
 TEST(Loader, OneLibraryMayHoldSeveralPluginsOfDifferentKinds) {
   const auto plugins = mimic::load_library(kLinearSystem);
-  ASSERT_EQ(plugins.size(), 2u);
+  ASSERT_EQ(plugins.size(), 3u);
   EXPECT_EQ(plugins[0]->kind, MIMIC_KIND_ENCODER);
   EXPECT_EQ(plugins[0]->id, "linear_system");
-  EXPECT_EQ(plugins[1]->kind, MIMIC_KIND_CONTROLLER);
-  EXPECT_EQ(plugins[1]->id, "fixed_gains");
+  EXPECT_EQ(plugins[1]->kind, MIMIC_KIND_ENCODER);
+  EXPECT_EQ(plugins[1]->id, "landmark_goal");
+  EXPECT_EQ(plugins[2]->kind, MIMIC_KIND_CONTROLLER);
+  EXPECT_EQ(plugins[2]->id, "fixed_gains");
   // The declared capabilities, extensions included, come with the descriptor.
   EXPECT_TRUE(plugins[0]->provides & MIMIC_CAP_STATE_SPACE);
   EXPECT_TRUE(plugins[0]->provides & MIMIC_CAP_SCORE);
-  EXPECT_TRUE(plugins[1]->provides & MIMIC_CAP_GAIN_RANGE);
-  // A registry over its folder finds both; load_plugin asks which one.
+  EXPECT_TRUE(plugins[2]->provides & MIMIC_CAP_GAIN_RANGE);
+  // A registry over its folder finds all three; load_plugin asks which one.
   const mimic::PluginRegistry registry({kLinearSystem.parent_path()});
-  EXPECT_EQ(registry.plugins().size(), 2u);
+  EXPECT_EQ(registry.plugins().size(), 3u);
   EXPECT_EQ(registry.find(MIMIC_KIND_CONTROLLER, kLinearSystem.string())->id, "fixed_gains");
   const std::string message = load_error(kLinearSystem);
   EXPECT_NE(message.find("holds several plugins"), std::string::npos) << message;
@@ -316,4 +320,138 @@ TEST(Extensions, AFixtureEncodersStateSpaceAndScoreComeThroughTheLoader) {
   mimic::Demonstration backwards = demos.demos[0];
   backwards.velocity = -backwards.velocity;
   EXPECT_GT(*encoder.score(demos.demos[0]), *encoder.score(backwards));
+}
+
+// mimic.encoder.task_parameters/1: a goal learned relative to a landmark follows the landmark to
+// a new place, and a moving landmark moves it between steps.
+TEST(Extensions, TaskParametersCarryLandmarkFramesForFitResetAndMovingLandmarks) {
+  const auto plugins = mimic::load_library(kLinearSystem);
+  auto plugin = std::find_if(plugins.begin(), plugins.end(),
+                             [](const auto& p) { return p->id == "landmark_goal"; });
+  ASSERT_NE(plugin, plugins.end());
+  EXPECT_TRUE((*plugin)->provides & MIMIC_CAP_TASK_PARAMETERS);
+  mimic::EncoderHandle encoder(*plugin, "rate = 2.0");
+  auto rotation = [](double a) {
+    Eigen::Matrix2d R;
+    R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    return Eigen::MatrixXd(R);
+  };
+  const Eigen::Vector2d local(0.2, -0.1);  // the goal, seen from the landmark
+  const auto demos = two_line_demos();
+  std::vector<std::vector<mimic::EncoderHandle::Frame>> per_demo;
+  for (std::size_t m = 0; m < demos.size(); ++m) {
+    const Eigen::MatrixXd A = rotation(0.3 + 0.5 * static_cast<double>(m));
+    per_demo.push_back({{A, demos.demos[m].position.rightCols(1) - A * local}});
+  }
+  EXPECT_THROW(encoder.fit(demos), Error);  // frames first
+  encoder.set_demo_frames(per_demo);
+  encoder.fit(demos);
+  // A new situation: the landmark elsewhere, turned.
+  const Eigen::MatrixXd A = rotation(-1.0);
+  const Eigen::Vector2d b(0.7, 0.4);
+  encoder.set_frames({{A, b}});
+  encoder.reset(demos.demos[0].position.col(0), Eigen::VectorXd(), 0.01);
+  double x[2] = {0.5, 0.5}, v[2] = {0, 0}, x_hat[2], v_hat[2];
+  const mimic_state now{sizeof(mimic_state), 2, x, v, 0.0};
+  mimic_target target{};
+  target.struct_size = sizeof target;
+  target.dim = 2;
+  target.position = x_hat;
+  target.velocity = v_hat;
+  mimic_error err{};
+  ASSERT_EQ(encoder.step(now, 0.01, target, err), MIMIC_OK) << err.message;
+  const Eigen::Vector2d goal = A * local + b;
+  EXPECT_NEAR(v_hat[0], -2.0 * (x[0] - goal(0)), 1e-12);
+  EXPECT_NEAR(v_hat[1], -2.0 * (x[1] - goal(1)), 1e-12);
+  // The landmark moves during the reproduction.
+  const mimic::EncoderHandle::Frame moved{rotation(0.0), Eigen::Vector2d(-0.3, 0.1)};
+  ASSERT_EQ(encoder.update_frame(0, moved, err), MIMIC_OK) << err.message;
+  ASSERT_EQ(encoder.step(now, 0.01, target, err), MIMIC_OK);
+  const Eigen::Vector2d goal2 = local + moved.b;
+  EXPECT_NEAR(v_hat[0], -2.0 * (x[0] - goal2(0)), 1e-12);
+  EXPECT_NEAR(v_hat[1], -2.0 * (x[1] - goal2(1)), 1e-12);
+  EXPECT_EQ(encoder.update_frame(3, moved, err), MIMIC_E_ARGUMENT);  // no frame 4
+  // An encoder without the extension says so.
+  mimic::EncoderHandle dmp(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "dmp"), "");
+  try {
+    dmp.set_frames({{A, b}});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), mimic::ErrorKind::unsupported);
+  }
+}
+
+// mimic.robot.kinematics/1 from a robot written in plain C: joints and limits, frames, forward
+// kinematics, a Jacobian that is the derivative of it, inverse kinematics with a status.
+TEST(Extensions, RobotKinematicsOfAPlainCArm) {
+  mimic::RobotHandle robot(mimic::load_plugin(kFixtures / "mimic_robot_planar_arm.so"), "");
+  EXPECT_TRUE(robot.capabilities().provides & MIMIC_CAP_KINEMATICS);
+  const auto* k =
+      static_cast<const mimic_robot_kinematics*>(robot.extension(MIMIC_EXT_ROBOT_KINEMATICS));
+  ASSERT_NE(k, nullptr);
+  ASSERT_GE(k->struct_size, sizeof(mimic_robot_kinematics));
+  void* self = const_cast<void*>(robot.instance());
+  ASSERT_EQ(k->num_joints(self), 2);
+  mimic_joint j{};
+  j.struct_size = sizeof j;
+  mimic_error err{};
+  ASSERT_EQ(k->joint(self, 1, &j, &err), MIMIC_OK);
+  EXPECT_STREQ(j.name, "elbow");
+  EXPECT_LT(j.position_min, j.position_max);
+  EXPECT_EQ(k->joint(self, 2, &j, &err), MIMIC_E_ARGUMENT);
+  ASSERT_EQ(k->num_frames(self), 2);
+  EXPECT_STREQ(k->frame_name(self, 1), "tool");
+  EXPECT_EQ(k->frame_name(self, 2), nullptr);
+
+  mimic_pose pose{};
+  pose.struct_size = sizeof pose;
+  const double straight[2] = {0.0, 0.0};
+  ASSERT_EQ(k->forward_kinematics(self, straight, 2, 1, &pose, &err), MIMIC_OK);
+  EXPECT_NEAR(pose.position[0], 2.0, 1e-12);
+  EXPECT_NEAR(pose.orientation[0], 1.0, 1e-12);  // identity quaternion
+  // The Jacobian's linear rows are the derivative of the tool's position.
+  const double q[2] = {0.4, -0.9};
+  double J[12];
+  ASSERT_EQ(k->jacobian(self, q, 2, 1, J, 6, 2, &err), MIMIC_OK);
+  for (int c = 0; c < 2; ++c) {
+    double qp[2] = {q[0], q[1]}, qm[2] = {q[0], q[1]};
+    qp[c] += 1e-6;
+    qm[c] -= 1e-6;
+    mimic_pose pp{}, pm{};
+    pp.struct_size = pm.struct_size = sizeof(mimic_pose);
+    k->forward_kinematics(self, qp, 2, 1, &pp, &err);
+    k->forward_kinematics(self, qm, 2, 1, &pm, &err);
+    for (int r = 0; r < 3; ++r)
+      EXPECT_NEAR(J[c * 6 + r], (pp.position[r] - pm.position[r]) / 2e-6, 1e-6) << r << "," << c;
+    EXPECT_NEAR(J[c * 6 + 5], 1.0, 1e-12);  // both joints turn about z
+  }
+  EXPECT_EQ(k->jacobian(self, q, 2, 1, J, 3, 2, &err), MIMIC_E_ARGUMENT);  // wrong rows
+  EXPECT_EQ(k->jacobian(self, q, 3, 1, J, 6, 3, &err), MIMIC_E_ARGUMENT);  // wrong dof
+
+  // Inverse kinematics: back to q from its pose, and an unreachable target said so.
+  k->forward_kinematics(self, q, 2, 1, &pose, &err);
+  double seed[2] = {0.3, -0.8}, solved[2];
+  mimic_ik_result result{};
+  result.struct_size = sizeof result;
+  ASSERT_EQ(k->inverse_kinematics(self, 1, &pose, seed, solved, 2, &result, &err), MIMIC_OK);
+  EXPECT_EQ(result.status, MIMIC_IK_CONVERGED);
+  EXPECT_NEAR(solved[0], q[0], 1e-9);
+  EXPECT_NEAR(solved[1], q[1], 1e-9);
+  EXPECT_LT(result.position_residual, 1e-9);
+  pose.position[0] = 3.0;
+  pose.position[1] = 0.0;
+  ASSERT_EQ(k->inverse_kinematics(self, 1, &pose, seed, solved, 2, &result, &err), MIMIC_OK);
+  EXPECT_EQ(result.status, MIMIC_IK_UNREACHABLE);
+  EXPECT_NEAR(result.position_residual, 1.0, 1e-9);
+
+  // The state in joint and task space after a reset.
+  robot.reset(Eigen::Vector2d(0.4, -0.9), Eigen::Vector2d(0.1, 0.0));
+  double qs[2], qd[2], twist[6];
+  ASSERT_EQ(k->joint_state(self, qs, qd, 2, &err), MIMIC_OK);
+  EXPECT_DOUBLE_EQ(qs[0], 0.4);
+  ASSERT_EQ(k->task_state(self, 1, &pose, twist, &err), MIMIC_OK);
+  EXPECT_NEAR(twist[0], 0.1 * J[0], 1e-12);
+  EXPECT_EQ(k->command_modes(self), MIMIC_COMMAND_JOINT_ACCELERATION);
+  EXPECT_EQ(k->set_command_mode(self, MIMIC_COMMAND_TASK_ACCELERATION, 1, &err),
+            MIMIC_E_UNSUPPORTED);
 }
