@@ -16,13 +16,18 @@ function(mimic_core_library name)
   endif()
 endfunction()
 
+# The layers, bottom up: errors; demonstrations as signals (containers, differentiation,
+# resampling); the paper's math (Eigen only: Gaussians, EM, HMM, GMR, DTW, linear systems);
+# data sources (files, the VITE generator, perturbations); evaluation (metrics); the plugin SDK;
+# the host's runtime.
 mimic_core_library(mimic_common DIR common LIBRARIES Eigen3::Eigen)
+mimic_core_library(mimic_signal DIR signal LIBRARIES mimic_common Eigen3::Eigen)
 mimic_core_library(mimic_math DIR math LIBRARIES mimic_common Eigen3::Eigen)
-mimic_core_library(mimic_data DIR data LIBRARIES mimic_math PkgConfig::MATIO)
+mimic_core_library(mimic_data DIR data LIBRARIES mimic_signal mimic_math PkgConfig::MATIO)
 mimic_core_library(mimic_eval DIR eval LIBRARIES mimic_data mimic_math)
-# The plugin SDK (installed): the C ABI, errors and the math its headers name; the
-# demonstration container is a header of core/data, so it links nothing of data loading.
-mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common mimic_math
+# The plugin SDK (installed): the C ABI, errors, demonstrations and the math its headers name;
+# nothing of data loading.
+mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common mimic_signal mimic_math
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # The host's runtime reaches plugins through the C ABI only: it does not link the SDK.
 mimic_core_library(mimic_runtime DIR runtime

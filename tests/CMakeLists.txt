@@ -37,6 +37,7 @@ mimic_add_gtest(mimic_math_nomalloc_tests
   LIBRARIES mimic_common)
 target_compile_options(mimic_math_nomalloc_tests PRIVATE
   "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/core/math/nomalloc/eigen_guard.hpp")
+mimic_add_test_dir(mimic_signal_tests core/signal LIBRARIES mimic_signal)
 mimic_add_test_dir(mimic_data_tests core/data LIBRARIES mimic_data)
 mimic_add_test_dir(mimic_eval_tests core/eval LIBRARIES mimic_eval)
 
@@ -92,3 +93,7 @@ endif()
 add_test(NAME Sdk.OutOfTreePluginsBuildAndRunAgainstTheInstall
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sdk.OutOfTreePluginsBuildAndRunAgainstTheInstall PROPERTIES TIMEOUT 600)
+
+# The layers of core/ only include downwards (README "Layout").
+add_test(NAME Layering.CoreIncludesOnlyGoDown
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)

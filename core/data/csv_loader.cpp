@@ -15,8 +15,8 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
-#include "core/data/differentiation.hpp"
 #include "core/data/validate.hpp"
+#include "core/signal/differentiation.hpp"
 
 namespace mimic {
 namespace {

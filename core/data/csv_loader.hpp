@@ -14,7 +14,7 @@
 
 #include <filesystem>
 
-#include "core/data/demonstration.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

@@ -15,8 +15,8 @@
 #include <unordered_set>
 
 #include "core/common/error.hpp"
-#include "core/data/differentiation.hpp"
 #include "core/data/validate.hpp"
+#include "core/signal/differentiation.hpp"
 
 namespace mimic {
 namespace {

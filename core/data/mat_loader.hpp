@@ -18,7 +18,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/data/demonstration.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

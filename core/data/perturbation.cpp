@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
-#include "core/data/cubic_spline.hpp"
 #include "core/data/random.hpp"
+#include "core/signal/cubic_spline.hpp"
 
 namespace mimic {
 namespace {

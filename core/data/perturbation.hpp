@@ -11,7 +11,7 @@
 //   sigma: U(-sigma*sqrt(3), sigma*sqrt(3)). sigma = 0 gives the zero force.
 // - The force is anchored at zero at the first and the last step (so a reproduction starts
 //   and ends unperturbed), and a natural cubic spline runs through the anchors and the
-//   keypoints (core/data/cubic_spline.hpp), one spline per dimension.
+//   keypoints (core/signal/cubic_spline.hpp), one spline per dimension.
 // - Draw order: the keypoint steps, then the amplitudes keypoint by keypoint, dimension by
 //   dimension, from std::mt19937_64(seed) with the portable mappings of random.hpp.
 // Everything is computed in the constructor; at() is real-time safe.

@@ -9,7 +9,7 @@
 
 #include <string_view>
 
-#include "core/data/demonstration.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

@@ -27,7 +27,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/data/demonstration.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

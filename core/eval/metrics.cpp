@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
-#include "core/data/resample.hpp"
-#include "core/eval/dtw.hpp"
+#include "core/math/dtw.hpp"
+#include "core/signal/resample.hpp"
 
 namespace mimic {
 namespace {

@@ -9,9 +9,9 @@
 // Choices where the paper is silent or loose (it calls M1-M3 "RMS" but writes plain means
 // of norms; the formulas are implemented):
 // - M1: a demonstration of another length than T is first resampled linearly to T samples
-//   on normalised time (core/data/resample.hpp), i.e. compared at the same phase.
+//   on normalised time (core/signal/resample.hpp), i.e. compared at the same phase.
 // - M2: for each demonstration, the mean of ||x'_i - x_{m,j}|| over the pairs (i, j) of the
-//   DTW warping path (core/eval/dtw.hpp), i.e. DTW cost / path length; then the mean over
+//   DTW warping path (core/math/dtw.hpp), i.e. DTW cost / path length; then the mean over
 //   demonstrations. No resampling: DTW aligns different lengths itself.
 // - M3: third derivative by the forward third difference
 //     j_t = (x_{t+3} - 3 x_{t+2} + 3 x_{t+1} - x_t) / dt^3,   t = 0..T-4,

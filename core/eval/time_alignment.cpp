@@ -4,8 +4,8 @@
 #include <string>
 
 #include "core/common/error.hpp"
-#include "core/data/differentiation.hpp"
-#include "core/eval/dtw.hpp"
+#include "core/math/dtw.hpp"
+#include "core/signal/differentiation.hpp"
 
 namespace mimic {
 

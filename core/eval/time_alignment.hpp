@@ -17,7 +17,7 @@
 //   time axis must follow).
 #pragma once
 
-#include "core/data/demonstration.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

@@ -7,10 +7,10 @@
 
 #include "core/common/error.hpp"
 #include "core/data/csv_loader.hpp"
-#include "core/data/differentiation.hpp"
 #include "core/data/mat_loader.hpp"
 #include "core/data/validate.hpp"
 #include "core/data/vite.hpp"
+#include "core/signal/differentiation.hpp"
 
 namespace mimic {
 

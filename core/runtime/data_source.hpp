@@ -2,8 +2,8 @@
 // and pbdlib letters MAT files, or the paper's VITE generator (Sec. III-A).
 #pragma once
 
-#include "core/data/demonstration.hpp"
 #include "core/runtime/pipeline.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

@@ -13,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/data/demonstration.hpp"
 #include "core/runtime/plugin_library.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

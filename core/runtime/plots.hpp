@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/data/demonstration.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "core/data/demonstration.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <string_view>
 
-#include "core/data/demonstration.hpp"
 #include "core/sdk/boundary.hpp"
 #include "core/sdk/config.hpp"
 #include "core/sdk/encoder_extensions.hpp"
+#include "core/signal/demonstration.hpp"
 #include "mimic/encoder.h"
 
 namespace mimic::sdk {

@@ -10,8 +10,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/data/demonstration.hpp"
 #include "core/sdk/boundary.hpp"
+#include "core/signal/demonstration.hpp"
 #include "mimic/ext/score.h"
 #include "mimic/ext/state_space.h"
 #include "mimic/ext/task_parameters.h"

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/data/demonstration.hpp"
 #include "core/math/likelihood_bounds.hpp"
 #include "core/sdk/config.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic::sdk {
 

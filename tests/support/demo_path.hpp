@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "core/data/demonstration.hpp"
+#include "core/signal/demonstration.hpp"
 
 namespace mimic::test {
 

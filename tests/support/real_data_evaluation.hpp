@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "core/data/mat_loader.hpp"
-#include "core/eval/dtw.hpp"
+#include "core/math/dtw.hpp"
 #include "core/runtime/data_source.hpp"
 #include "core/runtime/reproduction.hpp"
 #include "demo_path.hpp"

@@ -14,7 +14,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
-#include "core/data/differentiation.hpp"
+#include "core/signal/differentiation.hpp"
 #include "dmp_model.hpp"
 
 namespace mimic::dmp {

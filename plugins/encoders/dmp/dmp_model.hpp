@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/data/demonstration.hpp"
 #include "core/sdk/encoder.hpp"
+#include "core/signal/demonstration.hpp"
 #include "dmp_config.hpp"
 #include "dmp_phase.hpp"
 

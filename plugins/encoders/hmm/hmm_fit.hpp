@@ -3,8 +3,8 @@
 // BIC kept (Sec. V, [41]).
 #pragma once
 
-#include "core/data/demonstration.hpp"
 #include "core/sdk/encoder.hpp"
+#include "core/signal/demonstration.hpp"
 #include "hmm_config.hpp"
 #include "hmm_model.hpp"
 

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/data/demonstration.hpp"
 #include "core/math/gmm.hpp"
 #include "core/math/likelihood_bounds.hpp"
 #include "core/sdk/encoder.hpp"
+#include "core/signal/demonstration.hpp"
 #include "tgmr_config.hpp"
 
 namespace mimic::tgmr {

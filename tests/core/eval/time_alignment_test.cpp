@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "core/common/error.hpp"
-#include "core/data/resample.hpp"
 #include "core/eval/time_alignment.hpp"
+#include "core/signal/resample.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/data/differentiation.hpp"
 #include "core/eval/metrics.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "core/signal/differentiation.hpp"
 #include "encoder_checks.hpp"
 #include "vite_evaluation.hpp"
 

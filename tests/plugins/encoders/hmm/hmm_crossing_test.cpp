@@ -9,9 +9,9 @@
 #include <numbers>
 #include <random>
 
-#include "core/data/differentiation.hpp"
 #include "core/eval/metrics.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "core/signal/differentiation.hpp"
 #include "plugins.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "core/data/differentiation.hpp"
 #include "core/eval/metrics.hpp"
+#include "core/signal/differentiation.hpp"
 #include "encoder_checks.hpp"
 #include "vite_evaluation.hpp"
 

@@ -1,5 +1,5 @@
 // Linear resampling on normalised time (see resample.hpp).
-#include "core/data/resample.hpp"
+#include "core/signal/resample.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Dynamic Time Warping: identity, time stretching, hand-computed cases.
-#include "core/eval/dtw.hpp"
+#include "core/math/dtw.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Natural cubic spline with a hand-written tridiagonal solve (see cubic_spline.hpp).
-#include "core/data/cubic_spline.hpp"
+#include "core/signal/cubic_spline.hpp"
 
 #include <algorithm>
 #include <cmath>

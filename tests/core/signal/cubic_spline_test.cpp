@@ -1,5 +1,5 @@
 // Natural cubic spline: interpolation, linear reproduction, a hand-solved case.
-#include "core/data/cubic_spline.hpp"
+#include "core/signal/cubic_spline.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Second-order finite differences on a non-uniform grid (see differentiation.hpp).
-#include "core/data/differentiation.hpp"
+#include "core/signal/differentiation.hpp"
 
 #include <sstream>
 

@@ -1,5 +1,5 @@
 // Dynamic Time Warping (see dtw.hpp).
-#include "core/eval/dtw.hpp"
+#include "core/math/dtw.hpp"
 
 #include <algorithm>
 #include <limits>

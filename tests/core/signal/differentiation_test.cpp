@@ -1,5 +1,5 @@
 // Second-order finite differences on uniform and non-uniform grids.
-#include "core/data/differentiation.hpp"
+#include "core/signal/differentiation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Linear resampling on normalised time.
-#include "core/data/resample.hpp"
+#include "core/signal/resample.hpp"
 
 #include <gtest/gtest.h>
 
