@@ -77,6 +77,17 @@ int32_t append_to_string(void* context, const char* bytes, size_t size) noexcept
   }
 }
 
+/// The ABI view of one demonstration (valid while `d` lives).
+mimic_demo demo_view(const Demonstration& d) {
+  mimic_demo v{};
+  v.struct_size = sizeof v;
+  v.length = d.length();
+  v.t = d.t.data();
+  v.position = d.position.data();
+  v.velocity = d.velocity.data();
+  return v;
+}
+
 mimic_writer string_writer(std::string& out) {
   mimic_writer w{};
   w.struct_size = sizeof w;
@@ -168,24 +179,14 @@ const void* PluginInstance::extension(const char* id) const { return get_extensi
 EncoderHandle::EncoderHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml)
     : PluginInstance(std::move(plugin), MIMIC_KIND_ENCODER),
       api_(api_of<mimic_encoder_api>(*plugin_)) {
-  destroy_ = api_->destroy;
-  get_extension_ = api_->get_extension;
-  capabilities_ = api_->capabilities;
+  bind(*api_);
   create(config_toml);
 }
 
 void EncoderHandle::fit(const DemoSet& demos, const ProgressFn& progress) {
   std::vector<mimic_demo> views;
   views.reserve(demos.size());
-  for (const Demonstration& d : demos.demos) {
-    mimic_demo v{};
-    v.struct_size = sizeof v;
-    v.length = d.length();
-    v.t = d.t.data();
-    v.position = d.position.data();
-    v.velocity = d.velocity.data();
-    views.push_back(v);
-  }
+  for (const Demonstration& d : demos.demos) views.push_back(demo_view(d));
   mimic_demo_set set{};
   set.struct_size = sizeof set;
   set.dim = demos.dim();
@@ -291,12 +292,7 @@ std::optional<double> EncoderHandle::score(const Demonstration& trajectory) {
   if (!ext) return std::nullopt;
   if (ext->struct_size < sizeof(mimic_encoder_score) || !ext->score)
     throw Error(plugin_->describe() + ": " MIMIC_EXT_ENCODER_SCORE " table is malformed");
-  mimic_demo v{};
-  v.struct_size = sizeof v;
-  v.length = trajectory.length();
-  v.t = trajectory.t.data();
-  v.position = trajectory.position.data();
-  v.velocity = trajectory.velocity.data();
+  const mimic_demo v = demo_view(trajectory);
   mimic_score s{};
   s.struct_size = sizeof s;
   mimic_error err = empty_error();
@@ -378,9 +374,7 @@ ControllerHandle::ControllerHandle(std::shared_ptr<const Plugin> plugin,
                                    const std::string& config_toml)
     : PluginInstance(std::move(plugin), MIMIC_KIND_CONTROLLER),
       api_(api_of<mimic_controller_api>(*plugin_)) {
-  destroy_ = api_->destroy;
-  get_extension_ = api_->get_extension;
-  capabilities_ = api_->capabilities;
+  bind(*api_);
   create(config_toml);
 }
 
@@ -406,9 +400,7 @@ std::optional<mimic_gain_range> ControllerHandle::gain_range(double dt) {
 
 RobotHandle::RobotHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml)
     : PluginInstance(std::move(plugin), MIMIC_KIND_ROBOT), api_(api_of<mimic_robot_api>(*plugin_)) {
-  destroy_ = api_->destroy;
-  get_extension_ = api_->get_extension;
-  capabilities_ = api_->capabilities;
+  bind(*api_);
   create(config_toml);
 }
 

@@ -44,6 +44,13 @@ class PluginInstance {
   const void* instance() const { return self_; }
 
  protected:
+  /// Keeps the common head of a kind's api table (destroy, get_extension, capabilities).
+  template <class Api>
+  void bind(const Api& api) {
+    destroy_ = api.destroy;
+    get_extension_ = api.get_extension;
+    capabilities_ = api.capabilities;
+  }
   /// Creates the instance through the library's factory.
   void create(const std::string& config_toml);
   void set_progress(const ProgressFn* progress);

@@ -3,6 +3,8 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <exception>
+#include <optional>
 
 #include "core/common/error.hpp"
 #include "lwr_regression.hpp"
@@ -97,19 +99,30 @@ double held_out_error(const LwrModel& m, const LwrConfig& c, const Eigen::Vector
 
 namespace {
 
-/// Reports each Ceres iteration through the host's progress log.
+/// Reports each Ceres iteration through the host's progress log. An exception from the report
+/// (the host asked for a stop) never crosses Ceres: the solve is aborted and it is rethrown
+/// after Solve returns.
 class ProgressCallback final : public ceres::IterationCallback {
  public:
   ProgressCallback(const std::function<void(int, int, double)>& report, int max_iterations)
       : report_(report), max_(max_iterations) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    report_(s.iteration, max_, std::sqrt(2.0 * s.cost));
+    try {
+      report_(s.iteration, max_, std::sqrt(2.0 * s.cost));
+    } catch (...) {
+      error_ = std::current_exception();
+      return ceres::SOLVER_ABORT;
+    }
     return ceres::SOLVER_CONTINUE;
+  }
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
   }
 
  private:
   const std::function<void(int, int, double)>& report_;
   int max_;
+  std::exception_ptr error_;
 };
 
 }  // namespace
@@ -134,11 +147,14 @@ void fit_bandwidth(LwrModel& m, const LwrConfig& c,
   options.function_tolerance = 1e-4;  // relative, of the held-out cost
   options.logging_type = ceres::SILENT;
   options.num_threads = 1;
-  if (progress)
-    options.callbacks.push_back(new ProgressCallback(progress, options.max_num_iterations));
+  std::optional<ProgressCallback> callback;
+  if (progress) {
+    callback.emplace(progress, options.max_num_iterations);
+    options.callbacks.push_back(&*callback);  // Ceres does not own its callbacks
+  }
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  for (auto* cb : options.callbacks) delete cb;
+  if (callback) callback->rethrow();
   m.fit.fitted = true;
   m.fit.cross_validation = c.cross_validation == CrossValidation::leave_one_demo_out
                                ? "leave_one_demo_out"
