@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "core/common/atomic_file.hpp"
@@ -258,7 +259,16 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   const bool plots = *p.output["plots"].value<bool>();
   // The model as linear systems (mimic.encoder.state_space/1), where the encoder offers it:
   // state_space.json, the stability analysis (Sec. II-A, Appendix A) and the field plot.
-  const auto states = encoder.linear_states();
+  // A model whose systems cannot be read (a singular state, say) still leaves a whole run folder:
+  // the analysis is skipped with a warning naming why.
+  std::optional<std::vector<LinearState>> states;
+  bool unreadable = false;
+  try {
+    states = encoder.linear_states();
+  } catch (const std::exception& e) {
+    unreadable = true;
+    spdlog::warn("stability analysis and field plot: skipped: {}", e.what());
+  }
   if (plots) {
     FieldFn field;
     if (states) field = [&](const Eigen::VectorXd& x) { return encoder.field_velocity(x); };
@@ -273,14 +283,18 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
                    e.what());
     }
   }
-  if (!states) {
+  if (!states && !unreadable) {
     spdlog::info("stability analysis: skipped ({} offers no {})", encoder.id(),
                  MIMIC_EXT_ENCODER_STATE_SPACE);
-  } else {
-    const StabilitySettings settings = stability_settings(controller, options.dt);
-    write_file_atomically(out_dir / "state_space.json",
-                          state_space_json(*states, settings).dump(1) + "\n");
-    write_stability(out_dir, stability_report(*states, settings), plots);
+  } else if (states) {
+    try {
+      const StabilitySettings settings = stability_settings(controller, options.dt);
+      write_file_atomically(out_dir / "state_space.json",
+                            state_space_json(*states, settings).dump(1) + "\n");
+      write_stability(out_dir, stability_report(*states, settings), plots);
+    } catch (const std::exception& e) {
+      spdlog::warn("stability analysis: skipped: {}", e.what());
+    }
   }
   spdlog::info("mean M1 = {:.4g}, M2 = {:.4g}, M3 = {:.4g}, M5 = {:.3g} s", s1 / n, s2 / n, s3 / n,
                s5 / n);
