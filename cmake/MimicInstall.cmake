@@ -9,17 +9,19 @@ string(REGEX MATCH "[0-9]+" MIMIC_ABI_MAJOR "${abi_line}")
 
 # SDK headers keep their repository paths under include/mimic (#include "core/sdk/encoder.hpp").
 set(sdk_header_root ${CMAKE_INSTALL_INCLUDEDIR}/mimic)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/common ${PROJECT_SOURCE_DIR}/core/signal
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/common ${PROJECT_SOURCE_DIR}/core/params
+                  ${PROJECT_SOURCE_DIR}/core/signal
                   ${PROJECT_SOURCE_DIR}/core/math ${PROJECT_SOURCE_DIR}/core/sdk
         DESTINATION ${sdk_header_root}/core FILES_MATCHING PATTERN "*.hpp"
         PATTERN "nomalloc" EXCLUDE)
 
 set_target_properties(mimic_interfaces PROPERTIES EXPORT_NAME interfaces)
 set_target_properties(mimic_common PROPERTIES EXPORT_NAME common)
+set_target_properties(mimic_params PROPERTIES EXPORT_NAME params)
 set_target_properties(mimic_signal PROPERTIES EXPORT_NAME signal)
 set_target_properties(mimic_math PROPERTIES EXPORT_NAME math)
 set_target_properties(mimic_sdk PROPERTIES EXPORT_NAME sdk)
-install(TARGETS mimic_interfaces mimic_common mimic_signal mimic_math mimic_sdk EXPORT mimicTargets
+install(TARGETS mimic_interfaces mimic_common mimic_params mimic_signal mimic_math mimic_sdk EXPORT mimicTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${sdk_header_root})
 

@@ -21,17 +21,19 @@ endfunction()
 # data sources (files, the VITE generator, perturbations); evaluation (metrics); the plugin SDK;
 # the host's runtime.
 mimic_core_library(mimic_common DIR common LIBRARIES Eigen3::Eigen)
+# Parameter tables and schemas (toml++): declared once, validated, described, read typed.
+mimic_core_library(mimic_params DIR params LIBRARIES mimic_common tomlplusplus::tomlplusplus)
 mimic_core_library(mimic_signal DIR signal LIBRARIES mimic_common Eigen3::Eigen)
 mimic_core_library(mimic_math DIR math LIBRARIES mimic_common Eigen3::Eigen)
 mimic_core_library(mimic_data DIR data LIBRARIES mimic_signal mimic_math PkgConfig::MATIO)
 mimic_core_library(mimic_eval DIR eval LIBRARIES mimic_data mimic_math)
 # The plugin SDK (installed): the C ABI, errors, demonstrations and the math its headers name;
 # nothing of data loading.
-mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common mimic_signal mimic_math
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+mimic_core_library(mimic_sdk DIR sdk LIBRARIES mimic_interfaces mimic_common mimic_params
+  mimic_signal mimic_math tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # The host's runtime reaches plugins through the C ABI only: it does not link the SDK.
 mimic_core_library(mimic_runtime DIR runtime
-  LIBRARIES mimic_interfaces mimic_eval mimic_data Boost::filesystem ${CMAKE_DL_LIBS}
+  LIBRARIES mimic_interfaces mimic_params mimic_eval mimic_data Boost::filesystem ${CMAKE_DL_LIBS}
             spdlog::spdlog nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(mimic_runtime PRIVATE
   MIMIC_VERSION="${PROJECT_VERSION}"

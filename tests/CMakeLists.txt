@@ -37,6 +37,7 @@ mimic_add_gtest(mimic_math_nomalloc_tests
   LIBRARIES mimic_common)
 target_compile_options(mimic_math_nomalloc_tests PRIVATE
   "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/core/math/nomalloc/eigen_guard.hpp")
+mimic_add_test_dir(mimic_params_tests core/params LIBRARIES mimic_params)
 mimic_add_test_dir(mimic_signal_tests core/signal LIBRARIES mimic_signal)
 mimic_add_test_dir(mimic_data_tests core/data LIBRARIES mimic_data)
 mimic_add_test_dir(mimic_eval_tests core/eval LIBRARIES mimic_eval)

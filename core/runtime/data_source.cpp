@@ -1,7 +1,5 @@
 #include "core/runtime/data_source.hpp"
 
-#include "core/runtime/param_schema.hpp"
-
 #include <algorithm>
 #include <vector>
 
@@ -17,58 +15,39 @@ namespace mimic {
 namespace {
 
 /// [data] demos as a selection for files: "all" -> {}, N -> 1..N, [a, b] -> {a, b}.
-std::vector<int> selection(const toml::table& data, const std::string& origin) {
-  const toml::node& n = *data.get("demos");
+std::vector<int> selection(const DataSettings& d) {
+  if (!d.demo_count) return d.demo_list;
   std::vector<int> out;
-  if (n.is_string()) return out;
-  if (auto count = n.value_exact<int64_t>()) {
-    if (*count > 1000000)
-      throw Error(where(n, origin, "data.demos") + ": [data] demos: at most 1000000");
-    for (int64_t i = 1; i <= *count; ++i) out.push_back(static_cast<int>(i));
-    return out;
-  }
-  for (const toml::node& e : *n.as_array()) {
-    auto v = e.value_exact<int64_t>();
-    if (!v || *v < 1 || *v > 1000000)
-      throw Error(where(e, origin, "data.demos") +
-                  ": [data] demos: expected 1-based demonstration numbers");
-    out.push_back(static_cast<int>(*v));
-  }
+  for (int i = 1; i <= *d.demo_count; ++i) out.push_back(i);
   return out;
 }
 
 }  // namespace
 
 DemoSet load_demonstrations(const Pipeline& p) {
-  const toml::table& d = p.data;
-  const std::string source = *d["source"].value<std::string>();
-  const std::string path_text = *d["path"].value<std::string>();
+  const DataSettings& d = p.data;
   DemoSet set;
-  if (source == "vite") {
+  if (d.source == DataSettings::Source::vite) {
     ViteOptions o;
-    o.dims = static_cast<int>(*d["dims"].value<int64_t>());
-    const toml::node& demos = *d.get("demos");
-    if (demos.is_array())
-      throw Error(where(demos, p.origin, "data.demos") +
-                  ": [data] demos: for source = \"vite\" give a number of demonstrations");
-    if (auto n = demos.value_exact<int64_t>()) {
-      if (*n > 100000)
-        throw Error(where(demos, p.origin, "data.demos") +
-                    ": [data] demos: at most 100000 for vite");
-      o.demos = static_cast<int>(*n);
+    o.dims = d.dims;
+    if (!d.demo_list.empty())
+      throw Error(d.demos_where + ": for source = \"vite\" give a number of demonstrations");
+    if (d.demo_count) {
+      if (*d.demo_count > 100000) throw Error(d.demos_where + ": at most 100000 for vite");
+      o.demos = *d.demo_count;
     }
-    o.keypoints = static_cast<int>(*d["keypoints"].value<int64_t>());
-    o.noise = *d["noise"].value<double>();
-    o.seed = static_cast<uint64_t>(*d["seed"].value<int64_t>());
-    o.dt = *d["dt"].value<double>();
+    o.keypoints = d.keypoints;
+    o.noise = d.noise;
+    o.seed = d.seed;
+    o.dt = d.dt;
     set = generate_vite(o);
   } else {
-    if (path_text.empty())
-      throw Error(p.origin + ": [data] path: source = \"" + source + "\" needs a file path");
-    const auto path = resolve_data_path(p, path_text);
-    if (source == "csv") {
+    if (d.path.empty())
+      throw Error(p.origin + ": [data] path: source = \"" + d.source_name + "\" needs a file path");
+    const auto path = resolve_data_path(p, d.path);
+    if (d.source == DataSettings::Source::csv) {
       set = load_csv(path);
-      const auto sel = selection(d, p.origin);
+      const auto sel = selection(d);
       if (!sel.empty()) {
         DemoSet picked;
         picked.source = set.source;
@@ -80,10 +59,10 @@ DemoSet load_demonstrations(const Pipeline& p) {
         }
         set = std::move(picked);
       }
-      if (*d["velocity"].value<std::string>() == "central_differences")
+      if (d.central_differences)
         for (Demonstration& demo : set.demos)
           demo.velocity = central_differences(demo.position, demo.t);
-      const auto every = static_cast<Eigen::Index>(*d["subsample"].value<int64_t>());
+      const auto every = static_cast<Eigen::Index>(d.subsample);
       if (every > 1)
         for (Demonstration& demo : set.demos) {
           const Eigen::Index n =
@@ -102,15 +81,14 @@ DemoSet load_demonstrations(const Pipeline& p) {
         }
     } else {
       MatOptions o;
-      o.demos = selection(d, p.origin);
-      o.subsample = static_cast<int>(*d["subsample"].value<int64_t>());
-      o.velocity = *d["velocity"].value<std::string>() == "central_differences"
-                       ? MatOptions::Velocity::central_differences
-                       : MatOptions::Velocity::automatic;
-      set = source == "lasa" ? load_lasa(path, o) : load_letters(path, o);
+      o.demos = selection(d);
+      o.subsample = d.subsample;
+      o.velocity = d.central_differences ? MatOptions::Velocity::central_differences
+                                         : MatOptions::Velocity::automatic;
+      set = d.source == DataSettings::Source::lasa ? load_lasa(path, o) : load_letters(path, o);
     }
   }
-  validate_demo_set(set, set.source.empty() ? source : set.source);
+  validate_demo_set(set, set.source.empty() ? d.source_name : set.source);
   return set;
 }
 

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
-#include "core/runtime/pipeline_schema.hpp"
 
 namespace mimic {
 
@@ -160,31 +159,47 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
           "] (known: data, encoder, controller, robot, reproduction, perturbation, output)");
     top.insert_or_assign(k, node);
   }
-  p.top = top_level_schema().resolve(&top, "pipeline", origin);
-  p.name = p.top["name"].value_or(std::string());
-  if (p.name.empty()) p.name = default_name;
-  p.top.insert_or_assign("name", p.name);
+  // Each host section: checked and defaulted against its table, kept as resolved for the run
+  // folder, and read into its typed settings.
+  auto host_section = [&](const auto& table, const toml::table* section, const std::string& name) {
+    toml::table resolved = table.schema().resolve(section, name, origin);
+    auto settings = table.read_resolved(resolved, name, section);
+    return std::make_pair(std::move(resolved), std::move(settings));
+  };
+  auto [top_resolved, top_settings] = host_section(top_level_table(), &top, "pipeline");
+  p.name = top_settings.name.empty() ? default_name : top_settings.name;
+  top_resolved.insert_or_assign("name", p.name);
+  p.resolved_host = std::move(top_resolved);
 
   const toml::table* data = section_of(doc, "data", origin);
-  p.data = data_schema().resolve(data, "data", origin);
+  auto [data_resolved, data_settings] = host_section(data_table(), data, "data");
+  p.data = std::move(data_settings);
+  p.resolved_host.insert_or_assign("data", std::move(data_resolved));
   // A key the source does not read is said, not silently ignored (dims with a CSV file).
   if (data) {
-    const std::string source = *p.data["source"].value<std::string>();
+    const bool vite = p.data.source == DataSettings::Source::vite;
     const std::set<std::string> vite_only = {"dims", "keypoints", "noise", "seed", "dt"};
     const std::set<std::string> file_only = {"path", "subsample", "velocity"};
     for (const auto& [key, node] : *data) {
       const std::string k(key.str());
-      const bool ignored = source == "vite" ? file_only.count(k) > 0 : vite_only.count(k) > 0;
+      const bool ignored = vite ? file_only.count(k) > 0 : vite_only.count(k) > 0;
       if (ignored)
         p.warnings.push_back(where(node, origin, "data." + k, &key) + ": [data] " + k +
-                             " is ignored with source = \"" + source + "\"");
+                             " is ignored with source = \"" + p.data.source_name + "\"");
     }
   }
-  p.reproduction = reproduction_schema().resolve(section_of(doc, "reproduction", origin),
-                                                 "reproduction", origin);
-  p.perturbation = perturbation_schema().resolve(section_of(doc, "perturbation", origin),
-                                                 "perturbation", origin);
-  p.output = output_schema().resolve(section_of(doc, "output", origin), "output", origin);
+  auto [rep_resolved, rep_settings] =
+      host_section(reproduction_table(), section_of(doc, "reproduction", origin), "reproduction");
+  p.reproduction = std::move(rep_settings);
+  p.resolved_host.insert_or_assign("reproduction", std::move(rep_resolved));
+  auto [per_resolved, per_settings] =
+      host_section(perturbation_table(), section_of(doc, "perturbation", origin), "perturbation");
+  p.perturbation = per_settings;
+  p.resolved_host.insert_or_assign("perturbation", std::move(per_resolved));
+  auto [out_resolved, out_settings] =
+      host_section(output_table(), section_of(doc, "output", origin), "output");
+  p.output = std::move(out_settings);
+  p.resolved_host.insert_or_assign("output", std::move(out_resolved));
 
   const toml::table* enc = section_of(doc, "encoder", origin);
   const toml::table* ctl = section_of(doc, "controller", origin);
@@ -210,8 +225,7 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
 }
 
 std::string Pipeline::to_toml() const {
-  toml::table doc = top;
-  doc.insert_or_assign("data", data);
+  toml::table doc = resolved_host;
   toml::table e = encoder;
   e.insert_or_assign("plugin", encoder_plugin);
   if (!encoder_model.empty()) e.insert_or_assign("model", encoder_model);
@@ -222,9 +236,6 @@ std::string Pipeline::to_toml() const {
   toml::table r = robot;
   r.insert_or_assign("plugin", robot_plugin);
   doc.insert_or_assign("robot", r);
-  doc.insert_or_assign("reproduction", reproduction);
-  doc.insert_or_assign("perturbation", perturbation);
-  doc.insert_or_assign("output", output);
   std::ostringstream s;
   s << toml::toml_formatter(doc) << "\n";
   return s.str();

@@ -1,8 +1,8 @@
-// Pipelines: a TOML file naming the data, the encoder, controller and robot
-// plugins, the reproduction, the perturbation and the outputs. Parsing gives
-// file:line errors; resolution checks every key against its schema (host
-// sections here, plugin sections against the plugin's params_toml) and fills
-// in every default, so the run folder can keep the fully resolved pipeline.
+// Pipelines: a TOML file naming the data, the encoder, controller and robot plugins, the
+// reproduction, the perturbation and the outputs. Parsing gives file:line errors; resolution
+// checks every key against its schema (host sections against their parameter tables, plugin
+// sections against the plugin's params_toml), fills in every default, and gives the host's
+// sections as typed settings; the run folder keeps the fully resolved pipeline.
 #pragma once
 
 #include <filesystem>
@@ -12,7 +12,8 @@
 
 #include <toml++/toml.h>
 
-#include "core/runtime/param_schema.hpp"
+#include "core/params/param_schema.hpp"
+#include "core/runtime/pipeline_settings.hpp"
 #include "core/runtime/plugin_registry.hpp"
 
 namespace mimic {
@@ -21,8 +22,13 @@ struct Pipeline {
   std::string name;
   std::string origin;              ///< file path, or "<default pipeline>"
   std::filesystem::path base_dir;  ///< relative data paths are tried here first
-  toml::table top, data, reproduction, perturbation, output;
-  toml::table encoder, controller, robot;                       ///< plugin parameters only
+  DataSettings data;
+  ReproductionSettings reproduction;
+  PerturbationSettings perturbation;
+  OutputSettings output;
+  /// The plugins' parameters, resolved against their schemas: the plugins' to read (handed
+  /// over the ABI as TOML).
+  toml::table encoder, controller, robot;
   std::string encoder_plugin, controller_plugin, robot_plugin;  ///< id or path to a .so
   std::string encoder_model;  ///< [encoder] model: a saved model to load instead of fitting
   std::shared_ptr<const Plugin> encoder_lib, controller_lib, robot_lib;
@@ -31,6 +37,9 @@ struct Pipeline {
 
   /// The fully resolved pipeline as a TOML document.
   std::string to_toml() const;
+
+  /// The host's sections as resolved (every default filled), for to_toml().
+  toml::table resolved_host;
 };
 
 /// Parses pipeline text; a syntax error reads "<origin>:<line>:<col>: <what>".

@@ -79,60 +79,45 @@ void write_reproductions_csv(const fs::path& path, const std::vector<Attempt>& a
 
 ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos) {
   ReproductionOptions o;
-  const toml::table& r = p.reproduction;
-  const toml::node& dt = *r.get("dt");
-  o.dt = dt.is_string() ? median_sample_interval(demos) : *dt.value<double>();
-  const toml::node& steps = *r.get("steps");
-  if (steps.is_string()) {
+  const ReproductionSettings& r = p.reproduction;
+  o.dt = r.dt ? *r.dt : median_sample_interval(demos);
+  if (r.steps) {
+    o.steps = *r.steps;
+  } else {
     Eigen::Index longest = 0;
     for (const auto& d : demos.demos) longest = std::max(longest, d.length());
     // As long as the longest demonstration, in time: T samples at the data's rate
     // become duration / dt steps at the control rate.
     const double duration = static_cast<double>(longest - 1) * median_sample_interval(demos);
     o.steps = std::max<int64_t>(2, static_cast<int64_t>(std::llround(duration / o.dt)) + 1);
-  } else {
-    o.steps = *steps.value<int64_t>();
   }
   const int D = demos.dim();
-  const toml::node& starts = *r.get("starts");
-  const bool demo_velocity = *r["start_velocity"].value<std::string>() == "demos";
-  if (starts.is_string()) {
+  if (!r.starts) {
     for (std::size_t m = 0; m < demos.size(); ++m) {
       ReproductionStart s;
       s.position = demos.demos[m].position.col(0);
-      if (demo_velocity) s.velocity = demos.demos[m].velocity.col(0);
+      if (r.start_velocity_from_demos) s.velocity = demos.demos[m].velocity.col(0);
       s.demo = static_cast<int>(m);
       o.starts.push_back(std::move(s));
     }
   }
   // Explicit points: [reproduction] starts (when a list) and extra_starts, at rest.
-  auto add_points = [&](const toml::node& node, const char* key) {
-    const toml::array& list = *node.as_array();
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const toml::array* point = list[i].as_array();
-      const std::string at = where(list[i], p.origin, std::string("reproduction.") + key) +
-                             ": [reproduction] " + key + "[" + std::to_string(i) + "]";
-      if (!point || static_cast<int>(point->size()) != D)
-        throw Error(at + ": expected a point of " + std::to_string(D) +
+  auto add_points = [&](const std::vector<StartPoint>& points) {
+    for (const StartPoint& point : points) {
+      if (static_cast<int>(point.position.size()) != D)
+        throw Error(point.where + ": expected a point of " + std::to_string(D) +
                     " numbers (the data's dimension)");
       ReproductionStart s;
-      s.position.resize(D);
-      for (int d = 0; d < D; ++d) {
-        auto v = (*point)[static_cast<std::size_t>(d)].value<double>();
-        if (!v || !std::isfinite(*v)) throw Error(at + ": expected finite numbers");
-        s.position(d) = *v;
-      }
+      s.position = Eigen::Map<const Eigen::VectorXd>(point.position.data(), D);
       o.starts.push_back(std::move(s));
     }
   };
-  if (!starts.is_string()) add_points(starts, "starts");
-  add_points(*r.get("extra_starts"), "extra_starts");
-  if (o.starts.empty())
-    throw Error(where(starts, p.origin, "reproduction.starts") +
-                ": [reproduction] starts: no start positions");
-  o.perturbation.sigma = *p.perturbation["sigma"].value<double>();
-  o.perturbation.keypoints = static_cast<int>(*p.perturbation["keypoints"].value<int64_t>());
-  o.perturbation.seed = static_cast<uint64_t>(*p.perturbation["seed"].value<int64_t>());
+  if (r.starts) add_points(*r.starts);
+  add_points(r.extra_starts);
+  if (o.starts.empty()) throw Error(r.starts_where + ": no start positions");
+  o.perturbation.sigma = p.perturbation.sigma;
+  o.perturbation.keypoints = p.perturbation.keypoints;
+  o.perturbation.seed = p.perturbation.seed;
   return o;
 }
 
@@ -155,7 +140,7 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   result.demos = load_demonstrations(p);
   const DemoSet& demos = result.demos;
   spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
-               demos.source.empty() ? *p.data["source"].value<std::string>() : demos.source);
+               demos.source.empty() ? p.data.source_name : demos.source);
 
   // Everything that depends on the data's dimension is checked before the fit: the robot's
   // command space, the start points and extra starts.
@@ -251,12 +236,11 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
           p.origin + "\n\n" + p.to_toml());
   write_csv(out_dir / "demos.csv", demos);
   write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
-  if (*p.output["save_model"].value<bool>())
-    write_file_atomically(out_dir / "model.json", encoder.save());
+  if (p.output.save_model) write_file_atomically(out_dir / "model.json", encoder.save());
   const std::string inspect = encoder.inspect();
   write_file_atomically(out_dir / "inspect.json", inspect + "\n");
   write_file_atomically(out_dir / "metrics.json", result.metrics_json);
-  const bool plots = *p.output["plots"].value<bool>();
+  const bool plots = p.output.plots;
   // The model as linear systems (mimic.encoder.state_space/1), where the encoder offers it:
   // state_space.json, the stability analysis (Sec. II-A, Appendix A) and the field plot.
   // A model whose systems cannot be read (a singular state, say) still leaves a whole run folder:

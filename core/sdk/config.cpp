@@ -14,19 +14,8 @@ Config::Config(std::string_view toml_text, std::string section, std::string_view
     throw Error(section_ + ": configuration is not valid TOML: " + std::string(e.description()));
   }
   if (schema_toml.empty()) return;
-  toml::table schema;
-  try {
-    schema = toml::parse(schema_toml);
-  } catch (const toml::parse_error& e) {
-    throw Error(section_ + ": the plugin's parameter schema is not valid TOML: " +
-                    std::string(e.description()),
-                ErrorKind::internal);
-  }
-  for (const auto& [key, node] : schema) {
-    const toml::table* spec = node.as_table();
-    if (!spec || table_.contains(key.str())) continue;
-    if (const toml::node* def = spec->get("default")) table_.insert(key, *def);
-  }
+  const ParamSchema schema = ParamSchema::parse(schema_toml, section_ + " parameter schema");
+  table_ = schema.resolve(&table_, section_, section_ + " configuration");
 }
 
 const toml::node* Config::find(std::string_view key) const { return table_.get(key); }

@@ -4,39 +4,26 @@
 
 namespace mimic::sdk {
 
-std::string workspace_params() {
-  return R"toml(
-[workspace_margin]
-type = "float"
-default = 0.25
-min = 0.0
-doc = "Workspace W of Eq. (4) when workspace_lower/upper are empty: the demos' bounding box widened by this fraction of its extent on each side"
-
-[workspace_lower]
-type = "array"
-default = []
-doc = "Lower corner of W (D values); empty = from the demonstrations"
-
-[workspace_upper]
-type = "array"
-default = []
-doc = "Upper corner of W (D values); empty = from the demonstrations"
-)toml";
-}
-
-WorkspaceParams read_workspace_params(const Config& c) {
-  WorkspaceParams w;
-  w.margin = c.get_double("workspace_margin");
-  if (w.margin < 0) throw Error(c.qualified("workspace_margin") + ": expected >= 0");
-  w.lower = c.get_doubles("workspace_lower");
-  w.upper = c.get_doubles("workspace_upper");
-  if (w.lower.size() != w.upper.size())
-    throw Error(c.qualified("workspace_lower") + " and workspace_upper must have the same length");
-  for (std::size_t d = 0; d < w.lower.size(); ++d)
-    if (!(w.lower[d] < w.upper[d]))
-      throw Error(c.qualified("workspace_lower") + "[" + std::to_string(d) +
-                  "] must be below workspace_upper[" + std::to_string(d) + "]");
-  return w;
+ParamTable<WorkspaceParams> workspace_params() {
+  ParamTable<WorkspaceParams> t;
+  t.number("workspace_margin", &WorkspaceParams::margin, 0.25)
+      .min(0)
+      .doc(
+          "Workspace W of Eq. (4) when workspace_lower/upper are empty: the demos' bounding box "
+          "widened by this fraction of its extent on each side");
+  t.numbers("workspace_lower", &WorkspaceParams::lower)
+      .doc("Lower corner of W (D values); empty = from the demonstrations");
+  t.numbers("workspace_upper", &WorkspaceParams::upper)
+      .doc("Upper corner of W (D values); empty = from the demonstrations");
+  t.check([](const WorkspaceParams& w, const std::string& section) {
+    if (w.lower.size() != w.upper.size())
+      throw Error(section + ".workspace_lower and workspace_upper must have the same length");
+    for (std::size_t d = 0; d < w.lower.size(); ++d)
+      if (!(w.lower[d] < w.upper[d]))
+        throw Error(section + ".workspace_lower[" + std::to_string(d) +
+                    "] must be below workspace_upper[" + std::to_string(d) + "]");
+  });
+  return t;
 }
 
 math::Box workspace_box(const WorkspaceParams& w, const DemoSet& demos) {

@@ -8,21 +8,19 @@
 #include <vector>
 
 #include "core/math/likelihood_bounds.hpp"
-#include "core/sdk/config.hpp"
+#include "core/params/param_table.hpp"
 #include "core/signal/demonstration.hpp"
 
 namespace mimic::sdk {
 
 struct WorkspaceParams {
-  double margin{};                   ///< workspace_margin (its default is in workspace_params())
+  double margin{};                   ///< workspace_margin
   std::vector<double> lower, upper;  ///< empty = from the demonstrations
 };
 
-/// The schema entries (TOML) of workspace_margin, workspace_lower, workspace_upper.
-std::string workspace_params();
-
-/// Reads and checks them (lower below upper, same lengths); errors name the key.
-WorkspaceParams read_workspace_params(const Config& c);
+/// workspace_margin, workspace_lower, workspace_upper, and the check that lower is below upper
+/// with the same length (the data's dimension is checked by workspace_box).
+ParamTable<WorkspaceParams> workspace_params();
 
 /// W for these demonstrations: the given box (its size must be D), or their bounding box
 /// widened by the margin.

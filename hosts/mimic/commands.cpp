@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "core/common/error.hpp"
+#include "core/params/param_schema.hpp"
 #include "core/runtime/analyze.hpp"
-#include "core/runtime/param_schema.hpp"
 #include "core/runtime/pipeline.hpp"
-#include "core/runtime/pipeline_schema.hpp"
+#include "core/runtime/pipeline_settings.hpp"
 #include "core/runtime/plugin_registry.hpp"
 #include "core/runtime/run.hpp"
 
@@ -57,7 +57,7 @@ int run(const RunArgs& args) {
   for (const auto& w : pipeline.warnings) spdlog::warn("{}", w);
 
   fs::path out = args.out;
-  if (out.empty()) out = *pipeline.output["dir"].value<std::string>();
+  if (out.empty()) out = pipeline.output.dir;
   if (out.empty()) out = fs::path("runs") / pipeline.name;
   spdlog::info("pipeline '{}': encoder {}, controller {}, robot {}", pipeline.name,
                pipeline.encoder_lib->id, pipeline.controller_lib->id, pipeline.robot_lib->id);
@@ -98,15 +98,15 @@ int plugins(const std::vector<fs::path>& dirs) {
 int describe(const std::string& id, const std::vector<fs::path>& dirs) {
   struct HostSection {
     const char* name;
-    const ParamSchema& (*schema)();
+    ParamSchema schema;
   };
-  static const HostSection host_sections[] = {{"data", data_schema},
-                                              {"reproduction", reproduction_schema},
-                                              {"perturbation", perturbation_schema},
-                                              {"output", output_schema}};
+  const HostSection host_sections[] = {{"data", data_table().schema()},
+                                       {"reproduction", reproduction_table().schema()},
+                                       {"perturbation", perturbation_table().schema()},
+                                       {"output", output_table().schema()}};
   for (const auto& s : host_sections)
     if (id == s.name) {
-      std::printf("[%s] (pipeline section of the host)\n%s", s.name, s.schema().describe().c_str());
+      std::printf("[%s] (pipeline section of the host)\n%s", s.name, s.schema.describe().c_str());
       return 0;
     }
   PluginRegistry registry = scan(dirs);

@@ -31,7 +31,8 @@ typedef struct mimic_plugin {
    *   [num_states]
    *   type = "integer"        # integer, float, boolean, string, array; "a|b" for either
    *   default = 4
-   *   min = 1                 # optional bounds for numbers
+   *   min = 1                 # optional bounds for numbers: min, max (inclusive) and
+   *                           # above (exclusive: above = 0.0 for a width or a gain)
    *   choices = ["kmeans"]    # optional allowed strings
    *   doc = "Number of HMM states K (Sec. II)"
    * The host validates pipeline sections against it before create and prints it in

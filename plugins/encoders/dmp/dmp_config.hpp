@@ -6,9 +6,6 @@
 
 namespace mimic::dmp {
 
-/// The parameter schema (TOML).
-const char* params();
-
 enum class Mode { discrete, periodic };
 /// Where the kernel centres μ_i^s sit (discrete mode).
 enum class Spacing {
@@ -16,8 +13,8 @@ enum class Spacing {
   phase,  ///< equally spaced in s between 1 and 0, as printed in Appendix B
 };
 
-/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
-/// schema (params()) fills: the schema holds each default, once.
+/// Every member is set from the configuration by the parameter table (table()), which holds
+/// each parameter's one default.
 struct DmpConfig {
   Mode mode{};
   int num_basis{};       ///< K kernels
@@ -33,6 +30,10 @@ struct DmpConfig {
 
 /// Reads and checks the configuration; errors name the key (num_basis = 0, negative width,
 /// period missing in periodic mode, ...).
+/// The parameters of `dmp`: its schema (`mimic describe dmp`) and how each is read.
+const ParamTable<DmpConfig>& table();
+
+/// Reads and checks the configuration; errors name the key.
 DmpConfig parse_config(const sdk::Config& c);
 
 }  // namespace mimic::dmp

@@ -70,4 +70,4 @@ class DmpEncoder final : public sdk::ModelEncoder<DmpModel> {
 MIMIC_EXPORT_ENCODER(mimic::dmp::DmpEncoder, "dmp", "1.0.0",
                      "Dynamic Movement Primitives, discrete and periodic (Appendix B, Eq. 5), "
                      "centres by least squares with Ceres",
-                     mimic::dmp::params())
+                     mimic::sdk::params_toml(mimic::dmp::table()))

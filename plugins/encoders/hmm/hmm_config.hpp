@@ -6,20 +6,18 @@
 #include <vector>
 
 #include "core/math/hmm.hpp"
+#include "core/params/param_table.hpp"
 #include "core/sdk/config.hpp"
 #include "core/sdk/workspace_params.hpp"
 
 namespace mimic::hmm {
-
-/// The parameter schema (TOML) of `mimic describe hmm`.
-const char* params();
 
 enum class Weights { forward, spatial };  ///< Sec. II-A
 /// x̂: GMR of x given the current ẋ (Appendix A as printed), given the desired ẋ̂, or Σ h_i μ_i^x.
 enum class TargetPosition { gmr_on_velocity, gmr_on_desired_velocity, weighted_centers };
 enum class Likelihood { closest, mixture };   ///< L(x) of Eq. (4)
 enum class Workspace { demos, box };          ///< W of Eq. (4)
-enum class LikelihoodMin { paper, closest };  ///< L_min of Eq. (4), see params()
+enum class LikelihoodMin { paper, closest };  ///< L_min of Eq. (4), see table()
 /// How the reproduction ends (issue 10): as the paper has it (none); at the demonstrations' end
 /// point, a stable equilibrium of the terminal states (terminal) or of every state (all_states:
 /// SEDS's constraints, core/math/terminal_dynamics.hpp); or by an online correction of ẋ̂ that
@@ -33,8 +31,8 @@ inline constexpr int kAutoBicMax = -1;          ///< bic_range = "auto"
 /// mean_samples / 25 within [8, 30].
 int auto_bic_max(double mean_samples);
 
-/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
-/// schema (params()) fills: the schema holds each default, once.
+/// Every member is set from the configuration by the parameter table (table()), which holds
+/// each parameter's one default.
 struct HmmConfig {
   int num_states{};          ///< 0 = choose by BIC over bic_range
   int bic_min{}, bic_max{};  ///< bic_max = kAutoBicMax: bic_range = "auto", from the data
@@ -56,6 +54,9 @@ struct HmmConfig {
   enum class Duration { geometric, demonstrated } duration{};
   sdk::WorkspaceParams box;  ///< the box W when workspace = box
 };
+
+/// The parameters of `hmm`: its schema (`mimic describe hmm`) and how each is read.
+const ParamTable<HmmConfig>& table();
 
 /// Reads and checks the configuration; errors name the key.
 HmmConfig parse_config(const sdk::Config& c);

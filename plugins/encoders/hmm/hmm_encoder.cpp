@@ -94,4 +94,4 @@ MIMIC_EXPORT_ENCODER(
     mimic::hmm::HmmEncoder, "hmm", "1.2.0",
     "HMM over [x, xdot] + GMR with forward-variable weights (Calinon et al., Sec. II), ending at "
     "rest at the demonstrations' end",
-    mimic::hmm::params())
+    mimic::sdk::params_toml(mimic::hmm::table()))

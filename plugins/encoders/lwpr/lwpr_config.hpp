@@ -8,17 +8,17 @@
 
 namespace mimic::lwpr {
 
-/// The parameter schema (TOML).
-const char* params();
-
-/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
-/// schema (params()) fills: the schema holds each default, once.
+/// Every member is set from the configuration by the parameter table (table()), which holds
+/// each parameter's one default.
 struct LwprConfig {
   math::LwprOptions options;   ///< the algorithm's parameters (normalisation set from the data)
   int passes{};                ///< shuffled passes over the data (the paper: 10)
   int num_receptive_fields{};  ///< target field count (0: keep w_gen as given)
   sdk::WorkspaceParams box;    ///< W of Eq. (4)
 };
+
+/// The parameters of `lwpr`: its schema (`mimic describe lwpr`) and how each is read.
+const ParamTable<LwprConfig>& table();
 
 /// Reads and checks the configuration; errors name the key.
 LwprConfig parse_config(const sdk::Config& c);

@@ -136,4 +136,4 @@ class LwprEncoder final : public sdk::ModelEncoder<LwprModel> {
 MIMIC_EXPORT_ENCODER(mimic::lwpr::LwprEncoder, "lwpr", "1.0.0",
                      "Locally Weighted Projection Regression of xdot on x (Vijayakumar et al. "
                      "2005), x-hat from the receptive fields (Sec. III-B)",
-                     mimic::lwpr::params())
+                     mimic::sdk::params_toml(mimic::lwpr::table()))

@@ -137,8 +137,9 @@ void fit_bandwidth(LwrModel& m, const LwrConfig& c,
   cost->AddParameterBlock(D);
   cost->SetNumResiduals(residuals);
   const Eigen::VectorXd start_widths =
-      Eigen::VectorXd::Constant(D, c.bandwidth).cwiseProduct(sigma);
-  Eigen::VectorXd u = HeldOut::parameters_of(Eigen::VectorXd::Constant(D, std::log(c.bandwidth)));
+      Eigen::VectorXd::Constant(D, c.initial_bandwidth()).cwiseProduct(sigma);
+  Eigen::VectorXd u =
+      HeldOut::parameters_of(Eigen::VectorXd::Constant(D, std::log(c.initial_bandwidth())));
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, u.data());
   ceres::Solver::Options options;

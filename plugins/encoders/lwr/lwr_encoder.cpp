@@ -35,8 +35,8 @@ class LwrEncoder final : public sdk::ModelEncoder<LwrModel> {
       first += static_cast<int>(d.length());
     }
     m.demo_first.push_back(first);
-    m.bandwidth = config_.bandwidth * position_scale(m);
-    if (config_.fit_bandwidth) {
+    m.bandwidth = config_.initial_bandwidth() * position_scale(m);
+    if (config_.fit_bandwidth()) {
       fit_bandwidth(m, config_, [&](int iteration, int max_iterations, double cost) {
         host.progress("bandwidth fit (Ceres iteration)", iteration, max_iterations, cost);
       });
@@ -106,4 +106,4 @@ class LwrEncoder final : public sdk::ModelEncoder<LwrModel> {
 MIMIC_EXPORT_ENCODER(mimic::lwr::LwrEncoder, "lwr", "1.0.0",
                      "Locally weighted regression over every demonstrated sample, kernel width "
                      "fitted with Ceres (Atkeson et al. [25], Sec. III-B)",
-                     mimic::lwr::params())
+                     mimic::sdk::params_toml(mimic::lwr::table()))

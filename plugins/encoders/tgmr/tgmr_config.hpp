@@ -9,11 +9,8 @@
 
 namespace mimic::tgmr {
 
-/// The parameter schema (TOML).
-const char* params();
-
-/// Every member is set by parse_config from the configuration, whose absent keys the plugin's
-/// schema (params()) fills: the schema holds each default, once.
+/// Every member is set from the configuration by the parameter table (table()), which holds
+/// each parameter's one default.
 struct TgmrConfig {
   math::EmOptions em;  ///< num_states, init, iterations, tolerance, seed, ridge
   AlignmentOptions alignment;
@@ -21,6 +18,9 @@ struct TgmrConfig {
   bool hold_at_end{};        ///< after_end: t stays at the duration T
   double terminal_rate{};    ///< then x̂ = g, ẋ̂ = -(terminal_rate / T)(x - g)
 };
+
+/// The parameters of `tgmr`: its schema (`mimic describe tgmr`) and how each is read.
+const ParamTable<TgmrConfig>& table();
 
 /// Reads and checks the configuration; errors name the key.
 TgmrConfig parse_config(const sdk::Config& c);

@@ -73,4 +73,4 @@ class TgmrEncoder final : public sdk::ModelEncoder<TgmrModel> {
 MIMIC_EXPORT_ENCODER(mimic::tgmr::TgmrEncoder, "tgmr", "1.1.0",
                      "Time-dependent GMR: DTW-aligned demos, GMM on [t, x, xdot], GMR given t "
                      "(Calinon et al. [12], Sec. III-B)",
-                     mimic::tgmr::params())
+                     mimic::sdk::params_toml(mimic::tgmr::table()))

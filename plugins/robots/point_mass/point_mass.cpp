@@ -13,48 +13,48 @@
 
 namespace {
 
-constexpr char kParams[] = R"toml(
-[dim]
-type = "integer"
-default = 0
-min = 0
-doc = "Task-space dimension D; 0 takes it from the first reset (the data's dimension)"
+/// The parameters of point_mass.
+struct PointMassSettings {
+  int dim{};                         ///< 0: the first reset's
+  std::vector<double> lower, upper;  ///< empty: unbounded
+  bool semi_implicit{};              ///< integrator = "semi_implicit_euler" (footnote 4)
+};
 
-[lower]
-type = "array"
-default = []
-doc = "Lower position limits, one per dimension (empty = unbounded)"
-
-[upper]
-type = "array"
-default = []
-doc = "Upper position limits, one per dimension (empty = unbounded)"
-
-[integrator]
-type = "string"
-default = "semi_implicit_euler"
-choices = ["semi_implicit_euler", "explicit_euler"]
-doc = "semi_implicit_euler: x uses the updated velocity (paper, footnote 4); explicit_euler: x uses the old one"
-)toml";
+const mimic::ParamTable<PointMassSettings>& table() {
+  static const mimic::ParamTable<PointMassSettings> t = [] {
+    using S = PointMassSettings;
+    mimic::ParamTable<S> t;
+    t.number("dim", &S::dim, 0)
+        .min(0)
+        .max(100000)
+        .doc("Task-space dimension D; 0 takes it from the first reset (the data's dimension)");
+    t.numbers("lower", &S::lower)
+        .doc("Lower position limits, one per dimension (empty = unbounded)");
+    t.numbers("upper", &S::upper)
+        .doc("Upper position limits, one per dimension (empty = unbounded)");
+    t.choice("integrator", &S::semi_implicit, "semi_implicit_euler",
+             {{"semi_implicit_euler", true}, {"explicit_euler", false}})
+        .doc(
+            "semi_implicit_euler: x uses the updated velocity (paper, footnote 4); "
+            "explicit_euler: x uses the old one");
+    t.check([](const S& s, const std::string& section) {
+      if (!s.lower.empty() && !s.upper.empty() && s.lower.size() != s.upper.size())
+        throw mimic::Error(section + ".lower and " + section + ".upper have different lengths");
+      for (std::size_t d = 0; d < std::min(s.lower.size(), s.upper.size()); ++d)
+        if (!(s.lower[d] < s.upper[d]))
+          throw mimic::Error(section + ".lower[" + std::to_string(d) + "] must be below " +
+                             section + ".upper");
+    });
+    return t;
+  }();
+  return t;
+}
 
 class PointMass final : public mimic::sdk::Robot {
  public:
-  explicit PointMass(const mimic::sdk::Config& c)
-      : configured_dim_(static_cast<int>(c.get_int("dim"))),
-        lower_(c.get_doubles("lower")),
-        upper_(c.get_doubles("upper")),
-        semi_implicit_(c.get_string("integrator") != "explicit_euler") {
-    if (configured_dim_ < 0) throw mimic::Error("robot.dim: expected >= 0");
-    const std::string integrator = c.get_string("integrator");
-    if (integrator != "semi_implicit_euler" && integrator != "explicit_euler")
-      throw mimic::Error(
-          "robot.integrator: expected \"semi_implicit_euler\" or \"explicit_euler\"");
-    if (!lower_.empty() && !upper_.empty() && lower_.size() != upper_.size())
-      throw mimic::Error("robot.lower and robot.upper have different lengths");
-    for (std::size_t d = 0; d < std::min(lower_.size(), upper_.size()); ++d)
-      if (!(lower_[d] < upper_[d]))
-        throw mimic::Error("robot.lower[" + std::to_string(d) + "] must be below robot.upper");
-  }
+  explicit PointMass(const mimic::sdk::Config& c) : PointMass(c.read(table())) {}
+  explicit PointMass(const PointMassSettings& s)
+      : configured_dim_(s.dim), lower_(s.lower), upper_(s.upper), semi_implicit_(s.semi_implicit) {}
 
   mimic_robot_info info() const override {
     mimic_robot_info i{};
@@ -146,4 +146,4 @@ class PointMass final : public mimic::sdk::Robot {
 
 MIMIC_EXPORT_ROBOT(PointMass, "point_mass", "1.0.0",
                    "Unit point mass in a task space of any dimension, Euler-integrated (Sec. III)",
-                   kParams)
+                   mimic::sdk::params_toml(table()))

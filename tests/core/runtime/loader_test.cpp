@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "core/params/param_schema.hpp"
 #include "core/runtime/cancellation.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
@@ -30,6 +31,16 @@ std::string load_error(const fs::path& path) {
   return "";
 }
 
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TEST(Loader, LoadsEveryRealPluginOfTheBuildTree) {
@@ -38,6 +49,44 @@ TEST(Loader, LoadsEveryRealPluginOfTheBuildTree) {
   for (const char* id : {"velocity", "adaptive_pd"})
     EXPECT_EQ(registry.find(MIMIC_KIND_CONTROLLER, id)->id, id);
   EXPECT_EQ(registry.find(MIMIC_KIND_ROBOT, "point_mass")->abi_major, MIMIC_ABI_MAJOR);
+}
+
+// A plugin may be created by any host, not only one that resolved its section first: every
+// shipped plugin with a parameter table checks its configuration itself against the schema it
+// publishes (unknown key, bounds), naming the key, and reads the schema's defaults.
+TEST(Loader, EveryShippedPluginChecksItsOwnConfigurationAgainstItsSchema) {
+  const auto& registry = mimic::test::build_registry();
+  const std::pair<mimic_kind, const char*> plugins[] = {
+      {MIMIC_KIND_ENCODER, "hmm"},     {MIMIC_KIND_ENCODER, "tgmr"},
+      {MIMIC_KIND_ENCODER, "dmp"},     {MIMIC_KIND_ENCODER, "lwr"},
+      {MIMIC_KIND_ENCODER, "lwpr"},    {MIMIC_KIND_CONTROLLER, "adaptive_pd"},
+      {MIMIC_KIND_ROBOT, "point_mass"}};
+  for (const auto& [kind, id] : plugins) {
+    const auto plugin = registry.find(kind, id);
+    auto create = [&](const std::string& config) {
+      if (kind == MIMIC_KIND_ENCODER) mimic::EncoderHandle h(plugin, config);
+      if (kind == MIMIC_KIND_CONTROLLER) mimic::ControllerHandle h(plugin, config);
+      if (kind == MIMIC_KIND_ROBOT) mimic::RobotHandle h(plugin, config);
+    };
+    EXPECT_NO_THROW(create("")) << id;  // every default from the schema
+    const std::string unknown = error_of([&] { create("no_such_key = 1\n"); });
+    EXPECT_NE(unknown.find("no_such_key: unknown key (known keys: "), std::string::npos)
+        << id << ": " << unknown;
+    // The first numeric parameter with a lower bound, given below it.
+    const auto schema = mimic::ParamSchema::parse(plugin->params_toml, id);
+    for (const auto& p : schema.params()) {
+      if (!p.min || p.types.front() == "array") continue;
+      const bool integer = p.types.front() == "integer";
+      const std::string below = p.name + " = " +
+                                (integer ? std::to_string(static_cast<int64_t>(*p.min) - 1)
+                                         : std::to_string(*p.min - 1.0)) +
+                                "\n";
+      const std::string m = error_of([&] { create(below); });
+      EXPECT_NE(m.find(p.name + ": "), std::string::npos) << id << ": " << below << m;
+      EXPECT_NE(m.find("below the minimum"), std::string::npos) << id << ": " << m;
+      break;
+    }
+  }
 }
 
 TEST(Loader, RejectsAnotherAbiMajorNamingBothVersionsAndTheFile) {

@@ -112,9 +112,9 @@ TEST(Pipeline, SetOverridesAnyKeyAndIsNamedInErrors) {
   const auto p =
       resolve_text(kHostOnly, {"controller.kp_max=150", "data.dims=5", "data.source=csv"});
   EXPECT_DOUBLE_EQ(*p.controller["kp_max"].value<double>(), 150.0);
-  EXPECT_EQ(*p.data["dims"].value<int64_t>(), 5);
-  EXPECT_EQ(*p.data["source"].value<std::string>(),
-            "csv");  // unquoted strings are taken as strings
+  EXPECT_EQ(p.data.dims, 5);
+  EXPECT_EQ(p.data.source,
+            mimic::DataSettings::Source::csv);  // unquoted strings are taken as strings
   const std::string m = error_of(kHostOnly, {"data.dimz=5"});
   EXPECT_NE(m.find("--set data.dimz: [data] dimz: unknown key"), std::string::npos) << m;
   EXPECT_THROW(resolve_text(kHostOnly, {"nonsense"}), Error);
@@ -122,8 +122,10 @@ TEST(Pipeline, SetOverridesAnyKeyAndIsNamedInErrors) {
 
 TEST(Pipeline, DefaultsAreFilledIn) {
   const auto p = resolve_text(kHostOnly);
-  EXPECT_EQ(*p.data["source"].value<std::string>(), "vite");
-  EXPECT_EQ(*p.reproduction["steps"].value<std::string>(), "demos");
+  EXPECT_EQ(p.data.source, mimic::DataSettings::Source::vite);
+  EXPECT_FALSE(p.reproduction.steps.has_value());   // "demos"
+  EXPECT_FALSE(p.reproduction.starts.has_value());  // "demos"
+  EXPECT_TRUE(p.output.plots);
   EXPECT_DOUBLE_EQ(*p.controller["kp_max"].value<double>(), 2000.0);
   EXPECT_EQ(p.robot_plugin, "point_mass");
   EXPECT_EQ(p.name, "x");

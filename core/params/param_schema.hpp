@@ -1,6 +1,7 @@
-// Parameter schemas: the documented parameters of a plugin (its params_toml)
-// or of a host section of a pipeline, and the validation of a pipeline section
-// against them (unknown key, wrong type, out of range -> file:line message).
+// Parameter schemas: the documented parameters of a plugin (its params_toml) or of a host
+// section of a pipeline, and the validation of a section against them (unknown key, wrong
+// type, out of range -> file:line message). A schema is built by a typed ParamTable
+// (param_table.hpp) on the side that owns the parameters, and crosses the ABI as TOML text.
 #pragma once
 
 #include <optional>
@@ -18,14 +19,21 @@ struct ParamSpec {
   std::string name;
   std::vector<std::string> types;  ///< "integer", "float", "boolean", "string", "array", "table"
   std::optional<double> min, max;
+  std::optional<double> above;       ///< exclusive lower bound (a width or a gain: > 0)
   std::vector<std::string> choices;  ///< allowed strings (when a string is given)
   std::string doc;
 };
 
 class ParamSchema {
  public:
+  ParamSchema() = default;
   /// Parses a schema document (see mimic_plugin.params_toml); `origin` names it in errors.
   static ParamSchema parse(std::string_view toml_text, const std::string& origin);
+
+  /// Appends a parameter; its default must be of one of its types (else Error(internal)).
+  void add(ParamSpec spec, const toml::node& default_value);
+  /// The schema as the TOML document parse() reads (a plugin's params_toml).
+  std::string to_toml() const;
 
   const std::vector<ParamSpec>& params() const { return params_; }
   const ParamSpec* find(std::string_view name) const;
@@ -53,5 +61,8 @@ std::string where(const toml::node& node, const std::string& file, const std::st
 
 /// The TOML type name of a node: integer, float, boolean, string, array, table.
 std::string toml_type_name(const toml::node& node);
+
+/// A value as TOML writes it, with short floats (for messages and `mimic describe`).
+std::string format_value(const toml::node& node);
 
 }  // namespace mimic

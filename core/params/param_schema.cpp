@@ -1,4 +1,4 @@
-#include "core/runtime/param_schema.hpp"
+#include "core/params/param_schema.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -35,7 +35,9 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return out;
 }
 
-std::string format_node(const toml::node& n) {
+}  // namespace
+
+std::string format_value(const toml::node& n) {
   std::ostringstream s;
   // Short floats for people (messages, describe); files keep full precision.
   constexpr auto flags =
@@ -43,8 +45,6 @@ std::string format_node(const toml::node& n) {
   n.visit([&](const auto& v) { s << toml::toml_formatter(v, flags); });
   return s.str();
 }
-
-}  // namespace
 
 std::string toml_type_name(const toml::node& n) {
   switch (n.type()) {
@@ -97,6 +97,7 @@ ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& or
         throw Error(origin + ": parameter '" + name + "' has unknown type '" + ty + "'");
     if (auto v = (*t)["min"].value<double>()) spec.min = *v;
     if (auto v = (*t)["max"].value<double>()) spec.max = *v;
+    if (auto v = (*t)["above"].value<double>()) spec.above = *v;
     if (const toml::array* c = (*t)["choices"].as_array())
       for (const auto& e : *c)
         if (auto s = e.value<std::string>()) spec.choices.push_back(*s);
@@ -110,6 +111,40 @@ ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& or
     schema.params_.push_back(std::move(spec));
   }
   return schema;
+}
+
+void ParamSchema::add(ParamSpec spec, const toml::node& default_value) {
+  if (find(spec.name))
+    throw Error("parameter '" + spec.name + "' declared twice", ErrorKind::internal);
+  if (!type_allowed(spec, toml_type_name(default_value)))
+    throw Error("parameter '" + spec.name + "': default is a " + toml_type_name(default_value) +
+                    ", not " + join(spec.types, " or "),
+                ErrorKind::internal);
+  defaults_.insert_or_assign(spec.name, default_value);
+  params_.push_back(std::move(spec));
+}
+
+std::string ParamSchema::to_toml() const {
+  // One table per parameter, in declaration order (toml++ would sort a table's keys).
+  std::ostringstream s;
+  for (const ParamSpec& p : params_) {
+    toml::table t;
+    t.insert("type", join(p.types, "|"));
+    t.insert("default", *defaults_.get(p.name));
+    if (p.min) t.insert("min", *p.min);
+    if (p.max) t.insert("max", *p.max);
+    if (p.above) t.insert("above", *p.above);
+    if (!p.choices.empty()) {
+      toml::array c;
+      for (const auto& name : p.choices) c.push_back(name);
+      t.insert("choices", std::move(c));
+    }
+    if (!p.doc.empty()) t.insert("doc", p.doc);
+    toml::table entry;
+    entry.insert(p.name, std::move(t));
+    s << toml::toml_formatter(entry) << "\n\n";
+  }
+  return s.str();
 }
 
 const ParamSpec* ParamSchema::find(std::string_view name) const {
@@ -139,7 +174,7 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
     const std::string type = toml_type_name(node);
     if (!type_allowed(*spec, type))
       throw Error(at + ": expected " + join(spec->types, " or ") + ", got " + type + " " +
-                  format_node(node));
+                  format_value(node));
     if (node.is_string() && !spec->choices.empty()) {
       const std::string v = *node.value<std::string>();
       bool ok = false;
@@ -149,13 +184,17 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
     if (node.is_number()) {
       const double v = *node.value<double>();
       if (!std::isfinite(v))
-        throw Error(at + ": expected a finite number, got " + format_node(node));
+        throw Error(at + ": expected a finite number, got " + format_value(node));
       if (spec->min && v < *spec->min)
-        throw Error(at + ": " + format_node(node) + " is below the minimum " +
-                    format_node(toml::value<double>(*spec->min)));
+        throw Error(at + ": " + format_value(node) + " is below the minimum " +
+                    format_value(toml::value<double>(*spec->min)));
+      if (spec->above && !(v > *spec->above))
+        throw Error(at + ": expected a number above " +
+                    format_value(toml::value<double>(*spec->above)) + ", got " +
+                    format_value(node));
       if (spec->max && v > *spec->max)
-        throw Error(at + ": " + format_node(node) + " is above the maximum " +
-                    format_node(toml::value<double>(*spec->max)));
+        throw Error(at + ": " + format_value(node) + " is above the maximum " +
+                    format_value(toml::value<double>(*spec->max)));
     }
     // Keep the user's value; integers given where only floats are allowed become floats.
     bool integer_allowed = false;
@@ -172,9 +211,10 @@ std::string ParamSchema::describe() const {
   std::ostringstream s;
   if (params_.empty()) s << "  (no parameters)\n";
   for (const ParamSpec& p : params_) {
-    s << "  " << p.name << " = " << format_node(*defaults_.get(p.name)) << "\n";
+    s << "  " << p.name << " = " << format_value(*defaults_.get(p.name)) << "\n";
     s << "      type: " << join(p.types, " | ");
     if (p.min) s << ", min " << *p.min;
+    if (p.above) s << ", above " << *p.above;
     if (p.max) s << ", max " << *p.max;
     if (!p.choices.empty()) s << ", one of: " << join(p.choices, ", ");
     s << "\n";

@@ -1,0 +1,184 @@
+#include "core/runtime/pipeline_settings.hpp"
+
+#include "core/common/error.hpp"
+
+namespace mimic {
+
+namespace {
+
+/// "file:line:col" of a node of a pipeline (the file its parser was given), or "--set key".
+std::string located(const toml::node& n, const std::string& key) {
+  const auto& path = n.source().path;
+  return where(n, path ? *path : std::string("pipeline"), key);
+}
+
+/// A list of points [[x1, x2], ...] of finite numbers (any dimension, checked later).
+std::vector<StartPoint> points(const toml::node& n, const std::string& key) {
+  const toml::array& list = *n.as_array();
+  std::vector<StartPoint> out;
+  const std::string section = key.substr(0, key.find('.'));
+  const std::string name = key.substr(key.find('.') + 1);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    StartPoint p;
+    p.where = located(list[i], key) + ": [" + section + "] " + name + "[" + std::to_string(i) + "]";
+    const toml::array* point = list[i].as_array();
+    if (!point) throw Error(p.where + ": expected a point [x1, x2, ...]");
+    for (const toml::node& x : *point) {
+      auto v = x.value<double>();
+      if (!v || !std::isfinite(*v)) throw Error(p.where + ": expected finite numbers");
+      p.position.push_back(*v);
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace
+
+const ParamTable<TopSettings>& top_level_table() {
+  static const ParamTable<TopSettings> t = [] {
+    ParamTable<TopSettings> t;
+    t.text("name", &TopSettings::name, "")
+        .doc("Name of the pipeline (default: the file's stem); names the run folder runs/<name>");
+    t.text("description", &TopSettings::description, "").doc("Free text");
+    return t;
+  }();
+  return t;
+}
+
+const ParamTable<DataSettings>& data_table() {
+  static const ParamTable<DataSettings> t = [] {
+    using S = DataSettings;
+    ParamTable<S> t;
+    t.custom("source", {"string"}, toml::value<std::string>("vite"),
+             [](S& s, const toml::node& n, const std::string&) {
+               s.source_name = *n.value<std::string>();  // one of the choices
+               s.source = s.source_name == "csv"       ? S::Source::csv
+                          : s.source_name == "lasa"    ? S::Source::lasa
+                          : s.source_name == "letters" ? S::Source::letters
+                                                       : S::Source::vite;
+             })
+        .choices({"vite", "csv", "lasa", "letters"})
+        .doc(
+            "vite: the paper's synthetic generator (Sec. III-A); csv: one CSV file; lasa, "
+            "letters: the MATLAB files of ../shared/data");
+    t.text("path", &S::path, "")
+        .doc(
+            "File to read (csv, lasa, letters). Relative paths are tried against the pipeline "
+            "file's folder, then the working directory");
+    t.custom("demos", {"integer", "array"}, toml::value<std::string>("all"),
+             [](S& s, const toml::node& n, const std::string& key) {
+               s.demos_where = located(n, key) + ": [data] demos";
+               if (n.is_string()) return;  // "all"
+               if (auto count = n.value_exact<int64_t>()) {
+                 if (*count > 1000000) throw Error(s.demos_where + ": at most 1000000");
+                 s.demo_count = static_cast<int>(*count);
+                 return;
+               }
+               for (const toml::node& e : *n.as_array()) {
+                 auto v = e.value_exact<int64_t>();
+                 if (!v || *v < 1 || *v > 1000000)
+                   throw Error(located(e, key) +
+                               ": [data] demos: expected 1-based demonstration numbers");
+                 s.demo_list.push_back(static_cast<int>(*v));
+               }
+             })
+        .min(1)
+        .keyword("all")
+        .doc(
+            "vite: number of demonstrations (\"all\" = the paper's 3); files: a 1-based "
+            "selection [1,2,3,4], or N for the first N, or \"all\"");
+    t.number("subsample", &S::subsample, 1)
+        .min(1)
+        .max(1000000)
+        .doc("Keep every n-th sample of each demonstration (csv, lasa, letters)");
+    t.choice("velocity", &S::central_differences, "auto",
+             {{"auto", false}, {"central_differences", true}})
+        .doc(
+            "auto: the file's velocities where it has them, central differences otherwise; "
+            "central_differences: always recompute");
+    t.number("dims", &S::dims, 2).min(1).max(10000).doc("vite: dimension D of the generated data");
+    t.number("keypoints", &S::keypoints, 4)
+        .min(2)
+        .max(10000)
+        .doc("vite: number of keypoints X drawn from U(0,1)^D");
+    t.number("noise", &S::noise, 0.1)
+        .min(0)
+        .doc("vite: standard deviation of the Gaussian noise on the keypoints, per demonstration");
+    t.number("seed", &S::seed, 1).min(0).doc("vite: random seed");
+    t.number("dt", &S::dt, 0.003).min(1e-9).doc("vite: integration step (s)");
+    return t;
+  }();
+  return t;
+}
+
+const ParamTable<ReproductionSettings>& reproduction_table() {
+  static const ParamTable<ReproductionSettings> t = [] {
+    using S = ReproductionSettings;
+    ParamTable<S> t;
+    t.number("dt", &S::dt, 0.0)
+        .min(1e-9)
+        .default_keyword("data")
+        .doc("Control period Δt (s); \"data\" = the demonstrations' median sample interval");
+    t.number("steps", &S::steps, 0)
+        .min(1)
+        .default_keyword("demos")
+        .doc("Steps per reproduction; \"demos\" = as long as the longest demonstration");
+    t.custom("starts", {"array"}, toml::value<std::string>("demos"),
+             [](S& s, const toml::node& n, const std::string& key) {
+               s.starts_where = located(n, key) + ": [reproduction] starts";
+               if (!n.is_string()) s.starts = points(n, key);
+             })
+        .keyword("demos")
+        .doc(
+            "Start positions: \"demos\" = each demonstration's first sample, or a list of "
+            "points [[x1, x2], ...]");
+    t.custom(
+         "extra_starts", {"array"}, toml::array{},
+         [](S& s, const toml::node& n, const std::string& key) { s.extra_starts = points(n, key); })
+        .doc(
+            "More start positions [[x1, x2], ...] (at rest) after those of starts, e.g. a start "
+            "the demonstrations did not cover");
+    t.choice("start_velocity", &S::start_velocity_from_demos, "demos",
+             {{"demos", true}, {"zero", false}})
+        .doc(
+            "Start velocity for demonstration starts: the demonstration's own, or zero "
+            "(explicit starts are at rest)");
+    return t;
+  }();
+  return t;
+}
+
+const ParamTable<PerturbationSettings>& perturbation_table() {
+  static const ParamTable<PerturbationSettings> t = [] {
+    using S = PerturbationSettings;
+    ParamTable<S> t;
+    t.number("sigma", &S::sigma, 0.0)
+        .min(0)
+        .doc("Spread σ of the perturbation force (Sec. III-C); 0 disables it");
+    t.number("keypoints", &S::keypoints, 4)
+        .min(1)
+        .max(10000)
+        .doc("Random instants along the motion, joined by a cubic spline");
+    t.number("seed", &S::seed, 1)
+        .min(0)
+        .doc("Random seed of the perturbation (attempt a uses seed + a)");
+    return t;
+  }();
+  return t;
+}
+
+const ParamTable<OutputSettings>& output_table() {
+  static const ParamTable<OutputSettings> t = [] {
+    using S = OutputSettings;
+    ParamTable<S> t;
+    t.text("dir", &S::dir, "").doc("Run folder (default runs/<name>); --out overrides it");
+    t.flag("plots", &S::plots, true)
+        .doc("Write PNG plots with gnuplot (skipped with a warning when gnuplot is absent)");
+    t.flag("save_model", &S::save_model, true).doc("Write model.json");
+    return t;
+  }();
+  return t;
+}
+
+}  // namespace mimic

@@ -1,0 +1,75 @@
+// The host's sections of a pipeline as typed settings: the top level, [data], [reproduction],
+// [perturbation] and [output], each declared once in a parameter table that gives its schema
+// (`mimic describe data`), its validation (file:line messages) and its defaults. Plugin
+// sections ([encoder], [controller], [robot]) are the plugins' own: the host checks them
+// against the plugin's schema and hands them over the ABI as TOML.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/params/param_table.hpp"
+
+namespace mimic {
+
+struct TopSettings {
+  std::string name;  ///< empty: the pipeline file's stem
+  std::string description;
+};
+
+struct DataSettings {
+  enum class Source { vite, csv, lasa, letters };
+  Source source{};
+  std::string source_name;  ///< as written: "vite", "csv", ...
+  std::string path;         ///< csv, lasa, letters
+  /// demos: "all" (empty count and list), N (count), or a 1-based selection (list).
+  std::optional<int> demo_count;
+  std::vector<int> demo_list;
+  std::string demos_where;  ///< where demos was given, for messages
+  int subsample{};
+  bool central_differences{};  ///< velocity = "central_differences"
+  // The VITE generator (Sec. III-A).
+  int dims{};
+  int keypoints{};
+  double noise{};
+  uint64_t seed{};
+  double dt{};
+};
+
+/// A start position as given ([reproduction] starts or extra_starts), its dimension checked
+/// against the data's once they are read.
+struct StartPoint {
+  std::vector<double> position;
+  std::string where;  ///< "file:line:col: [reproduction] starts[i]"
+};
+
+struct ReproductionSettings {
+  std::optional<double> dt;      ///< empty: "data", the demonstrations' median sample interval
+  std::optional<int64_t> steps;  ///< empty: "demos", as long as the longest demonstration
+  std::optional<std::vector<StartPoint>> starts;  ///< empty: "demos", each one's first sample
+  std::string starts_where;
+  std::vector<StartPoint> extra_starts;
+  bool start_velocity_from_demos{};  ///< start_velocity = "demos"
+};
+
+struct PerturbationSettings {
+  double sigma{};
+  int keypoints{};
+  uint64_t seed{};
+};
+
+struct OutputSettings {
+  std::string dir;  ///< empty: runs/<name>
+  bool plots{};
+  bool save_model{};
+};
+
+const ParamTable<TopSettings>& top_level_table();
+const ParamTable<DataSettings>& data_table();
+const ParamTable<ReproductionSettings>& reproduction_table();
+const ParamTable<PerturbationSettings>& perturbation_table();
+const ParamTable<OutputSettings>& output_table();
+
+}  // namespace mimic
