@@ -98,6 +98,12 @@ ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& or
     if (auto v = (*t)["min"].value<double>()) spec.min = *v;
     if (auto v = (*t)["max"].value<double>()) spec.max = *v;
     if (auto v = (*t)["above"].value<double>()) spec.above = *v;
+    if (auto v = (*t)["length"].value<std::string>()) {
+      if (*v != "dimension")
+        throw Error(origin + ": parameter '" + name + "' has length = \"" + *v +
+                    "\" (the one known length is \"dimension\")");
+      spec.per_dimension = true;
+    }
     if (const toml::array* c = (*t)["choices"].as_array())
       for (const auto& e : *c)
         if (auto s = e.value<std::string>()) spec.choices.push_back(*s);
@@ -134,6 +140,7 @@ std::string ParamSchema::to_toml() const {
     if (p.min) t.insert("min", *p.min);
     if (p.max) t.insert("max", *p.max);
     if (p.above) t.insert("above", *p.above);
+    if (p.per_dimension) t.insert("length", "dimension");
     if (!p.choices.empty()) {
       toml::array c;
       for (const auto& name : p.choices) c.push_back(name);
@@ -207,6 +214,21 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
   return out;
 }
 
+void ParamSchema::check_dimension(const toml::table& resolved, const std::string& section_name,
+                                  const std::string& file, int dim,
+                                  const std::map<std::string, std::string>& given) const {
+  for (const ParamSpec& p : params_) {
+    if (!p.per_dimension) continue;
+    const toml::array* a = resolved[p.name].as_array();
+    if (!a || a->empty() || static_cast<int>(a->size()) == dim) continue;
+    const std::string key = section_name + "." + p.name;
+    const auto at = given.find(key);
+    throw Error((at != given.end() ? at->second : where(*a, file, key)) + ": [" + section_name +
+                "] " + p.name + " has " + std::to_string(a->size()) +
+                " values but the data has D = " + std::to_string(dim));
+  }
+}
+
 std::string ParamSchema::describe() const {
   std::ostringstream s;
   if (params_.empty()) s << "  (no parameters)\n";
@@ -217,6 +239,7 @@ std::string ParamSchema::describe() const {
     if (p.above) s << ", above " << *p.above;
     if (p.max) s << ", max " << *p.max;
     if (!p.choices.empty()) s << ", one of: " << join(p.choices, ", ");
+    if (p.per_dimension) s << ", one value per dimension of the data";
     s << "\n";
     if (!p.doc.empty()) s << "      " << p.doc << "\n";
   }

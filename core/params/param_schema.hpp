@@ -4,6 +4,7 @@
 // (param_table.hpp) on the side that owns the parameters, and crosses the ABI as TOML text.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -21,6 +22,9 @@ struct ParamSpec {
   std::optional<double> min, max;
   std::optional<double> above;       ///< exclusive lower bound (a width or a gain: > 0)
   std::vector<std::string> choices;  ///< allowed strings (when a string is given)
+  /// An array of one value per dimension of the data (a workspace corner, joint limits):
+  /// empty or of length D, which a host checks once the data are read, before any fit.
+  bool per_dimension = false;
   std::string doc;
 };
 
@@ -48,6 +52,14 @@ class ParamSchema {
 
   /// Text for `mimic describe`: one block per parameter.
   std::string describe() const;
+
+  /// Checks every per-dimension array of a resolved section against the data's dimension D;
+  /// Error: "<where>: [<section>] <key> has 3 values but the data has D = 2", <where> from
+  /// `given` ("section.key" -> "file:line:col", as where() said when the section was read; a
+  /// resolved copy has lost its positions) or else the file.
+  void check_dimension(const toml::table& resolved, const std::string& section_name,
+                       const std::string& file, int dim,
+                       const std::map<std::string, std::string>& given = {}) const;
 
  private:
   std::vector<ParamSpec> params_;

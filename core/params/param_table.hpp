@@ -84,6 +84,11 @@ class ParamTable {
       e_->keywords.emplace_back(std::move(name), value);
       return *this;
     }
+    /// An array of one value per dimension of the data, checked by the host before any fit.
+    Entry& per_dimension() {
+      e_->spec.per_dimension = true;
+      return *this;
+    }
     /// The strings a custom entry accepts (checked before its reader runs).
     Entry& choices(std::vector<std::string> names) {
       for (auto& n : names) e_->spec.choices.push_back(std::move(n));

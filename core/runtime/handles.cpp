@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <vector>
@@ -359,7 +360,12 @@ void EncoderHandle::set_frames(const std::vector<Frame>& frames) {
 }
 
 mimic_status EncoderHandle::update_frame(int index, const Frame& frame, mimic_error& err) noexcept {
-  if (!task_parameters_) return MIMIC_E_STATE;  // set_frames first (it looks the table up)
+  if (!task_parameters_) {  // set_frames looks the extension up; no allocation here
+    std::snprintf(err.message, sizeof err.message,
+                  "%s: update_frame: call set_frames first (the reproduction's frames)",
+                  plugin_->id.c_str());
+    return MIMIC_E_STATE;
+  }
   mimic_frame v{};
   v.struct_size = sizeof v;
   v.dim = static_cast<int32_t>(frame.b.size());

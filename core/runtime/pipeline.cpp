@@ -218,6 +218,13 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
   p.encoder_lib = registry.find(MIMIC_KIND_ENCODER, p.encoder_plugin);
   p.controller_lib = registry.find(MIMIC_KIND_CONTROLLER, p.controller_plugin);
   p.robot_lib = registry.find(MIMIC_KIND_ROBOT, p.robot_plugin);
+  for (const auto& [name, section] :
+       {std::pair{"encoder", enc}, {"controller", ctl}, {"robot", rob}})
+    if (section)
+      for (const auto& [key, node] : *section) {
+        const std::string qualified = std::string(name) + "." + std::string(key.str());
+        p.given[qualified] = where(node, origin, qualified, &key);
+      }
   p.encoder = resolve_plugin_section(enc, "encoder", *p.encoder_lib, origin, {"plugin", "model"});
   p.controller = resolve_plugin_section(ctl, "controller", *p.controller_lib, origin, {"plugin"});
   p.robot = resolve_plugin_section(rob, "robot", *p.robot_lib, origin, {"plugin"});

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,9 @@ struct Pipeline {
   std::string encoder_plugin, controller_plugin, robot_plugin;  ///< id or path to a .so
   std::string encoder_model;  ///< [encoder] model: a saved model to load instead of fitting
   std::shared_ptr<const Plugin> encoder_lib, controller_lib, robot_lib;
+  /// Where each plugin parameter was given ("encoder.kp" -> "file:line:col" or "--set
+  /// encoder.kp"), for messages about them once the data are read.
+  std::map<std::string, std::string> given;
   /// Things resolution noticed but that do not stop a run (a [data] key the source ignores).
   std::vector<std::string> warnings;
 

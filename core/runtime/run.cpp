@@ -142,8 +142,17 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
                demos.source.empty() ? p.data.source_name : demos.source);
 
-  // Everything that depends on the data's dimension is checked before the fit: the robot's
-  // command space, the start points and extra starts.
+  // Everything that depends on the data's dimension is checked before the fit: the plugins'
+  // per-dimension parameters (a workspace box, joint limits), the robot's command space, the
+  // start points and extra starts.
+  const std::pair<const toml::table*, const Plugin*> sections[] = {
+      {&p.encoder, p.encoder_lib.get()},
+      {&p.controller, p.controller_lib.get()},
+      {&p.robot, p.robot_lib.get()}};
+  const char* section_names[] = {"encoder", "controller", "robot"};
+  for (int i = 0; i < 3; ++i)
+    ParamSchema::parse(sections[i].second->params_toml, sections[i].second->describe())
+        .check_dimension(*sections[i].first, section_names[i], p.origin, demos.dim(), p.given);
   const mimic_robot_info robot_info = robot.info();
   if (robot_info.dim != 0 && robot_info.dim != demos.dim())
     throw Error(p.robot_lib->describe() + ": command space has dimension " +

@@ -12,8 +12,10 @@ ParamTable<WorkspaceParams> workspace_params() {
           "Workspace W of Eq. (4) when workspace_lower/upper are empty: the demos' bounding box "
           "widened by this fraction of its extent on each side");
   t.numbers("workspace_lower", &WorkspaceParams::lower)
+      .per_dimension()
       .doc("Lower corner of W (D values); empty = from the demonstrations");
   t.numbers("workspace_upper", &WorkspaceParams::upper)
+      .per_dimension()
       .doc("Upper corner of W (D values); empty = from the demonstrations");
   t.check([](const WorkspaceParams& w, const std::string& section) {
     if (w.lower.size() != w.upper.size())

@@ -34,6 +34,8 @@ typedef struct mimic_plugin {
    *   min = 1                 # optional bounds for numbers: min, max (inclusive) and
    *                           # above (exclusive: above = 0.0 for a width or a gain)
    *   choices = ["kmeans"]    # optional allowed strings
+   *   length = "dimension"    # optional, arrays: one value per dimension of the data (or
+   *                           # empty), checked by the host once the data are read
    *   doc = "Number of HMM states K (Sec. II)"
    * The host validates pipeline sections against it before create and prints it in
    * `mimic describe`. An empty string means no parameters. */

@@ -8,9 +8,16 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/data/csv_loader.hpp"
 #include "demo_path.hpp"
@@ -383,6 +390,21 @@ TEST(MimicRun, AStartOfTheWrongDimensionIsRefusedBeforeTheFit) {
   EXPECT_NE(r.output.find("extra_starts[0]: expected a point of 3 numbers"), std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("learned in"), std::string::npos) << r.output;  // no fit ran
+  // A plugin parameter of one value per dimension (its schema says length = "dimension").
+  const Result box = host("run --out " + out.string() +
+                          " --set 'encoder.workspace_lower=[0, 0, 0]'"
+                          " --set 'encoder.workspace_upper=[1, 1, 1]'");
+  EXPECT_EQ(box.code, 1) << box.output;
+  EXPECT_NE(box.output.find("--set encoder.workspace_lower: [encoder] workspace_lower has 3 "
+                            "values but the data has D = 2"),
+            std::string::npos)
+      << box.output;
+  EXPECT_EQ(box.output.find("learned in"), std::string::npos) << box.output;
+  const Result limits = host("run --out " + out.string() + " --set 'robot.upper=[1]'");
+  EXPECT_NE(limits.output.find("[robot] upper has 1 values but the data has D = 2"),
+            std::string::npos)
+      << limits.output;
+  EXPECT_EQ(limits.output.find("learned in"), std::string::npos) << limits.output;
   fs::remove_all(out);
 }
 
@@ -420,4 +442,62 @@ TEST(MimicRun, APlainCRobotWithKinematicsRunsAPipeline) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(slurp(out / "metrics.json").find("\"robot\": \"planar_arm\""), std::string::npos);
   fs::remove_all(out);
+}
+
+// Ctrl-C during a long fit: the host asks the plugin to stop through the host table, the fit
+// returns MIMIC_E_CANCELLED, and mimic exits with 130 saying it stopped, without a model or
+// reproductions. One SIGINT is sent to the host process alone, as a terminal's Ctrl-C would
+// (a second one kills it); a host that ignored it is killed after a minute.
+TEST(MimicRun, CtrlCDuringTheFitStopsCleanlyWithExitCode130) {
+  const fs::path out = scratch("sigint");
+  fs::create_directories(out.parent_path());
+  const fs::path log = out.string() + ".log";
+  const std::vector<std::string> args = {MIMIC_HOST_BINARY, "run",
+                                         "--out",           out.string(),
+                                         "--set",           "data.dims=10",
+                                         "--set",           "data.demos=30",
+                                         "--set",           "encoder.num_states=bic",
+                                         "--set",           "encoder.bic_range=[2, 200]",
+                                         "--set",           "encoder.tolerance=0",
+                                         "--set",           "encoder.max_iterations=1000000",
+                                         "--set",           "reproduction.extra_starts=[]"};
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&io, 1, 2);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &io, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&io);
+  // Wait until the fit is under way (its first progress line), then press Ctrl-C once.
+  auto wait_for_exit = [&](double seconds) {
+    int status = 0;
+    for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
+      if (waitpid(pid, &status, WNOHANG) == pid) return std::optional<int>(status);
+      usleep(50000);
+    }
+    return std::optional<int>();
+  };
+  for (int i = 0; i < 1200 && slurp(log).find("baum_welch") == std::string::npos; ++i)
+    usleep(50000);
+  ASSERT_NE(slurp(log).find("baum_welch"), std::string::npos) << slurp(log);
+  kill(pid, SIGINT);
+  std::optional<int> status = wait_for_exit(60);
+  if (!status) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    FAIL() << "the host did not stop within 60 s of Ctrl-C:\n" << slurp(log);
+  }
+  const std::string output = slurp(log);
+  ASSERT_TRUE(WIFEXITED(*status)) << "killed by a signal:\n" << output;
+  EXPECT_EQ(WEXITSTATUS(*status), 130) << output;
+  EXPECT_NE(output.find("mimic: stopped: "), std::string::npos) << output;
+  EXPECT_NE(output.find("cancelled by the host during baum_welch"), std::string::npos) << output;
+  EXPECT_EQ(output.find("mimic: error:"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(out / "model.json"));
+  EXPECT_FALSE(fs::exists(out / "reproductions.csv"));
+  fs::remove_all(out);
+  fs::remove(log);
 }

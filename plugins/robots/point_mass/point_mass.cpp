@@ -29,8 +29,10 @@ const mimic::ParamTable<PointMassSettings>& table() {
         .max(100000)
         .doc("Task-space dimension D; 0 takes it from the first reset (the data's dimension)");
     t.numbers("lower", &S::lower)
+        .per_dimension()
         .doc("Lower position limits, one per dimension (empty = unbounded)");
     t.numbers("upper", &S::upper)
+        .per_dimension()
         .doc("Upper position limits, one per dimension (empty = unbounded)");
     t.choice("integrator", &S::semi_implicit, "semi_implicit_euler",
              {{"semi_implicit_euler", true}, {"explicit_euler", false}})

@@ -56,7 +56,7 @@ const ParamTable<Settings>& table() {
     t.text("label", &Settings::label, "none").doc("A name");
     t.choice("mode", &Settings::mode, "fast", {{"slow", Mode::slow}, {"fast", Mode::fast}})
         .doc("Speed \"quoted\"");
-    t.numbers("corner", &Settings::corner).doc("A point");
+    t.numbers("corner", &Settings::corner).per_dimension().doc("A point");
     t.include(&Settings::group, group_table());
     return t;
   }();
@@ -138,6 +138,24 @@ TEST(ParamTable, BadValuesAreOneMessageNamingFileLineAndKey) {
   EXPECT_TRUE(has(m, "expected a finite number")) << m;
 }
 
+// A per-dimension array is checked by a host against the data's dimension once it is known,
+// naming where it was given.
+TEST(ParamTable, APerDimensionArrayOfAnotherLengthThanTheDataIsRefused) {
+  const ParamSchema schema = ParamSchema::parse(table().schema().to_toml(), "params_toml");
+  const toml::table doc = parse("\ncorner = [1, 2]\n");
+  const toml::table resolved = schema.resolve(&doc, "section", "test.toml");
+  EXPECT_NO_THROW(schema.check_dimension(resolved, "section", "test.toml", 2));
+  const toml::table empty = schema.resolve(nullptr, "section", "test.toml");
+  EXPECT_NO_THROW(schema.check_dimension(empty, "section", "test.toml", 7));  // empty: unset
+  try {
+    schema.check_dimension(resolved, "section", "test.toml", 3,
+                           {{"section.corner", "test.toml:2:1"}});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "test.toml:2:1: [section] corner has 2 values but the data has D = 3");
+  }
+}
+
 TEST(ParamTable, AnIntegerOutsideTheMembersTypeIsRefused) {
   struct Small {
     int v{};
@@ -167,6 +185,7 @@ TEST(ParamTable, TheSchemaSurvivesTheTripThroughTomlThatParamsTomlMakes) {
     EXPECT_EQ(q->above, p.above) << p.name;
     EXPECT_EQ(q->choices, p.choices) << p.name;
     EXPECT_EQ(q->doc, p.doc) << p.name;
+    EXPECT_EQ(q->per_dimension, p.per_dimension) << p.name;
     EXPECT_EQ(mimic::format_value(*parsed.default_of(p.name)),
               mimic::format_value(*direct.default_of(p.name)))
         << p.name;

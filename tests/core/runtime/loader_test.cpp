@@ -393,6 +393,14 @@ TEST(Extensions, TaskParametersCarryLandmarkFramesForFitResetAndMovingLandmarks)
     per_demo.push_back({{A, demos.demos[m].position.rightCols(1) - A * local}});
   }
   EXPECT_THROW(encoder.fit(demos), Error);  // frames first
+  {
+    mimic_error early{};
+    const mimic::EncoderHandle::Frame f{rotation(0.0), Eigen::Vector2d(0, 0)};
+    EXPECT_EQ(encoder.update_frame(0, f, early), MIMIC_E_STATE);
+    EXPECT_NE(std::string(early.message).find("landmark_goal: update_frame: call set_frames first"),
+              std::string::npos)
+        << early.message;
+  }
   encoder.set_demo_frames(per_demo);
   encoder.fit(demos);
   // A new situation: the landmark elsewhere, turned.
