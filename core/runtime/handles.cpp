@@ -402,6 +402,20 @@ std::optional<mimic_gain_range> ControllerHandle::gain_range(double dt) {
   return g;
 }
 
+void ControllerHandle::set_time_scale(double duration, double sample_interval) {
+  const auto* ext =
+      static_cast<const mimic_controller_time_scale*>(extension(MIMIC_EXT_CONTROLLER_TIME_SCALE));
+  if (!ext) return;
+  if (ext->struct_size < sizeof(mimic_controller_time_scale) || !ext->set_time_scale)
+    throw Error(plugin_->describe() + ": " MIMIC_EXT_CONTROLLER_TIME_SCALE " table is malformed");
+  mimic_time_scale scale{};
+  scale.struct_size = sizeof scale;
+  scale.duration = duration;
+  scale.sample_interval = sample_interval;
+  mimic_error err = empty_error();
+  check(ext->set_time_scale(self_, &scale, &err), err, "set_time_scale");
+}
+
 // ---- robot ----
 
 RobotHandle::RobotHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml)

@@ -133,6 +133,9 @@ class ControllerHandle : public PluginInstance {
   }
   /// mimic.controller.gain_range/1 at dt, or nullopt without the extension.
   std::optional<mimic_gain_range> gain_range(double dt);
+  /// mimic.controller.time_scale/1, when the controller has it (else nothing to do): the
+  /// demonstrations' mean duration and median sample interval (s).
+  void set_time_scale(double duration, double sample_interval);
 
  private:
   const mimic_controller_api* api_;

@@ -107,6 +107,7 @@ std::string capability_names(mimic_capabilities caps) {
       {MIMIC_CAP_SCORE, "score"},
       {MIMIC_CAP_TASK_PARAMETERS, "task_parameters"},
       {MIMIC_CAP_GAIN_RANGE, "gain_range"},
+      {MIMIC_CAP_TIME_SCALE, "time_scale"},
       {MIMIC_CAP_KINEMATICS, "kinematics"}};
   std::string out;
   mimic_capabilities known = 0;

@@ -31,6 +31,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
                                RobotHandle& robot, const ReproductionOptions& o) {
   if (o.steps < 1) throw Error("reproduction: steps must be >= 1");
   if (!(o.dt > 0)) throw Error("reproduction: dt must be > 0");
+  if (o.duration > 0) controller.set_time_scale(o.duration, o.sample_interval);
   std::vector<Attempt> attempts;
   for (std::size_t a = 0; a < o.starts.size(); ++a) {
     const ReproductionStart& start = o.starts[a];

@@ -31,6 +31,11 @@ struct ReproductionOptions {
   std::vector<ReproductionStart> starts;
   PerturbationSpec perturbation;
   int max_weights = 64;  ///< how many activation weights h_i to record per step
+  /// The demonstrations' mean duration and median sample interval (s), given to a controller
+  /// whose gains follow them (mimic.controller.time_scale/1) before the first reset; 0: not
+  /// known (such a controller then refuses to reset).
+  double duration = 0.0;
+  double sample_interval = 0.0;
 };
 
 /// One reproduction attempt, T = steps samples (sample k is the state before step k).

@@ -115,6 +115,8 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   if (r.starts) add_points(*r.starts);
   add_points(r.extra_starts);
   if (o.starts.empty()) throw Error(r.starts_where + ": no start positions");
+  o.duration = demos.mean_duration();
+  o.sample_interval = median_sample_interval(demos);
   o.perturbation.sigma = p.perturbation.sigma;
   o.perturbation.keypoints = p.perturbation.keypoints;
   o.perturbation.seed = p.perturbation.seed;

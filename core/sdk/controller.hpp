@@ -3,7 +3,8 @@
 // kNeeds` (the MIMIC_CAP_* bits of the target it reads; narrow them for a configuration with
 // `void capabilities(mimic_capability_set&) const`), and export it with
 //   MIMIC_EXPORT_CONTROLLER(MyController, "my_id", "1.0.0", "summary", kParamsToml)
-// Deriving from GainRange too offers mimic.controller.gain_range/1.
+// Deriving from GainRange too offers mimic.controller.gain_range/1; from TimeScale,
+// mimic.controller.time_scale/1.
 #pragma once
 
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "core/sdk/config.hpp"
 #include "mimic/controller.h"
 #include "mimic/ext/gain_range.h"
+#include "mimic/ext/time_scale.h"
 
 namespace mimic::sdk {
 
@@ -34,8 +36,30 @@ class GainRange {
   virtual mimic_gain_range gain_range(double dt) const = 0;
 };
 
+/// The demonstrations' time scale, for gains that follow it (ext/time_scale.h); given before
+/// gain_range and the first reset. Throws mimic::Error for a scale it cannot use.
+class TimeScale {
+ public:
+  virtual ~TimeScale() = default;
+  virtual void set_time_scale(const mimic_time_scale& scale) = 0;
+};
+
 template <class T>
 const void* controller_extension(const char* id) noexcept {
+  if constexpr (std::is_base_of_v<TimeScale, T>) {
+    static const mimic_controller_time_scale table = {
+        sizeof(mimic_controller_time_scale),
+        [](void* p, const mimic_time_scale* scale, mimic_error* err) {
+          return guarded(err, ExportCommon<T>::id, "set_time_scale", [&] {
+            if (!p || !scale || scale->struct_size < sizeof(mimic_time_scale))
+              throw Error("null or unsized argument");
+            if (!(scale->duration > 0) || !(scale->sample_interval > 0))
+              throw Error("the duration and sample interval must be > 0");
+            static_cast<T*>(p)->set_time_scale(*scale);
+          });
+        }};
+    if (id && std::strcmp(id, MIMIC_EXT_CONTROLLER_TIME_SCALE) == 0) return &table;
+  }
   if constexpr (std::is_base_of_v<GainRange, T>) {
     static const mimic_controller_gain_range table = {
         sizeof(mimic_controller_gain_range),
@@ -91,7 +115,8 @@ struct ControllerExport : ExportCommon<T> {
 
   static Registration registration(const char* id, const char* version, const char* summary,
                                    const char* params_toml) {
-    const mimic_capabilities ext = std::is_base_of_v<GainRange, T> ? MIMIC_CAP_GAIN_RANGE : 0;
+    const mimic_capabilities ext = (std::is_base_of_v<GainRange, T> ? MIMIC_CAP_GAIN_RANGE : 0) |
+                                   (std::is_base_of_v<TimeScale, T> ? MIMIC_CAP_TIME_SCALE : 0);
     return {Common::descriptor(MIMIC_KIND_CONTROLLER, id, version, summary, params_toml,
                                declared_provides<T>() | ext, declared_needs<T>(), api()),
             [](const mimic_host* host, const char* config, void** out, mimic_error* err) {

@@ -83,6 +83,7 @@ typedef uint64_t mimic_capabilities;
 #define MIMIC_CAP_SCORE 0x400ull             /* extension mimic.encoder.score/1 */
 #define MIMIC_CAP_TASK_PARAMETERS 0x800ull   /* extension mimic.encoder.task_parameters/1 */
 #define MIMIC_CAP_GAIN_RANGE 0x10000ull      /* extension mimic.controller.gain_range/1 */
+#define MIMIC_CAP_TIME_SCALE 0x20000ull      /* extension mimic.controller.time_scale/1 */
 #define MIMIC_CAP_KINEMATICS 0x100000ull     /* extension mimic.robot.kinematics/1 */
 
 /* A read-only, non-owning view of a state of dimension `dim`. position and velocity each

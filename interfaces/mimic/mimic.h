@@ -9,6 +9,7 @@
 #include "mimic/ext/score.h"
 #include "mimic/ext/state_space.h"
 #include "mimic/ext/task_parameters.h"
+#include "mimic/ext/time_scale.h"
 #include "mimic/host.h"
 #include "mimic/plugin.h"
 #include "mimic/robot.h"

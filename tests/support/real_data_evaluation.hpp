@@ -71,6 +71,8 @@ inline std::vector<Rollout> held_out_rollouts(const RealDataCase& c, const DemoS
 
   ReproductionOptions o;
   o.dt = median_sample_interval(train);  // the host's reproduction.dt = "data"
+  o.duration = train.mean_duration();    // as the host gives it to the controller
+  o.sample_interval = o.dt;
   Eigen::Index longest = 0;
   for (const auto& d : test.demos) longest = std::max(longest, d.length());
   o.steps = static_cast<int64_t>(c.duration_factor * static_cast<double>(longest));

@@ -78,6 +78,8 @@ inline ViteScores evaluate_on_vite(const ViteCase& c, int first_seed, int last_s
     encoder.fit(demos);
     ReproductionOptions o;
     o.dt = vo.dt;
+    o.duration = demos.mean_duration();  // as the host gives it to the controller
+    o.sample_interval = o.dt;
     o.steps =
         static_cast<int64_t>(c.duration_factor * static_cast<double>(positions.front().cols()));
     for (int m = 0; m < static_cast<int>(demos.size()); ++m)

@@ -17,10 +17,11 @@ namespace {
 
 /// The parameters of adaptive_pd.
 struct PdSettings {
-  double kp_max{};           ///< κP_max of Eq. (4)
-  bool fixed_gain{};         ///< gain = "fixed": κP = kp
-  double kp{};               ///< the fixed κP
-  std::optional<double> kv;  ///< κV of Eq. (3); empty: "inverse_dt", κV = 1/Δt (Eq. 4)
+  std::optional<double> kp_max;  ///< κP_max of Eq. (4); empty: "auto", from the time scale
+  double stiffness_rate{};       ///< kp_max = "auto": κP_max = stiffness_rate κV / T
+  bool fixed_gain{};             ///< gain = "fixed": κP = kp
+  double kp{};                   ///< the fixed κP
+  std::optional<double> kv;      ///< κV of Eq. (3); empty: "inverse_dt", κV = 1/Δt (Eq. 4)
 };
 
 const mimic::ParamTable<PdSettings>& table() {
@@ -28,13 +29,24 @@ const mimic::ParamTable<PdSettings>& table() {
     mimic::ParamTable<PdSettings> t;
     t.number("kp_max", &PdSettings::kp_max, 2000.0)
         .min(0)
+        .keyword("auto")
+        .default_keyword("auto")
         .doc(
             "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = "
-            "0.003 s). With κV = 1/Δt a position error decays at the rate κP Δt (1/s), so the "
-            "same κP_max pulls harder at a coarser Δt; it should exceed the demonstrations' own "
-            "dynamics to bring the robot back. κP is capped at (2 - κV Δt)/Δt², the deadbeat "
-            "gain 1/Δt² with κV = 1/Δt, which the Euler step cannot exceed without overshooting "
-            "(at twice it, every position error grows)");
+            "0.003 s on 0.6 s motions). With κV = 1/Δt a position error decays at the rate "
+            "κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt and, relative to the "
+            "motion, on a longer one. \"auto\": κP_max = stiffness_rate κV / T with T the "
+            "demonstrations' mean duration (the host gives it, mimic.controller.time_scale/1), "
+            "so that at κP_max an error decays by e^stiffness_rate over one demonstration at "
+            "every time scale. κP is capped at (2 - κV Δt)/Δt², the deadbeat gain 1/Δt² with "
+            "κV = 1/Δt, which the Euler step cannot exceed without overshooting (at twice it, "
+            "every position error grows)");
+    t.number("stiffness_rate", &PdSettings::stiffness_rate, 2000.0 * 0.003 * 0.6)
+        .above(0)
+        .doc(
+            "With kp_max = \"auto\": how many e-foldings a position error decays by over one "
+            "demonstration's duration at κP_max. The default 3.6 is the paper's own setting "
+            "(κP_max = 2000 at Δt = 0.003 s over 0.6 s motions: 2000 × 0.003 × 0.6)");
     t.choice("gain", &PdSettings::fixed_gain, "adaptive", {{"adaptive", false}, {"fixed", true}})
         .doc("adaptive: κP(x) from the encoder's log-likelihood, Eq. (4); fixed: κP = kp");
     t.number("kp", &PdSettings::kp, 0.0)
@@ -52,7 +64,9 @@ const mimic::ParamTable<PdSettings>& table() {
   return t;
 }
 
-class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainRange {
+class AdaptivePd final : public mimic::sdk::Controller,
+                         public mimic::sdk::GainRange,
+                         public mimic::sdk::TimeScale {
  public:
   /// ẋ̂ always; x̂ for the position term; L(x) for the adaptive κP (Eq. 4).
   static constexpr mimic_capabilities kNeeds =
@@ -66,6 +80,9 @@ class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainR
     if (s_.fixed_gain && s_.kp == 0.0) c.needs &= ~MIMIC_CAP_TARGET_POSITION;
   }
 
+  /// mimic.controller.time_scale/1: the demonstrations' duration, for kp_max = "auto".
+  void set_time_scale(const mimic_time_scale& scale) override { duration_ = scale.duration; }
+
   /// mimic.controller.gain_range/1: κV, and κP between 0 and κP_max capped at the deadbeat
   /// gain (adaptive), or the fixed κP. The cap is computed here and nowhere else.
   mimic_gain_range gain_range(double dt) const override {
@@ -77,13 +94,14 @@ class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainR
       g.kp_min = g.kp_max = s_.kp;
     } else {
       g.kp_min = 0.0;
-      g.kp_max = std::min(s_.kp_max, mimic::adaptive_pd::euler_stiffness_cap(kv, dt));
+      g.kp_max = std::min(kp_max(dt), mimic::adaptive_pd::euler_stiffness_cap(kv, dt));
     }
     return g;
   }
 
   void reset(int dim, double dt) override {
     check_gains(dt);
+    kp_max_ = s_.fixed_gain ? 0.0 : kp_max(dt);
     dim_ = dim;
   }
 
@@ -103,7 +121,7 @@ class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainR
         return fail(err, MIMIC_E_ARGUMENT, "adaptive_pd",
                     "step: the encoder gives no log-likelihood; set controller.gain = \"fixed\"");
       kp = mimic::adaptive_pd::adaptive_stiffness(
-          s_.kp_max, target.log_likelihood, target.log_likelihood_min, target.log_likelihood_max);
+          kp_max_, target.log_likelihood, target.log_likelihood_min, target.log_likelihood_max);
       // At a coarse Δt, κP_max can exceed what the Euler step can use: cap κP at the deadbeat
       // gain (euler_stability.hpp), 1/Δt² with κV = 1/Δt, above which the pull overshoots.
       kp = std::min(kp, mimic::adaptive_pd::euler_stiffness_cap(kv, dt));
@@ -144,14 +162,28 @@ class AdaptivePd final : public mimic::sdk::Controller, public mimic::sdk::GainR
   /// κV: the given one, or the paper's 1/Δt (Eq. 4).
   double damping(double dt) const { return s_.kv.value_or(1.0 / dt); }
 
+  /// κP_max: the given one, or ("auto") stiffness_rate κV / T, under which a position error
+  /// decays as e^(-(κP/κV) t) (the velocity loop settles first), i.e. by e^stiffness_rate over
+  /// the demonstrations' mean duration T.
+  double kp_max(double dt) const {
+    if (s_.kp_max) return *s_.kp_max;
+    if (!(duration_ > 0))
+      throw mimic::Error(
+          "controller.kp_max = \"auto\" needs the demonstrations' duration, which this host did "
+          "not give (mimic.controller.time_scale/1); give kp_max a number");
+    return s_.stiffness_rate * damping(dt) / duration_;
+  }
+
   PdSettings s_;
+  double duration_ = 0.0;  ///< T from the host, for kp_max = "auto"
+  double kp_max_ = 0.0;    ///< κP_max at the reset's Δt
   int dim_ = 0;
 };
 
 }  // namespace
 
 MIMIC_EXPORT_CONTROLLER(
-    AdaptivePd, "adaptive_pd", "1.1.0",
+    AdaptivePd, "adaptive_pd", "1.2.0",
     "Extended model (Eq. 3): PD tracking of the target with likelihood-adaptive "
     "stiffness (Eq. 4)",
     mimic::sdk::params_toml(table()))

@@ -85,7 +85,7 @@ TEST(Pipeline, UnknownKeyInAPluginSectionIsCheckedAgainstThePluginSchema) {
 
 TEST(Pipeline, WrongTypeNamesTheExpectedType) {
   const std::string m = error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_max = \"high\"\n");
-  EXPECT_NE(m.find("test.toml:3:1: [controller] kp_max: expected float, got string"),
+  EXPECT_NE(m.find("test.toml:3:1: [controller] kp_max: \"high\" is not one of: auto"),
             std::string::npos)
       << m;
 }
@@ -126,7 +126,7 @@ TEST(Pipeline, DefaultsAreFilledIn) {
   EXPECT_FALSE(p.reproduction.steps.has_value());   // "demos"
   EXPECT_FALSE(p.reproduction.starts.has_value());  // "demos"
   EXPECT_TRUE(p.output.plots);
-  EXPECT_DOUBLE_EQ(*p.controller["kp_max"].value<double>(), 2000.0);
+  EXPECT_EQ(*p.controller["kp_max"].value<std::string>(), "auto");
   EXPECT_EQ(p.robot_plugin, "point_mass");
   EXPECT_EQ(p.name, "x");
 }

@@ -56,7 +56,7 @@ TEST(AdaptivePd, StiffnessFollowsEq4AndIsClamped) {
 }
 
 TEST(AdaptivePd, CommandIsEq3WithKvOneOverDt) {
-  auto c = make("");
+  auto c = make("kp_max = 2000.0");
   c.reset(3, 0.01);
   Step s;
   s.target.log_likelihood = -4.0;  // kp = 1000
@@ -77,7 +77,7 @@ TEST(AdaptivePd, FixedGainsIgnoreTheLikelihood) {
 }
 
 TEST(AdaptivePd, AdaptiveGainWithoutALikelihoodIsAClearError) {
-  auto c = make("");
+  auto c = make("kp_max = 2000.0");
   c.reset(3, 0.01);
   Step s;
   s.target.valid &= ~MIMIC_TARGET_LOG_LIKELIHOOD;
@@ -117,7 +117,8 @@ TEST(AdaptivePd, EqualsTheVelocityControllerWithKvOneOverDtAndKpZero) {
 }
 
 TEST(AdaptivePd, StepAllocatesNothing) {
-  auto c = make("");
+  auto c = make("");  // kp_max = "auto"
+  c.set_time_scale(2.0, 0.01);
   c.reset(3, 0.01);
   Step s;
   s.target.log_likelihood = -1.0;
@@ -238,4 +239,54 @@ TEST(AdaptivePdGainRange, IsTheCappedKpMaxOrTheFixedGains) {
   EXPECT_DOUBLE_EQ(g->kv_min, 25.0);
   // A configuration that cannot run at dt is refused there as in reset.
   EXPECT_THROW(fixed.gain_range(0.1), mimic::Error);  // κV·Δt = 2.5
+}
+
+// kp_max = "auto" (the default): κP_max = stiffness_rate κV / T from the demonstrations' mean
+// duration T that the host gives through mimic.controller.time_scale/1, so that at κP_max a
+// position error decays by e^stiffness_rate over one demonstration whatever the time scale.
+// The default rate 3.6 is the paper's setting: 2000 at Δt = 0.003 s over its 0.6 s motions.
+TEST(AdaptivePdGainRange, AutoKpMaxFollowsTheDemonstrationsTimeScale) {
+  const auto plugin = mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "adaptive_pd");
+  mimic::ControllerHandle c(plugin, "");
+  EXPECT_TRUE(plugin->provides & MIMIC_CAP_TIME_SCALE);
+  // Without the time scale, "auto" cannot be resolved: said at once, not a silent default.
+  try {
+    c.reset(2, 0.003);
+    FAIL() << "reset without a time scale";
+  } catch (const mimic::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("kp_max = \"auto\" needs the demonstrations' duration"),
+              std::string::npos)
+        << e.what();
+  }
+  c.set_time_scale(0.6, 0.003);  // VITE: the paper's own case
+  EXPECT_NEAR(c.gain_range(0.003)->kp_max, 2000.0, 1e-9);
+  c.set_time_scale(3.0, 0.01);  // a handwriting stroke at 100 Hz: the same decay per motion
+  EXPECT_NEAR(c.gain_range(0.01)->kp_max, 3.6 * 100.0 / 3.0, 1e-9);
+  c.reset(2, 0.01);
+  // At κP_max (L at L_min), one step of Eq. (3) from rest with ẋ̂ = 0 moves the robot by
+  // Δt² κP_max e: a decay rate of κP_max Δt = stiffness_rate / T per second.
+  double x[2] = {0.0, 0.0}, v[2] = {0.0, 0.0}, x_hat[2] = {1.0, 1.0}, v_hat[2] = {0.0, 0.0};
+  double acc[2];
+  const mimic_state now{sizeof(mimic_state), 2, x, v, 0.0};
+  mimic_target target{};
+  target.struct_size = sizeof target;
+  target.dim = 2;
+  target.position = x_hat;
+  target.velocity = v_hat;
+  target.log_likelihood = -10.0;
+  target.log_likelihood_min = -10.0;
+  target.log_likelihood_max = 0.0;
+  target.valid = MIMIC_TARGET_POSITION | MIMIC_TARGET_VELOCITY | MIMIC_TARGET_LOG_LIKELIHOOD;
+  mimic_command cmd{sizeof(mimic_command), 2, acc, 0.0, 0.0};
+  mimic_error err{};
+  ASSERT_EQ(c.step(now, target, 0.01, cmd, err), MIMIC_OK) << err.message;
+  EXPECT_NEAR(cmd.kp, 120.0, 1e-9);
+  EXPECT_NEAR(cmd.kp * 0.01 * 3.0, 3.6, 1e-9);  // κP Δt T = stiffness_rate
+  // A rate of its own; a given number is used as it is, whatever the time scale.
+  mimic::ControllerHandle fast(plugin, "stiffness_rate = 7.2");
+  fast.set_time_scale(3.0, 0.01);
+  EXPECT_NEAR(fast.gain_range(0.01)->kp_max, 240.0, 1e-9);
+  mimic::ControllerHandle paper(plugin, "kp_max = 2000.0");
+  paper.set_time_scale(3.0, 0.01);
+  EXPECT_NEAR(paper.gain_range(0.01)->kp_max, 2000.0, 1e-9);
 }

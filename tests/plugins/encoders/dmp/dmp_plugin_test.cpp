@@ -117,7 +117,7 @@ TEST(DmpPlugin, StepGivesTheAttractorAndZeroDesiredVelocity) {
   EXPECT_NEAR(sum, 1.0, 1e-12);
   // The adaptive gain needs a log-likelihood: a clear error, not a silent κP.
   mimic::ControllerHandle adaptive(mimic::test::find_plugin(MIMIC_KIND_CONTROLLER, "adaptive_pd"),
-                                   "");
+                                   "kp_max = 2000.0");
   adaptive.reset(2, 0.003);
   Eigen::Vector2d acc;
   mimic_command cmd{sizeof(mimic_command), 2, acc.data(), 0.0, 0.0};

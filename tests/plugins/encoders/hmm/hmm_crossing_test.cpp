@@ -51,6 +51,8 @@ mimic::Attempt reproduce_one(const std::string& encoder_config, const std::strin
   mimic::ReproductionOptions o;
   o.dt = 0.01;
   o.steps = 400;
+  o.duration = demos.mean_duration();  // as the host gives it to the controller
+  o.sample_interval = o.dt;
   o.starts.push_back(start);
   return mimic::reproduce(encoder, controller, robot, o).front();
 }

@@ -59,7 +59,8 @@ bool at_rest_at_end_letter(const Rollout& r) {
 // Every LASA shape, demos 1-4 train and 5-7 test, defaults: at least 95 % of the rollouts end
 // within 1 mm of the goal at below 0.1 mm/s, and the per-shape mean DTW distance to the test
 // demonstrations is at most SEDS's on most shapes. Measured: 72 of 72 rollouts at rest at the
-// goal (farthest 0.0012 mm); DTWD at most SEDS's on 14 of the 21 shapes with a published figure.
+// goal (farthest 0.0012 mm); DTWD at most SEDS's on 16 of the 21 shapes with a published figure
+// (14 with the paper's fixed kp_max = 2000 instead of "auto").
 // With convergence = "none" (the paper's plain GMR) none of the 72 reached the goal.
 TEST(HmmRealData, LasaRolloutsComeToRestAtTheGoal) {
   if (mimic::test::shared_mat_files("lasa").empty()) GTEST_SKIP() << "../shared/data/lasa absent";

@@ -82,6 +82,8 @@ Uncovered from_outside(const mimic::DemoSet& demos, const std::string& controlle
   encoder.fit(demos);
   mimic::ReproductionOptions o;
   o.dt = demos.demos[0].t(1) - demos.demos[0].t(0);
+  o.duration = demos.mean_duration();  // as the host gives it to the controller
+  o.sample_interval = o.dt;
   o.steps = demos.demos[0].length();
   o.starts.push_back({start, Eigen::VectorXd(), -1});
   const auto a = mimic::reproduce(encoder, controller, robot, o).front();
@@ -98,15 +100,15 @@ mimic::DemoSet vite(int dims, int seed) {
   return mimic::generate_vite_dataset(vo).set;
 }
 
-// Figs. 1-2 on VITE data, with every setting at its default (the paper's κP_max = 2000): from a
-// start the demonstrations did not cover, 30 % of their extent outside their box, the extended
-// model (adaptive PD, Eq. 3-4) ends on the demonstrated path (closer to it than the path's own
-// width) on every one of eight datasets, and follows it more closely than the basic model (the
-// velocity controller, Eq. 1): its median M2 over the seeds is lower. Measured (seeds 1-8): the
-// extended model ends 0.007-0.082 from the path in D = 2 (widths 0.11-0.21) and 0.069-0.17 in
-// D = 7 (widths 0.31-0.42); its M2 is below the basic model's on all 16 datasets (median 0.30
-// against 0.39 in D = 2, 0.71 against 0.82 in D = 7). Before issue 10 the defaults ended
-// 0.002-0.82 and 0.44-1.4 from the path, and only kp_max = 50000 with the weighted-centre
+// Figs. 1-2 on VITE data, with every setting at its default (kp_max = "auto", the paper's 2000 on
+// these data): from a start the demonstrations did not cover, 30 % of their extent outside their
+// box, the extended model (adaptive PD, Eq. 3-4) ends on the demonstrated path (closer to it than
+// the path's own width) on every one of eight datasets, and follows it more closely than the basic
+// model (the velocity controller, Eq. 1): its median M2 over the seeds is lower. Measured (seeds
+// 1-8): the extended model ends 0.007-0.082 from the path in D = 2 (widths 0.11-0.21) and
+// 0.069-0.17 in D = 7 (widths 0.31-0.42); its M2 is below the basic model's on all 16 datasets
+// (median 0.30 against 0.39 in D = 2, 0.71 against 0.82 in D = 7). Before issue 10 the defaults
+// ended 0.002-0.82 and 0.44-1.4 from the path, and only kp_max = 50000 with the weighted-centre
 // target brought them onto it: the forward variable now gives way to the transitions where the
 // robot has stayed in a state too long (duration, forward_likelihood_scale), and the last
 // state's linear system ends at the goal (convergence).
