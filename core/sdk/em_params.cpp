@@ -24,9 +24,9 @@ ParamTable<math::EmOptions> em_params(const EmDefaults& d) {
       .doc(
           "What the regularization is relative to: the mean variance over all dimensions of the "
           "data (one ridge for all; on [x, ẋ] it is mostly the velocities' scale, so on the "
-          "position block it is a strong shrinkage of A_i = Σ^ẋx (Σ^x)⁻¹, which keeps the states' "
-          "linear systems stable in high D), or each dimension's own variance (invariant to "
-          "units)");
+          "position block it is a strong shrinkage of A_i = Σ^ẋx (Σ^x)⁻¹, which keeps "
+          "the states' linear systems stable in high D), or each dimension's own variance "
+          "(invariant to units)");
   return t;
 }
 

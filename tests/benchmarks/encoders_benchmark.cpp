@@ -69,6 +69,7 @@ void time_steps(benchmark::State& state, const char* encoder_id, const std::stri
   encoder.fit(demos);
   const auto& demo = demos.demos[0];
   encoder.reset(demo.position.col(0), Eigen::VectorXd(), 0.003);
+  controller.set_time_scale(demos.mean_duration(), 0.003);  // as the host does: kp_max = "auto"
   controller.reset(D, 0.003);
   Eigen::VectorXd x_hat(D), v_hat(D), acc(D), h(std::max(weights, 1));
   mimic_target target{};

@@ -34,13 +34,13 @@ const mimic::ParamTable<PdSettings>& table() {
         .doc(
             "Maximum stiffness κP_max of Eq. (4) (the paper fixes 2000 empirically, at Δt = "
             "0.003 s on 0.6 s motions). With κV = 1/Δt a position error decays at the rate "
-            "κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt and, relative to the "
-            "motion, on a longer one. \"auto\": κP_max = stiffness_rate κV / T with T the "
+            "κP Δt (1/s), so the same κP_max pulls harder at a coarser Δt and, relative to "
+            "the motion, on a longer one. \"auto\": κP_max = stiffness_rate κV / T with T the "
             "demonstrations' mean duration (the host gives it, mimic.controller.time_scale/1), "
             "so that at κP_max an error decays by e^stiffness_rate over one demonstration at "
-            "every time scale. κP is capped at (2 - κV Δt)/Δt², the deadbeat gain 1/Δt² with "
-            "κV = 1/Δt, which the Euler step cannot exceed without overshooting (at twice it, "
-            "every position error grows)");
+            "every time scale. κP is capped at (2 - κV Δt)/Δt², the deadbeat gain 1/Δt² "
+            "with κV = 1/Δt, which the Euler step cannot exceed without overshooting (at "
+            "twice it, every position error grows)");
     t.number("stiffness_rate", &PdSettings::stiffness_rate, 2000.0 * 0.003 * 0.6)
         .above(0)
         .doc(
@@ -52,8 +52,8 @@ const mimic::ParamTable<PdSettings>& table() {
     t.number("kp", &PdSettings::kp, 0.0)
         .min(0)
         .doc(
-            "Stiffness κP used when gain = \"fixed\"; reset refuses kp >= (4 - 2 κV Δt)/Δt², "
-            "where the Euler step amplifies every position error");
+            "Stiffness κP used when gain = \"fixed\"; reset refuses kp >= (4 - 2 κV "
+            "Δt)/Δt², where the Euler step amplifies every position error");
     t.number("kv", &PdSettings::kv, 0.0)
         .min(0)
         .keyword("inverse_dt")
@@ -184,6 +184,6 @@ class AdaptivePd final : public mimic::sdk::Controller,
 
 MIMIC_EXPORT_CONTROLLER(
     AdaptivePd, "adaptive_pd", "1.2.0",
-    "Extended model (Eq. 3): PD tracking of the target with likelihood-adaptive "
-    "stiffness (Eq. 4)",
+    "Extended model (Eq. 3): PD tracking of the target with likelihood-adaptive stiffness (Eq. "
+    "4)",
     mimic::sdk::params_toml(table()))

@@ -13,8 +13,8 @@ const ParamTable<DmpConfig>& table() {
              {{"discrete", Mode::discrete}, {"periodic", Mode::periodic}})
         .doc(
             "discrete: canonical system ṡ = -α s from s = 1, the attractor converges to the "
-            "last centre (Appendix B); periodic: ṡ = 2π/T, kernels on the circle (von Mises), "
-            "the motion repeats with period T");
+            "last centre (Appendix B); periodic: ṡ = 2π/T, kernels on the circle (von "
+            "Mises), the motion repeats with period T");
     t.number("num_basis", &DmpConfig::num_basis, 4)
         .min(1)
         .max(10000)
@@ -22,9 +22,9 @@ const ParamTable<DmpConfig>& table() {
     t.number("alpha", &DmpConfig::alpha, 0.0)
         .min(0)
         .doc(
-            "Decay α of ṡ = -α s (1/s). 0: chosen so that s falls from 1 to final_phase over "
-            "the demonstrations' mean duration (the printed α = 0.1 leaves s near 1 over a 0.6 "
-            "s VITE movement)");
+            "Decay α of ṡ = -α s (1/s). 0: chosen so that s falls from 1 to final_phase "
+            "over the demonstrations' mean duration (the printed α = 0.1 leaves s near 1 over "
+            "a 0.6 s VITE movement)");
     t.number("final_phase", &DmpConfig::final_phase, 0.01)
         .min(1e-12)
         .max(0.999)
@@ -32,8 +32,8 @@ const ParamTable<DmpConfig>& table() {
     t.number("period", &DmpConfig::period, 0.0)
         .min(0)
         .doc(
-            "Period T (s) of ṡ = 2π/T; required (> 0) when mode = \"periodic\" (the paper gives "
-            "it explicitly)");
+            "Period T (s) of ṡ = 2π/T; required (> 0) when mode = \"periodic\" (the paper "
+            "gives it explicitly)");
     t.number("kv", &DmpConfig::kv, 25.0)
         .above(0)
         .doc(
@@ -53,10 +53,10 @@ const ParamTable<DmpConfig>& table() {
     t.choice("goal", &DmpConfig::goal_from_demos, "demonstrations",
              {{"demonstrations", true}, {"fit", false}})
         .doc(
-            "Discrete mode: the last centre μ_K^x, where the motion converges (s → 0), is the "
-            "demonstrations' mean final position (the DMP's goal; the other centres are fitted "
-            "around it), or fitted by the least squares like the others (it then extrapolates "
-            "the attractors and can miss the goal)");
+            "Discrete mode: the last centre μ_K^x, where the motion converges (s → 0), is "
+            "the demonstrations' mean final position (the DMP's goal; the other centres are "
+            "fitted around it), or fitted by the least squares like the others (it then "
+            "extrapolates the attractors and can miss the goal)");
     t.number("ridge", &DmpConfig::ridge, 0.0)
         .min(0)
         .doc(

@@ -17,8 +17,8 @@ const ParamTable<HmmConfig>& table() {
         .max(1000)
         .keyword("bic", 0)
         .doc(
-            "Number of HMM states K, or \"bic\": fit every K in bic_range and keep the lowest BIC "
-            "(Sec. V)");
+            "Number of HMM states K, or \"bic\": fit every K in bic_range and keep the lowest "
+            "BIC (Sec. V)");
     t.custom("bic_range", {"array"}, toml::value<std::string>("auto"),
              [](HmmConfig& h, const toml::node& n, const std::string& key) {
                if (n.is_string()) {  // "auto"
@@ -37,11 +37,10 @@ const ParamTable<HmmConfig>& table() {
              })
         .keyword("auto")
         .doc(
-            "[min, max] number of states tried when num_states = \"bic\"; auto: [2, T̄ / 25] with T̄ "
-            "the demonstrations' mean sample count (each state at least 25 samples of a "
-            "demonstration "
-            "on average), at least [2, 8] and at most [2, 30]. A K at the top of the range is "
-            "reported: the range was too narrow");
+            "[min, max] number of states tried when num_states = \"bic\"; auto: [2, T̄ / 25] "
+            "with T̄ the demonstrations' mean sample count (each state at least 25 samples of "
+            "a demonstration on average), at least [2, 8] and at most [2, 30]. A K at the top "
+            "of the range is reported: the range was too narrow");
     t.custom("init", {"string"}, toml::value<std::string>("kmeans"),
              [](HmmConfig& h, const toml::node& n, const std::string&) {
                const std::string v = *n.value<std::string>();  // one of the choices
@@ -51,8 +50,8 @@ const ParamTable<HmmConfig>& table() {
              })
         .choices({"kmeans", "kmeans_standardized", "kbins"})
         .doc(
-            "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), k-means on [x, ẋ] with "
-            "every dimension divided by its standard deviation, or k equal time bins per "
+            "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), k-means on [x, ẋ] "
+            "with every dimension divided by its standard deviation, or k equal time bins per "
             "demonstration");
     t.custom("topology", {"string"}, toml::value<std::string>("left_right"),
              [](HmmConfig& h, const toml::node& n, const std::string&) {
@@ -63,9 +62,8 @@ const ParamTable<HmmConfig>& table() {
         .doc(
             "Transition structure: left_right (each state goes on to the next, Π = state 1: a "
             "discrete motion from its start to its end, whose last state the forward variable "
-            "knows "
-            "it is in) or ergodic (any transition: cyclic motion, Sec. IV; with convergence = "
-            "\"none\" for a cycle that should not end)");
+            "knows it is in) or ergodic (any transition: cyclic motion, Sec. IV; with "
+            "convergence = \"none\" for a cycle that should not end)");
     t.choice("weights", &HmmConfig::weights, "forward",
              {{"forward", Weights::forward}, {"spatial", Weights::spatial}})
         .doc(
@@ -80,34 +78,29 @@ const ParamTable<HmmConfig>& table() {
               {"gmr_on_desired_velocity", TargetPosition::gmr_on_desired_velocity},
               {"weighted_centers", TargetPosition::weighted_centers}})
         .doc(
-            "Desired position x̂: GMR of x given the current ẋ (Appendix A as printed), GMR of x "
-            "given the desired ẋ̂, or Σ h_i μ_i^x");
+            "Desired position x̂: GMR of x given the current ẋ (Appendix A as printed), GMR "
+            "of x given the desired ẋ̂, or Σ h_i μ_i^x");
     t.choice("likelihood", &HmmConfig::likelihood, "closest",
              {{"closest", Likelihood::closest}, {"mixture", Likelihood::mixture}})
         .doc(
-            "L(x) of Eq. (4): max_i log N(x; μ_i^x, Σ_i^x) (the closest Gaussian), or log Σ_i π_i "
-            "N(x; μ_i^x, Σ_i^x)");
+            "L(x) of Eq. (4): max_i log N(x; μ_i^x, Σ_i^x) (the closest Gaussian), or log "
+            "Σ_i π_i N(x; μ_i^x, Σ_i^x)");
     t.choice("workspace", &HmmConfig::workspace, "box",
              {{"box", Workspace::box}, {"demos", Workspace::demos}})
         .doc(
             "W of Eq. (4). box (the paper): an axis-aligned box (workspace_lower/upper, or the "
-            "demos' "
-            "bounding box widened by workspace_margin), L_min at its worst vertex, so κP is near 0 "
-            "on "
-            "the demonstrations; demos: W = the demonstrated positions, L_min = min_n L(x_n), so "
-            "κP "
-            "reaches κP_max wherever the robot is less likely than every demonstrated sample "
-            "(stiffer, helps in high D)");
+            "demos' bounding box widened by workspace_margin), L_min at its worst vertex, so "
+            "κP is near 0 on the demonstrations; demos: W = the demonstrated positions, L_min "
+            "= min_n L(x_n), so κP reaches κP_max wherever the robot is less likely than "
+            "every demonstrated sample (stiffer, helps in high D)");
     t.choice("likelihood_min", &HmmConfig::likelihood_min, "closest",
              {{"closest", LikelihoodMin::closest}, {"paper", LikelihoodMin::paper}})
         .doc(
-            "L_min of Eq. (4) over a box W. paper: min over i and x of log N(x; μ_i^x, Σ_i^x), set "
-            "by "
-            "the narrowest Gaussian at the farthest vertex (usually far below anything the robot "
-            "meets, so κP stays near 0); closest: min over x in W of L(x) itself, the controller's "
-            "reading of L, so κP spans [0, κP_max] over W (estimated on the vertices and 4096 "
-            "Halton "
-            "points)");
+            "L_min of Eq. (4) over a box W. paper: min over i and x of log N(x; μ_i^x, "
+            "Σ_i^x), set by the narrowest Gaussian at the farthest vertex (usually far below "
+            "anything the robot meets, so κP stays near 0); closest: min over x in W of L(x) "
+            "itself, the controller's reading of L, so κP spans [0, κP_max] over W (estimated "
+            "on the vertices and 4096 Halton points)");
     t.choice("convergence", &HmmConfig::convergence, "terminal",
              {{"terminal", Convergence::terminal},
               {"none", Convergence::none},
@@ -115,62 +108,50 @@ const ParamTable<HmmConfig>& table() {
               {"lyapunov", Convergence::lyapunov}})
         .doc(
             "How the reproduction ends. terminal: every state in which at least half a "
-            "demonstration "
-            "ends gets the linear system of Eq. (2) with its equilibrium at the demonstrations' "
-            "mean "
-            "end point g, ẋ̂ = A*(x - g) (the state's least-squares regression through g, its "
-            "symmetric part made negative definite as in SEDS), and x̂ = g + A*⁻¹ ẋ̂, so that once "
-            "the forward variable is in those states the robot comes to rest at g; all_states: the "
-            "same for every state (SEDS's stability constraints, Khansari-Zadeh & Billard 2011, "
-            "imposed on the fitted states: globally stable whatever the weights, but every state "
-            "then "
-            "heads for g); lyapunov: ẋ̂ corrected online so that V = ||x - g||² decreases at least "
-            "at "
-            "2 terminal_rate / T under ẋ = ẋ̂ (CLF-DM, Khansari-Zadeh & Billard 2014, with a "
-            "quadratic V; the position target is not corrected, so with adaptive_pd its pull can "
-            "hold "
-            "the robot short of g); none: the paper's plain GMR, whose last state keeps its mean "
-            "velocity at the goal");
+            "demonstration ends gets the linear system of Eq. (2) with its equilibrium at the "
+            "demonstrations' mean end point g, ẋ̂ = A*(x - g) (the state's least-squares "
+            "regression through g, its symmetric part made negative definite as in SEDS), and "
+            "x̂ = g + A*⁻¹ ẋ̂, so that once the forward variable is in those states the "
+            "robot comes to rest at g; all_states: the same for every state (SEDS's stability "
+            "constraints, Khansari-Zadeh & Billard 2011, imposed on the fitted states: globally "
+            "stable whatever the weights, but every state then heads for g); lyapunov: ẋ̂ "
+            "corrected online so that V = ||x - g||² decreases at least at 2 terminal_rate / T "
+            "under ẋ = ẋ̂ (CLF-DM, Khansari-Zadeh & Billard 2014, with a quadratic V; the "
+            "position target is not corrected, so with adaptive_pd its pull can hold the robot "
+            "short of g); none: the paper's plain GMR, whose last state keeps its mean velocity "
+            "at the goal");
     t.number("terminal_rate", &HmmConfig::terminal_rate, 4.0)
         .min(0)
         .doc(
             "With convergence = \"terminal\" or \"all_states\": the anchored states contract "
-            "towards "
-            "g at least at terminal_rate / T (with \"lyapunov\": the decay rate of V) (T the "
-            "demonstrations' mean duration), so an error shrinks by at least e^terminal_rate over "
-            "one "
-            "demonstration's duration (4: by 55x), whatever the time scale of the data");
+            "towards g at least at terminal_rate / T (with \"lyapunov\": the decay rate of V) "
+            "(T the demonstrations' mean duration), so an error shrinks by at least "
+            "e^terminal_rate over one demonstration's duration (4: by 55x), whatever the time "
+            "scale of the data");
     t.number("forward_likelihood_scale", &HmmConfig::forward_likelihood_scale, 1.0)
         .min(0)
         .max(1)
         .keyword("per_state", kPerStateScale)
         .default_keyword("per_state")
         .doc(
-            "β in h_i,t ∝ (Σ_j h_j,t-1 a_ji) N(x_t; μ_i^x, Σ_i^x)^β: how much the forward variable "
-            "trusts the position against the transitions. 1 is the paper, which counts every "
-            "sample "
-            "as independent evidence, so at a stroke reversal (where the robot slows down inside "
-            "the "
-            "current state) the position outweighs the transitions and the state never advances. "
-            "\"per_state\": β = K / T̄ (T̄ the demonstrations' mean sample count), i.e. the samples "
-            "of one state's visit together weigh as one observation, as speech recognisers scale "
-            "their acoustic model");
+            "β in h_i,t ∝ (Σ_j h_j,t-1 a_ji) N(x_t; μ_i^x, Σ_i^x)^β: how much the "
+            "forward variable trusts the position against the transitions. 1 is the paper, "
+            "which counts every sample as independent evidence, so at a stroke reversal (where "
+            "the robot slows down inside the current state) the position outweighs the "
+            "transitions and the state never advances. \"per_state\": β = K / T̄ (T̄ the "
+            "demonstrations' mean sample count), i.e. the samples of one state's visit together "
+            "weigh as one observation, as speech recognisers scale their acoustic model");
     t.choice("duration", &HmmConfig::duration, "demonstrated",
              {{"demonstrated", HmmConfig::Duration::demonstrated},
               {"geometric", HmmConfig::Duration::geometric}})
         .doc(
             "How long the forward variable stays in a state. geometric: a_ii alone (the paper), "
-            "the "
-            "same chance of leaving after one step as after a thousand, so where the robot slows "
-            "down "
-            "inside a state (a stroke reversal) the position keeps it there; demonstrated: the "
-            "paper's transitions times the survival of a Gaussian duration N(μ_i, σ_i²) of the "
-            "time "
-            "the demonstrations spent in the state (Σ_t γ_t(i) Δt over demonstrations, σ_i >= μ_i "
-            "/ "
-            "4), so a state that has lasted well beyond μ_i gives way (an explicit-duration HMM, "
-            "Yu "
-            "2010; Calinon et al. 2011)");
+            "the same chance of leaving after one step as after a thousand, so where the robot "
+            "slows down inside a state (a stroke reversal) the position keeps it there; "
+            "demonstrated: the paper's transitions times the survival of a Gaussian duration "
+            "N(μ_i, σ_i²) of the time the demonstrations spent in the state (Σ_t γ_t(i) "
+            "Δt over demonstrations, σ_i >= μ_i / 4), so a state that has lasted well beyond "
+            "μ_i gives way (an explicit-duration HMM, Yu 2010; Calinon et al. 2011)");
     t.include(&HmmConfig::em, sdk::em_params({1e-2, "mean_variance"}));
     t.include(&HmmConfig::box, sdk::workspace_params());
     return t;

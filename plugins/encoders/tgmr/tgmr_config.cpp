@@ -39,11 +39,11 @@ const ParamTable<TgmrConfig>& table() {
     t.choice("after_end", &TgmrConfig::hold_at_end, "hold",
              {{"hold", true}, {"extrapolate", false}})
         .doc(
-            "Beyond the reference's duration T: hold (t stays at T; x̂ = g, the demonstrations' "
-            "mean end point, and ẋ̂ = -(terminal_rate / T)(x - g), a first-order approach to "
-            "it: the robot ends at the goal at rest, whatever the adaptive stiffness, which is "
-            "near zero there) or extrapolate (GMR given t > T, outside the trained range: the "
-            "components' linear trends carry the target away)");
+            "Beyond the reference's duration T: hold (t stays at T; x̂ = g, the "
+            "demonstrations' mean end point, and ẋ̂ = -(terminal_rate / T)(x - g), a "
+            "first-order approach to it: the robot ends at the goal at rest, whatever the "
+            "adaptive stiffness, which is near zero there) or extrapolate (GMR given t > T, "
+            "outside the trained range: the components' linear trends carry the target away)");
     t.number("terminal_rate", &TgmrConfig::terminal_rate, 4.0)
         .min(0)
         .doc(
