@@ -189,7 +189,11 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
       if (!ok) throw Error(at + ": \"" + v + "\" is not one of: " + join(spec->choices, ", "));
     }
     if (node.is_number()) {
-      const double v = *node.value<double>();
+      // An integer as it is (value<double>() refuses one that a double cannot hold exactly,
+      // e.g. 2^63 - 1), compared in long double, which holds every int64 exactly.
+      const long double v = node.is_integer()
+                                ? static_cast<long double>(*node.value_exact<int64_t>())
+                                : static_cast<long double>(*node.value_exact<double>());
       if (!std::isfinite(v))
         throw Error(at + ": expected a finite number, got " + format_value(node));
       if (spec->min && v < *spec->min)

@@ -58,6 +58,9 @@ toml::table parse_pipeline_text(std::string_view text, const std::string& origin
 }
 
 toml::table read_pipeline_file(const fs::path& file) {
+  std::error_code ec;
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw Error(file.string() + ": not a pipeline file (a directory or a device)", ErrorKind::io);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": cannot open the pipeline file", ErrorKind::io);
   std::ostringstream s;
@@ -168,6 +171,11 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
   };
   auto [top_resolved, top_settings] = host_section(top_level_table(), &top, "pipeline");
   p.name = top_settings.name.empty() ? default_name : top_settings.name;
+  // The name is a folder under runs/: one path component, never a way out of it.
+  if (p.name.find('/') != std::string::npos || p.name.find('\\') != std::string::npos ||
+      p.name == "." || p.name == "..")
+    throw Error(origin + ": name = \"" + p.name +
+                "\": expected a plain name (no '/', not '.' or '..'); it names runs/<name>");
   top_resolved.insert_or_assign("name", p.name);
   p.resolved_host = std::move(top_resolved);
 

@@ -9,6 +9,7 @@
 
 #include "core/common/error.hpp"
 #include "core/data/perturbation.hpp"
+#include "core/runtime/cancellation.hpp"
 
 namespace mimic {
 
@@ -74,6 +75,9 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     std::chrono::steady_clock::duration retrieval{0};
 
     for (int64_t k = 0; k < T; ++k) {
+      // Ctrl-C stops a long reproduction too (checked between steps, off the plugins' calls).
+      if ((k & 1023) == 0 && cancel_requested())
+        throw Error("stopped during reproduction " + std::to_string(a + 1), ErrorKind::cancelled);
       mimic_status s = robot.read_state(buffer, err);
       if (s != MIMIC_OK) fail_step(robot, "read_state", err, a, k, s);
       if (buffer.dim != D) {

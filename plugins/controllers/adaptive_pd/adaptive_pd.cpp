@@ -41,7 +41,7 @@ const mimic::ParamTable<PdSettings>& table() {
             "every time scale. κP is capped at (2 - κV Δt)/Δt², the deadbeat gain 1/Δt² "
             "with κV = 1/Δt, which the Euler step cannot exceed without overshooting (at "
             "twice it, every position error grows)");
-    t.number("stiffness_rate", &PdSettings::stiffness_rate, 2000.0 * 0.003 * 0.6)
+    t.number("stiffness_rate", &PdSettings::stiffness_rate, 3.6)  // 2000 × 0.003 × 0.6
         .above(0)
         .doc(
             "With kp_max = \"auto\": how many e-foldings a position error decays by over one "

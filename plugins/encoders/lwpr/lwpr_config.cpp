@@ -11,20 +11,20 @@ const ParamTable<LwprConfig>& table() {
     using O = math::LwprOptions;
     ParamTable<O> o;
     o.number("w_gen", &O::w_gen, 0.1)
-        .min(0)
+        .above(0)
         .max(1)
         .doc("A receptive field is created where no field is activated above w_gen");
     o.number("w_prune", &O::w_prune, 1.0)
-        .min(0)
+        .above(0)
         .max(1)
         .doc("Of two fields both activated above w_prune, the narrower one is pruned (1: never)");
     o.number("init_D", &O::init_D, 25.0)
-        .min(0)
+        .above(0)
         .doc(
             "Initial distance metric of a new field, init_D times the identity, on inputs "
             "normalised by their range");
     o.number("init_alpha", &O::init_alpha, 50.0)
-        .min(0)
+        .above(0)
         .doc("Initial learning rate of the distance metric's gradient descent");
     o.number("penalty", &O::penalty, 1e-6)
         .min(0)
@@ -34,11 +34,11 @@ const ParamTable<LwprConfig>& table() {
     o.flag("meta", &O::meta, false)
         .doc("Meta learning of the metric's learning rates (incremental delta-bar-delta)");
     o.number("init_lambda", &O::init_lambda, 0.999)
-        .min(0)
+        .above(0)
         .max(1)
         .doc("Initial forgetting factor λ");
     o.number("final_lambda", &O::final_lambda, 0.99999)
-        .min(0)
+        .above(0)
         .max(1)
         .doc("Forgetting factor λ is annealed towards this");
     o.number("tau_lambda", &O::tau_lambda, 0.9999)
@@ -46,7 +46,7 @@ const ParamTable<LwprConfig>& table() {
         .max(1)
         .doc("Annealing rate of λ: λ ← τ λ + (1 - τ) final_lambda");
     o.number("add_threshold", &O::add_threshold, 0.5)
-        .min(0)
+        .above(0)
         .max(1)
         .doc("A PLS projection is added when mse(R) / mse(R - 1) falls below this");
     o.number("seed", &O::seed, 1).min(0).doc("Seed of the shuffled order of the passes");

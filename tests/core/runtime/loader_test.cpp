@@ -8,10 +8,12 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "core/data/vite.hpp"
 #include "core/params/param_schema.hpp"
 #include "core/runtime/cancellation.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
+#include "core/runtime/reproduction.hpp"
 #include "log_capture.hpp"
 #include "plugins.hpp"
 
@@ -511,4 +513,29 @@ TEST(Extensions, RobotKinematicsOfAPlainCArm) {
   EXPECT_EQ(k->command_modes(self), MIMIC_COMMAND_JOINT_ACCELERATION);
   EXPECT_EQ(k->set_command_mode(self, MIMIC_COMMAND_TASK_ACCELERATION, 1, &err),
             MIMIC_E_UNSUPPORTED);
+}
+
+// Ctrl-C during a reproduction: the host's loop stops between steps with a `cancelled` error
+// (a long rollout is not left to run to its end).
+TEST(Cancellation, AReproductionStopsBetweenStepsWhenTheUserAsksForAStop) {
+  const auto& registry = mimic::test::build_registry();
+  mimic::EncoderHandle encoder(registry.find(MIMIC_KIND_ENCODER, "dmp"), "");
+  mimic::ControllerHandle controller(registry.find(MIMIC_KIND_CONTROLLER, "velocity"), "");
+  mimic::RobotHandle robot(registry.find(MIMIC_KIND_ROBOT, "point_mass"), "");
+  mimic::ViteOptions vo;
+  const mimic::DemoSet demos = mimic::generate_vite(vo);
+  encoder.fit(demos);
+  mimic::ReproductionOptions o;
+  o.dt = 0.003;
+  o.steps = 100000;
+  o.starts.push_back({demos.demos[0].position.col(0), Eigen::VectorXd(), 0});
+  mimic::request_cancel();
+  try {
+    mimic::reproduce(encoder, controller, robot, o);
+    FAIL() << "the reproduction ran on";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), mimic::ErrorKind::cancelled) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stopped during reproduction 1"), std::string::npos);
+  }
+  mimic::clear_cancel();
 }

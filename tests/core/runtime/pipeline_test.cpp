@@ -130,3 +130,34 @@ TEST(Pipeline, DefaultsAreFilledIn) {
   EXPECT_EQ(p.robot_plugin, "point_mass");
   EXPECT_EQ(p.name, "x");
 }
+
+// The pipeline's name is one folder under runs/, never a way out of it; a pipeline "file" that
+// is a directory or a device is refused instead of read as empty (or for ever).
+TEST(Pipeline, ANameWithAPathAndAPipelineThatIsNotAFileAreRefused) {
+  for (const char* name : {"../up", "/tmp/abs", "a/b", "..", "."}) {
+    const std::string m = error_of(std::string("name = \"") + name + "\"\n");
+    EXPECT_NE(m.find("expected a plain name (no '/', not '.' or '..')"), std::string::npos)
+        << name << ": " << m;
+  }
+  EXPECT_EQ(error_of("name = \"fig-2_extended\"\n"), "");
+  for (const char* path : {"/tmp", "/dev/zero"}) {
+    try {
+      mimic::read_pipeline_file(path);
+      FAIL() << path;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(path) + ": not a pipeline file"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// Integers beyond what a double holds exactly (2^63 - 1) are compared as integers: above a
+// maximum, never "below the minimum".
+TEST(Pipeline, HugeIntegersAreComparedExactly) {
+  const std::string m = error_of(kHostOnly, {"encoder.num_states=9223372036854775807"});
+  EXPECT_NE(m.find("num_states: 9223372036854775807 is above the maximum"), std::string::npos) << m;
+  EXPECT_EQ(error_of(kHostOnly, {"encoder.seed=9223372036854775807"}), "");
+  EXPECT_NE(error_of(kHostOnly, {"encoder.seed=-9223372036854775808"}).find("below the minimum"),
+            std::string::npos);
+}
