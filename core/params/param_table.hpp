@@ -14,7 +14,7 @@
 //     }();
 //     return t;
 //   }
-//   PdSettings s = pd_table().read(config_table, "controller");
+//   PdSettings s = pd_table().read(&section, "controller", "pipeline.toml");  // checks, reads
 #pragma once
 
 #include <algorithm>
