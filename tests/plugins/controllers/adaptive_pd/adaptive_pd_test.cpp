@@ -262,24 +262,13 @@ TEST(AdaptivePdGainRange, AutoKpMaxFollowsTheDemonstrationsTimeScale) {
   EXPECT_NEAR(c.gain_range(0.003)->kp_max, 2000.0, 1e-9);
   c.set_time_scale(3.0, 0.01);  // a handwriting stroke at 100 Hz: the same decay per motion
   EXPECT_NEAR(c.gain_range(0.01)->kp_max, 3.6 * 100.0 / 3.0, 1e-9);
-  c.reset(2, 0.01);
-  // At κP_max (L at L_min), one step of Eq. (3) from rest with ẋ̂ = 0 moves the robot by
-  // Δt² κP_max e: a decay rate of κP_max Δt = stiffness_rate / T per second.
-  double x[2] = {0.0, 0.0}, v[2] = {0.0, 0.0}, x_hat[2] = {1.0, 1.0}, v_hat[2] = {0.0, 0.0};
-  double acc[2];
-  const mimic_state now{sizeof(mimic_state), 2, x, v, 0.0};
-  mimic_target target{};
-  target.struct_size = sizeof target;
-  target.dim = 2;
-  target.position = x_hat;
-  target.velocity = v_hat;
-  target.log_likelihood = -10.0;
-  target.log_likelihood_min = -10.0;
-  target.log_likelihood_max = 0.0;
-  target.valid = MIMIC_TARGET_POSITION | MIMIC_TARGET_VELOCITY | MIMIC_TARGET_LOG_LIKELIHOOD;
-  mimic_command cmd{sizeof(mimic_command), 2, acc, 0.0, 0.0};
-  mimic_error err{};
-  ASSERT_EQ(c.step(now, target, 0.01, cmd, err), MIMIC_OK) << err.message;
+  c.reset(3, 0.01);
+  // At L = L_min the stiffness is κP_max: its decay rate κP_max Δt is stiffness_rate / T.
+  Step step;
+  step.target.log_likelihood = step.target.log_likelihood_min;
+  ASSERT_EQ(c.step(step.now, step.target, 0.01, step.command, step.err), MIMIC_OK)
+      << step.err.message;
+  const mimic_command& cmd = step.command;
   EXPECT_NEAR(cmd.kp, 120.0, 1e-9);
   EXPECT_NEAR(cmd.kp * 0.01 * 3.0, 3.6, 1e-9);  // κP Δt T = stiffness_rate
   // A rate of its own; a given number is used as it is, whatever the time scale.
