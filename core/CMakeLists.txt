@@ -18,6 +18,7 @@ endfunction()
 
 # The layers, bottom up: errors; demonstrations as signals (containers, differentiation,
 # resampling); the paper's math (Eigen only: Gaussians, EM, HMM, GMR, DTW, linear systems);
+# robot kinematics (URDF, KDL);
 # data sources (files, the VITE generator, perturbations); evaluation (metrics); the plugin SDK;
 # the host's runtime.
 mimic_core_library(mimic_common DIR common LIBRARIES Eigen3::Eigen)
@@ -25,6 +26,9 @@ mimic_core_library(mimic_common DIR common LIBRARIES Eigen3::Eigen)
 mimic_core_library(mimic_params DIR params LIBRARIES mimic_common tomlplusplus::tomlplusplus)
 mimic_core_library(mimic_signal DIR signal LIBRARIES mimic_common Eigen3::Eigen)
 mimic_core_library(mimic_math DIR math LIBRARIES mimic_common Eigen3::Eigen)
+# Robot kinematics from URDF (KDL, urdfdom): chains, damped least squares, IK refined by Ceres.
+mimic_core_library(mimic_kinematics DIR kinematics
+  LIBRARIES mimic_common Eigen3::Eigen PkgConfig::KDL urdfdom::urdfdom_model Ceres::ceres)
 mimic_core_library(mimic_data DIR data LIBRARIES mimic_signal mimic_math PkgConfig::MATIO)
 mimic_core_library(mimic_eval DIR eval LIBRARIES mimic_data mimic_math)
 # The plugin SDK (installed): the C ABI, errors, demonstrations and the math its headers name;

@@ -1,12 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
 # The layers of core/ (README "Layout"), checked on every test run: a file may include its own
 # layer and the layers below it, never one above. cmake -DSOURCE_DIR=... -P layering.cmake
-set(order common params signal math data eval sdk runtime)
+set(order common params signal math kinematics data eval sdk runtime)
 # What each layer may include besides itself (the C ABI is below everything).
 set(allowed_common "")
 set(allowed_params "common")
 set(allowed_signal "common")
 set(allowed_math "common")
+set(allowed_kinematics "common")
 set(allowed_data "common;signal;math")
 set(allowed_eval "common;signal;math;data")
 set(allowed_sdk "common;params;signal;math")

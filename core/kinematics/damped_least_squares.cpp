@@ -1,0 +1,97 @@
+#include "core/kinematics/damped_least_squares.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/common/error.hpp"
+
+namespace mimic::kinematics {
+
+DampedLeastSquares::DampedLeastSquares(int task_dim, int num_joints, DlsOptions options)
+    : m_(task_dim), n_(num_joints), options_(options) {
+  if (task_dim < 1 || task_dim > 6 || num_joints < 1)
+    throw Error("damped least squares: task dimension " + std::to_string(task_dim) +
+                    " (need 1..6) and " + std::to_string(num_joints) + " joints (need >= 1)",
+                ErrorKind::argument);
+  if (!(options.max_damping >= 0) || !(options.singular_region >= 0) ||
+      !std::isfinite(options.max_damping) || !std::isfinite(options.singular_region))
+    throw Error("damped least squares: max_damping and singular_region must be finite and >= 0",
+                ErrorKind::argument);
+  JJt_.setZero(m_, m_);
+  eig_ = Eigen::SelfAdjointEigenSolver<TaskMatrix>(m_);
+  gains_.setZero(m_);
+  work_m_.setZero(m_);
+  work_m2_.setZero(m_);
+  work_n_.setZero(n_);
+}
+
+bool DampedLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                               const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                               const Eigen::VectorXd* qdot0, Eigen::Ref<Eigen::VectorXd> qdot) {
+  if (J.rows() != m_ || J.cols() != n_ || xdot.size() != m_ || qdot.size() != n_ ||
+      (qdot0 != nullptr && qdot0->size() != n_) || !J.allFinite() || !xdot.allFinite())
+    return false;
+  JJt_.noalias() = J.lazyProduct(J.transpose());  // coefficient-wise: no GEMM blocking buffers
+  eig_.compute(JJt_);                             // eigenvalues σ_i² in increasing order
+  const auto& sigma2 = eig_.eigenvalues();
+  sigma_min_ = std::sqrt(std::max(0.0, sigma2(0)));
+  const double eps = options_.singular_region;
+  const double lambda2 = sigma_min_ >= eps || eps == 0
+                             ? 0.0
+                             : (1.0 - (sigma_min_ / eps) * (sigma_min_ / eps)) *
+                                   options_.max_damping * options_.max_damping;
+  lambda_ = std::sqrt(lambda2);
+  // A direction whose σ² is rounding noise against the largest counts as singular.
+  const double tiny = 1e-14 * std::max(sigma2(m_ - 1), 1e-300);
+  for (Eigen::Index i = 0; i < m_; ++i) {
+    const double d = std::max(0.0, sigma2(i)) + lambda2;
+    gains_(i) = d > tiny ? 1.0 / d : 0.0;
+  }
+  const auto& U = eig_.eigenvectors();
+  // q̇ = Jᵀ U diag(gains) Uᵀ ẋ
+  work_m_.noalias() = U.transpose() * xdot;
+  work_m_.array() *= gains_.array();
+  work_m2_.noalias() = U * work_m_;
+  qdot.noalias() = J.transpose() * work_m2_;
+  if (qdot0 != nullptr) {
+    // (I - J# J) q̇₀ = q̇₀ - Jᵀ U diag(gains) Uᵀ J q̇₀
+    work_m2_.noalias() = J * (*qdot0);
+    work_m_.noalias() = U.transpose() * work_m2_;
+    work_m_.array() *= gains_.array();
+    work_m2_.noalias() = U * work_m_;
+    work_n_ = *qdot0;
+    work_n_.noalias() -= J.transpose() * work_m2_;
+    qdot += work_n_;
+  }
+  return true;
+}
+
+Eigen::VectorXd rest_posture_velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& q_rest,
+                                      double gain) {
+  if (q.size() != q_rest.size())
+    throw Error("rest posture: " + std::to_string(q_rest.size()) + " values for " +
+                    std::to_string(q.size()) + " joints",
+                ErrorKind::argument);
+  return gain * (q_rest - q);
+}
+
+Eigen::VectorXd joint_limit_avoidance_velocity(const Eigen::VectorXd& q,
+                                               const Eigen::VectorXd& lower,
+                                               const Eigen::VectorXd& upper, double gain) {
+  if (lower.size() != q.size() || upper.size() != q.size())
+    throw Error("joint-limit avoidance: limits for " + std::to_string(lower.size()) + " / " +
+                    std::to_string(upper.size()) + " joints, q has " + std::to_string(q.size()),
+                ErrorKind::argument);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(q.size());
+  const double n = static_cast<double>(q.size());
+  for (Eigen::Index j = 0; j < q.size(); ++j) {
+    const double range = upper(j) - lower(j);
+    if (!std::isfinite(range) || !(range > 0)) continue;
+    const double centre = 0.5 * (lower(j) + upper(j));
+    v(j) = -gain * (q(j) - centre) / (n * range * range);  // -gain ∂H/∂q_j
+  }
+  return v;
+}
+
+}  // namespace mimic::kinematics

@@ -1,0 +1,56 @@
+// A robot's kinematic tree read from URDF (the ecosystem's format; configs/robots/*.urdf), on
+// Orocos KDL: the links are frames, the movable joints carry their limits, and any two frames
+// on one branch give a KinematicChain (both iCub arms share the torso of one tree).
+//
+// URDF is parsed by urdfdom and converted to a KDL::Tree here (Debian's kdl_parser would pull
+// in ROS 1): a joint with origin F (xyz, rpy) and axis a (in the child frame) becomes a KDL
+// segment whose joint turns about the axis F.M a through F.p, with tip F, so the child frame is
+// F · Rot(a, q) as URDF defines it. Supported joints: fixed, revolute, continuous, prismatic;
+// floating and planar joints are refused, naming the joint.
+#pragma once
+
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/kinematics/kinematic_chain.hpp"
+
+namespace mimic::kinematics {
+
+class RobotDescription {
+ public:
+  /// Reads and converts a URDF file. Throws mimic::Error naming the file and what is wrong: a
+  /// missing or unreadable file (io), the parser's own message (argument), an unsupported joint
+  /// type or a limit that is not lower <= upper (argument).
+  static RobotDescription from_file(const std::filesystem::path& path);
+  /// The same from URDF text; `origin` names it in errors (a file name, "<string>").
+  static RobotDescription from_xml(const std::string& xml, const std::string& origin);
+
+  RobotDescription(RobotDescription&&) noexcept;
+  RobotDescription& operator=(RobotDescription&&) noexcept;
+  ~RobotDescription();
+
+  const std::string& name() const noexcept;    ///< the <robot name="...">
+  const std::string& origin() const noexcept;  ///< where it was read from
+  const std::string& root() const noexcept;    ///< the root link
+  /// Every link (frame) name, in the order of the file.
+  const std::vector<std::string>& frames() const noexcept;
+  bool has_frame(const std::string& frame) const noexcept;
+  /// Every movable joint, depth first from the root in the order of the file: the robot's joint
+  /// vector. KinematicChain::joint_indices() index into it.
+  const std::vector<JointInfo>& joints() const noexcept;
+
+  /// The chain from `base` to `tip` (tip below base on one branch). Throws mimic::Error
+  /// (argument) naming an unknown frame, or both frames if tip is not below base, and listing
+  /// the frames there are.
+  KinematicChain chain(const std::string& base, const std::string& tip) const;
+
+ private:
+  struct Impl;
+  explicit RobotDescription(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mimic::kinematics
