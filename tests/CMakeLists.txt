@@ -41,7 +41,8 @@ mimic_add_test_dir(mimic_params_tests core/params LIBRARIES mimic_params)
 mimic_add_gtest(mimic_kinematics_tests
   SOURCES core/kinematics/forward_kinematics_test.cpp core/kinematics/jacobian_test.cpp
           core/kinematics/damped_least_squares_test.cpp core/kinematics/inverse_kinematics_test.cpp
-          core/kinematics/robot_description_test.cpp $<TARGET_OBJECTS:mimic_test_alloc>
+          core/kinematics/robot_description_test.cpp core/kinematics/orientation_test.cpp
+          $<TARGET_OBJECTS:mimic_test_alloc>
   LIBRARIES mimic_kinematics)
 mimic_add_test_dir(mimic_signal_tests core/signal LIBRARIES mimic_signal)
 mimic_add_test_dir(mimic_data_tests core/data LIBRARIES mimic_data)
@@ -84,6 +85,10 @@ foreach(dir ${plugin_test_dirs})
     add_dependencies(mimic_${name}_tests mimic)
   endif()
 endforeach()
+# The robot arms' tests compare the plugins with core/kinematics on the same URDF files.
+if(TARGET mimic_arms_tests)
+  target_link_libraries(mimic_arms_tests PRIVATE mimic_kinematics)
+endif()
 
 # End-to-end: the host binary on real pipelines.
 mimic_add_test_dir(mimic_host_tests hosts LIBRARIES mimic_runtime)

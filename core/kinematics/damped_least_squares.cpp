@@ -8,8 +8,11 @@
 
 namespace mimic::kinematics {
 
-DampedLeastSquares::DampedLeastSquares(int task_dim, int num_joints, DlsOptions options)
-    : m_(task_dim), n_(num_joints), options_(options) {
+namespace {
+
+/// The task dimension, once task_dim, num_joints and the options are known to be valid (before
+/// any member sized by it is built).
+int checked_task_dim(int task_dim, int num_joints, const DlsOptions& options) {
   if (task_dim < 1 || task_dim > 6 || num_joints < 1)
     throw Error("damped least squares: task dimension " + std::to_string(task_dim) +
                     " (need 1..6) and " + std::to_string(num_joints) + " joints (need >= 1)",
@@ -18,13 +21,21 @@ DampedLeastSquares::DampedLeastSquares(int task_dim, int num_joints, DlsOptions 
       !std::isfinite(options.max_damping) || !std::isfinite(options.singular_region))
     throw Error("damped least squares: max_damping and singular_region must be finite and >= 0",
                 ErrorKind::argument);
-  JJt_.setZero(m_, m_);
-  eig_ = Eigen::SelfAdjointEigenSolver<TaskMatrix>(m_);
-  gains_.setZero(m_);
-  work_m_.setZero(m_);
-  work_m2_.setZero(m_);
-  work_n_.setZero(n_);
+  return task_dim;
 }
+
+}  // namespace
+
+DampedLeastSquares::DampedLeastSquares(int task_dim, int num_joints, DlsOptions options)
+    : m_(checked_task_dim(task_dim, num_joints, options)),
+      n_(num_joints),
+      options_(options),
+      JJt_(TaskMatrix::Zero(m_, m_)),
+      eig_(m_),
+      gains_(TaskVector::Zero(m_)),
+      work_m_(TaskVector::Zero(m_)),
+      work_m2_(TaskVector::Zero(m_)),
+      work_n_(Eigen::VectorXd::Zero(n_)) {}
 
 bool DampedLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                const Eigen::Ref<const Eigen::VectorXd>& xdot,

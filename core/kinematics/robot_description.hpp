@@ -35,11 +35,11 @@ class RobotDescription {
   const std::string& name() const noexcept;    ///< the <robot name="...">
   const std::string& origin() const noexcept;  ///< where it was read from
   const std::string& root() const noexcept;    ///< the root link
-  /// Every link (frame) name, in the order of the file.
+  /// Every link (frame) name, depth first from the root.
   const std::vector<std::string>& frames() const noexcept;
   bool has_frame(const std::string& frame) const noexcept;
-  /// Every movable joint, depth first from the root in the order of the file: the robot's joint
-  /// vector. KinematicChain::joint_indices() index into it.
+  /// Every movable joint, depth first from the root, the children of a link in urdfdom's order
+  /// (by name): the robot's joint vector. KinematicChain::joint_indices() index into it.
   const std::vector<JointInfo>& joints() const noexcept;
 
   /// The chain from `base` to `tip` (tip below base on one branch). Throws mimic::Error

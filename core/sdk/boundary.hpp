@@ -122,6 +122,9 @@ template <class T>
 struct ExportCommon {
   static inline const char* id = "plugin";
   static inline const char* params = "";
+  /// What the descriptor declares (the class's kProvides and the extensions it derives from),
+  /// which every instance provides unless its configuration narrows it.
+  static inline mimic_capabilities provides = 0;
   static T* self(void* p) {
     if (!p) throw Error("null instance");
     return static_cast<T*>(p);
@@ -145,7 +148,7 @@ struct ExportCommon {
       if (!out || out->struct_size < sizeof(uint32_t)) throw Error("null or unsized argument");
       mimic_capability_set c{};
       c.struct_size = sizeof c;
-      c.provides = declared_provides<T>();
+      c.provides = provides;
       c.needs = declared_needs<T>();
       if constexpr (requires(const T& t) { t.capabilities(c); }) self(p)->capabilities(c);
       copy_sized(out, c);
@@ -153,10 +156,11 @@ struct ExportCommon {
   }
   static mimic_plugin descriptor(mimic_kind kind, const char* plugin_id, const char* version,
                                  const char* summary, const char* params_toml,
-                                 mimic_capabilities provides, mimic_capabilities needs,
+                                 mimic_capabilities provides_mask, mimic_capabilities needs,
                                  const void* api) {
     id = plugin_id;
     params = params_toml ? params_toml : "";
+    provides = provides_mask;
     mimic_plugin d{};
     d.struct_size = sizeof d;
     d.kind = kind;

@@ -1,10 +1,16 @@
 // Writing a robot plugin in C++: derive from mimic::sdk::Robot, give the class a constructor
 // taking `const mimic::sdk::Config&`, and export it with
 //   MIMIC_EXPORT_ROBOT(MyRobot, "my_id", "1.0.0", "summary", kParamsToml)
+// Deriving from RobotKinematics too offers mimic.robot.kinematics/1 (joints, frames,
+// kinematics, command modes) and declares MIMIC_CAP_KINEMATICS.
 #pragma once
+
+#include <cstring>
+#include <type_traits>
 
 #include "core/sdk/boundary.hpp"
 #include "core/sdk/config.hpp"
+#include "mimic/ext/robot_kinematics.h"
 #include "mimic/robot.h"
 
 namespace mimic::sdk {
@@ -23,6 +29,126 @@ class Robot : public PluginBase {
                              mimic_error* err) noexcept = 0;
 };
 
+/// mimic.robot.kinematics/1 (ext/robot_kinematics.h) in C++. The SDK checks null pointers,
+/// struct sizes and that dof equals num_joints() before calling; the [rt] members must not
+/// allocate. Throwing members report their message through the boundary.
+class RobotKinematics {
+ public:
+  virtual ~RobotKinematics() = default;
+  virtual int num_joints() const noexcept = 0;
+  /// Joint `index` in [0, num_joints()); name valid until destroy. Throws out of range.
+  virtual mimic_joint joint(int index) const = 0;
+  virtual int num_frames() const noexcept = 0;
+  /// Frame `index`'s name (valid until destroy), nullptr out of range.
+  virtual const char* frame_name(int index) const noexcept = 0;
+  /// [rt] q: num_joints() values.
+  virtual mimic_status forward_kinematics(const double* q, int frame, mimic_pose& out,
+                                          mimic_error* err) noexcept = 0;
+  /// [rt] jacobian: 6 x num_joints(), column-major.
+  virtual mimic_status jacobian(const double* q, int frame, double* jacobian,
+                                mimic_error* err) noexcept = 0;
+  /// [main] q, seed: num_joints() values (may alias). Throws for a bad frame or target.
+  virtual mimic_ik_result inverse_kinematics(int frame, const mimic_pose& target,
+                                             const double* seed, double* q) = 0;
+  /// [rt] q and (if not null) qd: num_joints() values.
+  virtual mimic_status joint_state(double* q, double* qd, mimic_error* err) const noexcept = 0;
+  /// [rt] twist: 6 values or null.
+  virtual mimic_status task_state(int frame, mimic_pose& pose, double* twist,
+                                  mimic_error* err) noexcept = 0;
+  virtual uint32_t command_modes() const noexcept = 0;
+  /// [main] One MIMIC_COMMAND_* bit; frame for the task-space mode. Throws if refused.
+  virtual void set_command_mode(uint32_t mode, int frame) = 0;
+};
+
+template <class T>
+const void* robot_extension(const char* id) noexcept {
+  if constexpr (std::is_base_of_v<RobotKinematics, T>) {
+    using C = ExportCommon<T>;
+    static const mimic_robot_kinematics table = [] {
+      mimic_robot_kinematics k{};
+      k.struct_size = sizeof k;
+      k.num_joints = [](void* p) -> int32_t { return p ? static_cast<T*>(p)->num_joints() : 0; };
+      k.joint = [](void* p, int32_t index, mimic_joint* out, mimic_error* err) {
+        return guarded(err, C::id, "joint", [&] {
+          if (!p || !out || out->struct_size < sizeof(uint32_t))
+            throw Error("null or unsized argument");
+          T* t = static_cast<T*>(p);
+          if (index < 0 || index >= t->num_joints())
+            throw Error("joint " + std::to_string(index) + " is out of range [0, " +
+                        std::to_string(t->num_joints()) + ")");
+          mimic_joint j = t->joint(index);
+          j.struct_size = sizeof j;
+          copy_sized(out, j);
+        });
+      };
+      k.num_frames = [](void* p) -> int32_t { return p ? static_cast<T*>(p)->num_frames() : 0; };
+      k.frame_name = [](void* p, int32_t index) -> const char* {
+        return p ? static_cast<T*>(p)->frame_name(index) : nullptr;
+      };
+      k.forward_kinematics = [](void* p, const double* q, int32_t dof, int32_t frame,
+                                mimic_pose* out, mimic_error* err) noexcept -> mimic_status {
+        if (!p || !q || !out || out->struct_size < sizeof(mimic_pose))
+          return fail(err, MIMIC_E_ARGUMENT, C::id, "forward_kinematics: null or unsized argument");
+        T* t = static_cast<T*>(p);
+        if (dof != t->num_joints())
+          return fail(err, MIMIC_E_ARGUMENT, C::id, "forward_kinematics: dof differs");
+        return t->forward_kinematics(q, frame, *out, err);
+      };
+      k.jacobian = [](void* p, const double* q, int32_t dof, int32_t frame, double* jacobian,
+                      int32_t rows, int32_t cols, mimic_error* err) noexcept -> mimic_status {
+        if (!p || !q || !jacobian)
+          return fail(err, MIMIC_E_ARGUMENT, C::id, "jacobian: null argument");
+        T* t = static_cast<T*>(p);
+        if (dof != t->num_joints() || rows != 6 || cols != t->num_joints())
+          return fail(err, MIMIC_E_ARGUMENT, C::id,
+                      "jacobian: needs dof = cols = joints, rows = 6");
+        return t->jacobian(q, frame, jacobian, err);
+      };
+      k.inverse_kinematics = [](void* p, int32_t frame, const mimic_pose* target,
+                                const double* seed, double* q, int32_t dof, mimic_ik_result* result,
+                                mimic_error* err) {
+        return guarded(err, C::id, "inverse_kinematics", [&] {
+          if (!p || !target || !seed || !q || !result || target->struct_size < sizeof(mimic_pose) ||
+              result->struct_size < sizeof(uint32_t))
+            throw Error("null or unsized argument");
+          T* t = static_cast<T*>(p);
+          if (dof != t->num_joints()) throw Error("dof differs from the robot's joints");
+          mimic_ik_result r = t->inverse_kinematics(frame, *target, seed, q);
+          r.struct_size = sizeof r;
+          copy_sized(result, r);
+        });
+      };
+      k.joint_state = [](void* p, double* q, double* qd, int32_t dof,
+                         mimic_error* err) noexcept -> mimic_status {
+        if (!p || !q) return fail(err, MIMIC_E_ARGUMENT, C::id, "joint_state: null argument");
+        const T* t = static_cast<const T*>(p);
+        if (dof != t->num_joints())
+          return fail(err, MIMIC_E_ARGUMENT, C::id, "joint_state: dof differs");
+        return t->joint_state(q, qd, err);
+      };
+      k.task_state = [](void* p, int32_t frame, mimic_pose* pose, double* twist,
+                        mimic_error* err) noexcept -> mimic_status {
+        if (!p || !pose || pose->struct_size < sizeof(mimic_pose))
+          return fail(err, MIMIC_E_ARGUMENT, C::id, "task_state: null or unsized argument");
+        return static_cast<T*>(p)->task_state(frame, *pose, twist, err);
+      };
+      k.command_modes = [](void* p) -> uint32_t {
+        return p ? static_cast<T*>(p)->command_modes() : 0u;
+      };
+      k.set_command_mode = [](void* p, uint32_t mode, int32_t frame, mimic_error* err) {
+        return guarded(err, C::id, "set_command_mode", [&] {
+          if (!p) throw Error("null instance");
+          static_cast<T*>(p)->set_command_mode(mode, frame);
+        });
+      };
+      return k;
+    }();
+    if (id && std::strcmp(id, MIMIC_EXT_ROBOT_KINEMATICS) == 0) return &table;
+  }
+  (void)id;
+  return nullptr;
+}
+
 template <class T>
 struct RobotExport : ExportCommon<T> {
   using Common = ExportCommon<T>;
@@ -33,7 +159,7 @@ struct RobotExport : ExportCommon<T> {
       mimic_robot_api a{};
       a.struct_size = sizeof(mimic_robot_api);
       a.destroy = [](void* p) { delete static_cast<T*>(p); };
-      a.get_extension = [](void*, const char*) -> const void* { return nullptr; };
+      a.get_extension = [](void*, const char* id) -> const void* { return robot_extension<T>(id); };
       a.capabilities = &Common::capabilities;
       a.info = [](void* p, mimic_robot_info* info, mimic_error* err) {
         return guarded(err, Common::id, "info", [&] {
@@ -75,8 +201,9 @@ struct RobotExport : ExportCommon<T> {
 
   static Registration registration(const char* id, const char* version, const char* summary,
                                    const char* params_toml) {
+    const mimic_capabilities ext = std::is_base_of_v<RobotKinematics, T> ? MIMIC_CAP_KINEMATICS : 0;
     return {Common::descriptor(MIMIC_KIND_ROBOT, id, version, summary, params_toml,
-                               declared_provides<T>(), declared_needs<T>(), api()),
+                               declared_provides<T>() | ext, declared_needs<T>(), api()),
             [](const mimic_host* host, const char* config, void** out, mimic_error* err) {
               return Common::create("robot", host, config, out, err);
             }};

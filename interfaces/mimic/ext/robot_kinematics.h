@@ -77,8 +77,9 @@ typedef struct mimic_robot_kinematics {
   mimic_status (*jacobian)(void* self, const double* q, int32_t dof, int32_t frame,
                            double* jacobian, int32_t rows, int32_t cols, mimic_error* err);
   /* [main] Joint positions q (dof doubles) that put frame `frame` at `target`, starting from
-   * seed (dof doubles; may alias q). Returns MIMIC_OK with result->status saying how well it
-   * did; an error status only for bad arguments. */
+   * seed (dof doubles; may alias q). An orientation of (0, 0, 0, 0) asks for the position
+   * alone. Returns MIMIC_OK with result->status saying how well it did; an error status only
+   * for bad arguments. */
   mimic_status (*inverse_kinematics)(void* self, int32_t frame, const mimic_pose* target,
                                      const double* seed, double* q, int32_t dof,
                                      mimic_ik_result* result, mimic_error* err);
@@ -93,8 +94,8 @@ typedef struct mimic_robot_kinematics {
   /* [any] The MIMIC_COMMAND_* modes the robot accepts, as bits. */
   uint32_t (*command_modes)(void* self);
   /* [main] Selects the mode of the next reproduction (one bit), and for a task-space mode the
-   * frame it commands; robot.h's dim becomes dof (joint modes) or 6 (task space). Call before
-   * reset. */
+   * frame it commands; robot.h's dim becomes dof (joint modes) or 6 (task space; 3 for a robot
+   * configured to command the position alone). Call before reset. */
   mimic_status (*set_command_mode)(void* self, uint32_t mode, int32_t frame, mimic_error* err);
 } mimic_robot_kinematics;
 

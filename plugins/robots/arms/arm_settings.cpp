@@ -1,0 +1,60 @@
+#include "arm_settings.hpp"
+
+namespace mimic::arms {
+
+const ParamTable<ArmSettings>& table() {
+  static const ParamTable<ArmSettings> t = [] {
+    using S = ArmSettings;
+    ParamTable<S> t;
+    t.text("urdf", &S::urdf, "")
+        .doc(
+            "The robot's URDF file; empty: the description shipped with mimic "
+            "(configs/robots/<robot>.urdf, built into the plugin), whose comments cite the "
+            "published tables it was written from");
+    t.choice("backend", &S::backend, "kinematic", {{"kinematic", Backend::kinematic}})
+        .doc(
+            "kinematic: integrates joint commands, clamps them to the position and velocity "
+            "limits and reports every clamp in the log");
+    t.choice("space", &S::space, "joint", {{"joint", Space::joint}, {"task", Space::task}})
+        .doc(
+            "What the encoder learns and the controller commands. joint: every joint's "
+            "angle (the state is q, q̇; dim = the robot's joints); task: the frame `frame`'s "
+            "position (and orientation), mapped to the joints by damped least squares with a "
+            "null-space term (Sec. V)");
+    t.text("frame", &S::frame, "")
+        .doc(
+            "With space = \"task\": the frame commanded (see the frames in the summary); "
+            "empty: the robot's end effector");
+    t.flag("orientation", &S::orientation, false)
+        .doc(
+            "With space = \"task\": also the frame's orientation, as the paper's "
+            "three-component quaternion (Sec. V; dim 6), or the position alone (dim 3)");
+    t.numbers("rest_posture", &S::rest_posture)
+        .doc(
+            "The rest posture, one angle per joint (rad): where a task-space reproduction's "
+            "inverse kinematics starts and what null_space = \"rest_posture\" pulls toward; "
+            "empty: the middle of every joint's range");
+    t.choice("null_space", &S::null_space, "joint_limits",
+             {{"joint_limits", NullSpace::joint_limits},
+              {"rest_posture", NullSpace::rest_posture},
+              {"none", NullSpace::none}})
+        .doc(
+            "The null-space task of task-space control: away from the joint limits "
+            "(Liégeois), toward rest_posture, or none");
+    t.number("null_space_gain", &S::null_space_gain, 1.0)
+        .min(0)
+        .doc("Gain of the null-space task (1/s)");
+    t.number("max_damping", &S::max_damping, 0.01)
+        .min(0)
+        .doc(
+            "λ_max of damped least squares (m): the damping reached at a singularity, "
+            "λ² = (1 - (σ_min/ε)²) λ_max² below ε = singular_region");
+    t.number("singular_region", &S::singular_region, 0.02)
+        .min(0)
+        .doc("ε (m): damped least squares damps once the smallest singular value is below it");
+    return t;
+  }();
+  return t;
+}
+
+}  // namespace mimic::arms

@@ -1,0 +1,76 @@
+// The library of the paper's robots (issue 12), each a KinematicArm over its URDF:
+//   icub   iCub upper body, torso 3 + two arms of 7 (Sec. IV: the bimanual "8")
+//   wam    Barrett WAM 7-DOF (Sec. V: table-tennis strokes)
+//   hoap3  Fujitsu HOAP-3 upper body, two arms of 4 (Sec. VI: feeding Robota)
+// The sources of every number are cited in configs/robots/<robot>.urdf.
+#include "kinematic_arm.hpp"
+
+extern const char* const mimic_icub_urdf;
+extern const char* const mimic_wam_urdf;
+extern const char* const mimic_hoap3_urdf;
+
+namespace {
+
+using mimic::arms::ArmSpec;
+using mimic::arms::KinematicArm;
+
+const ArmSpec& icub_spec() {
+  static const ArmSpec s{"icub",
+                         mimic_icub_urdf,
+                         "configs/robots/icub.urdf (built in)",
+                         "root_link",
+                         {"r_hand", "l_hand", "chest", "neck_base"}};
+  return s;
+}
+const ArmSpec& wam_spec() {
+  static const ArmSpec s{"wam",
+                         mimic_wam_urdf,
+                         "configs/robots/wam.urdf (built in)",
+                         "wam_base",
+                         {"wam_tool", "wam_link_4"}};
+  return s;
+}
+const ArmSpec& hoap3_spec() {
+  static const ArmSpec s{"hoap3",
+                         mimic_hoap3_urdf,
+                         "configs/robots/hoap3.urdf (built in)",
+                         "body",
+                         {"r_hand", "l_hand", "r_elbow", "l_elbow"}};
+  return s;
+}
+
+// One class per robot: the SDK keeps a plugin's id per class.
+class Icub final : public KinematicArm {
+ public:
+  explicit Icub(const mimic::sdk::Config& c) : KinematicArm(icub_spec(), c) {}
+};
+class Wam final : public KinematicArm {
+ public:
+  explicit Wam(const mimic::sdk::Config& c) : KinematicArm(wam_spec(), c) {}
+};
+class Hoap3 final : public KinematicArm {
+ public:
+  explicit Hoap3(const mimic::sdk::Config& c) : KinematicArm(hoap3_spec(), c) {}
+};
+
+}  // namespace
+
+MIMIC_EXPORT_PLUGINS(
+    MIMIC_ROBOT(Icub, "icub", "1.0.0",
+                "iCub upper body (iKin v1 DH: torso_pitch/roll/yaw + r_ and l_shoulder_pitch, "
+                "shoulder_roll, shoulder_yaw, elbow, wrist_prosup, wrist_pitch, wrist_yaw: 17 "
+                "joints, iKin's limits); frames r_hand, l_hand (iKin's end effectors), chest, "
+                "neck_base; kinematic backend, joint or task space (Sec. IV)",
+                mimic::sdk::params_toml(mimic::arms::table())),
+    MIMIC_ROBOT(Wam, "wam", "1.0.0",
+                "Barrett WAM 7-DOF (Barrett's DH table and joint limits, libbarrett masses: "
+                "base_yaw, shoulder_pitch, shoulder_yaw, elbow, wrist_yaw, wrist_pitch, "
+                "palm_yaw); frames wam_tool (the tool plate, 0.91 m up at q = 0), wam_link_4; "
+                "kinematic backend, joint or task space (Sec. V)",
+                mimic::sdk::params_toml(mimic::arms::table())),
+    MIMIC_ROBOT(Hoap3, "hoap3", "1.0.0",
+                "Fujitsu HOAP-3 upper body (the manual's modified DH and limits: r_ and "
+                "l_shoulder_pitch, shoulder_roll, shoulder_torsion, elbow: 8 joints); frames "
+                "r_hand, l_hand (0.171 m along the forearm, approximate), r_elbow, l_elbow; "
+                "kinematic backend, joint or task space (Sec. VI)",
+                mimic::sdk::params_toml(mimic::arms::table())))

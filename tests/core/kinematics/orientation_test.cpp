@@ -1,0 +1,43 @@
+// The paper's three-component quaternion (Sec. V): round trip, hemisphere, and the rate
+// matrix E(q) against the derivative of a rotation integrated at a known angular velocity.
+#include "core/kinematics/orientation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace mimic::kinematics;
+
+TEST(Orientation, ThreeComponentsReconstructTheRotation) {
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> n(0, 1);
+  for (int k = 0; k < 200; ++k) {
+    Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+    q.normalize();
+    const Eigen::Quaterniond back = quaternion_from_vector(quaternion_vector(q));
+    EXPECT_GE(back.w(), 0.0);
+    EXPECT_NEAR(back.angularDistance(q), 0.0, 1e-7) << k;  // the same rotation
+  }
+  // A vector slightly off the unit ball is a 180° rotation about it.
+  const Eigen::Quaterniond half_turn = quaternion_from_vector(Eigen::Vector3d(0, 0, 1.0 + 1e-9));
+  EXPECT_DOUBLE_EQ(half_turn.w(), 0.0);
+  EXPECT_NEAR(half_turn.z(), 1.0, 1e-12);
+}
+
+TEST(Orientation, RateMatrixMapsTheAngularVelocityToTheVectorsRate) {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> n(0, 1);
+  const double h = 1e-6;
+  for (int k = 0; k < 100; ++k) {
+    Eigen::Quaterniond q(std::abs(n(rng)) + 0.3, n(rng), n(rng), n(rng));
+    q.normalize();
+    const Eigen::Vector3d omega(n(rng), n(rng), n(rng));  // base-frame axes
+    const auto turn = [&](double t) {
+      return Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * t, omega.normalized())) * q;
+    };
+    const Eigen::Vector3d numeric =
+        (quaternion_vector(turn(h)) - quaternion_vector(turn(-h))) / (2 * h);
+    EXPECT_LT((quaternion_vector_rate(q) * omega - numeric).norm(), 1e-7) << k;
+    EXPECT_NEAR(quaternion_vector_rate(q).determinant(), q.w() / 8, 1e-12);
+  }
+}
