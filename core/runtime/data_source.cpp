@@ -41,6 +41,15 @@ DemoSet load_demonstrations(const Pipeline& p) {
     o.seed = d.seed;
     o.dt = d.dt;
     set = generate_vite(o);
+    if (!d.lower.empty()) {  // the unit box onto [lower, upper]
+      const Eigen::Map<const Eigen::VectorXd> lower(d.lower.data(), o.dims);
+      const Eigen::VectorXd scale =
+          Eigen::Map<const Eigen::VectorXd>(d.upper.data(), o.dims) - lower;
+      for (auto& demo : set.demos) {
+        demo.position = (scale.asDiagonal() * demo.position).colwise() + lower;
+        demo.velocity = scale.asDiagonal() * demo.velocity;
+      }
+    }
   } else {
     if (d.path.empty())
       throw Error(p.origin + ": [data] path: source = \"" + d.source_name + "\" needs a file path");

@@ -107,6 +107,25 @@ const ParamTable<DataSettings>& data_table() {
         .doc("vite: standard deviation of the Gaussian noise on the keypoints, per demonstration");
     t.number("seed", &S::seed, 1).min(0).doc("vite: random seed");
     t.number("dt", &S::dt, 0.003).min(1e-9).doc("vite: integration step (s)");
+    t.numbers("lower", &S::lower)
+        .doc(
+            "vite: with upper, the box the generated data are mapped onto, one value per "
+            "dimension: x -> lower + (upper - lower) x for positions, (upper - lower) x for "
+            "velocities (the VITE system is linear, so the result is VITE data in that box: a "
+            "robot's joint ranges, or the space its hand reaches); empty: the unit box");
+    t.numbers("upper", &S::upper).doc("vite: the other corner of that box");
+    t.check([](const S& s, const std::string& section) {
+      if (s.lower.size() != s.upper.size())
+        throw Error(section + ".lower has " + std::to_string(s.lower.size()) + " values and " +
+                    section + ".upper " + std::to_string(s.upper.size()));
+      if (!s.lower.empty() && static_cast<int>(s.lower.size()) != s.dims)
+        throw Error(section + ".lower and .upper have " + std::to_string(s.lower.size()) +
+                    " values but dims = " + std::to_string(s.dims));
+      for (std::size_t d = 0; d < s.lower.size(); ++d)
+        if (!(s.lower[d] < s.upper[d]))
+          throw Error(section + ".lower[" + std::to_string(d) + "] must be below " + section +
+                      ".upper[" + std::to_string(d) + "]");
+    });
     return t;
   }();
   return t;

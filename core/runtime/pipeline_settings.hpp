@@ -36,6 +36,9 @@ struct DataSettings {
   double noise{};
   uint64_t seed{};
   double dt{};
+  /// The box the generated data are mapped onto, x -> lower + (upper - lower) x per dimension
+  /// (empty: the generator's unit box), so a robot's joint ranges or reachable space can hold it.
+  std::vector<double> lower, upper;
 };
 
 /// A start position as given ([reproduction] starts or extra_starts), its dimension checked

@@ -93,11 +93,12 @@ struct EndsOfAttempts {
   double width = 0;
 };
 
-EndsOfAttempts run_and_measure_ends(const std::string& pipeline, const fs::path& out) {
+EndsOfAttempts run_and_measure_ends(const std::string& pipeline, const fs::path& out,
+                                    const std::string& extra = "") {
   const Result r =
       host("run -q " +
            (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines" / (pipeline + ".toml")).string() +
-           " --out " + out.string());
+           " --out " + out.string() + extra);
   EXPECT_EQ(r.code, 0) << r.output;
   EndsOfAttempts e;
   if (r.code != 0) return e;
@@ -134,6 +135,23 @@ TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneRetu
                 e.width);
     fs::remove_all(out);
   }
+}
+
+// Issue 12: the shipped robot pipelines learn a point-to-point skill on each robot, in joint and
+// in task space, and every reproduction from a demonstration's start ends on the demonstrated
+// path (within its width), through the robots' clamps and damped least squares.
+TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTaskSpace) {
+  for (const char* robot : {"wam", "icub", "hoap3"})
+    for (const char* space : {"joint", "task"}) {
+      const std::string name = std::string(robot) + "_" + space;
+      const fs::path out = scratch(name);
+      const EndsOfAttempts e = run_and_measure_ends(name, out, " --set output.plots=false");
+      ASSERT_EQ(e.end.size(), 3u) << name;
+      for (const double d : e.end) EXPECT_LT(d, e.width) << name;
+      std::printf("%s: ends at most %.3g from the path (width %.3g)\n", name.c_str(),
+                  *std::max_element(e.end.begin(), e.end.end()), e.width);
+      fs::remove_all(out);
+    }
 }
 
 TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {

@@ -34,13 +34,17 @@ const ParamTable<ArmSettings>& table() {
             "The rest posture, one angle per joint (rad): where a task-space reproduction's "
             "inverse kinematics starts and what null_space = \"rest_posture\" pulls toward; "
             "empty: the middle of every joint's range");
-    t.choice("null_space", &S::null_space, "joint_limits",
-             {{"joint_limits", NullSpace::joint_limits},
-              {"rest_posture", NullSpace::rest_posture},
+    t.choice("null_space", &S::null_space, "rest_posture",
+             {{"rest_posture", NullSpace::rest_posture},
+              {"joint_limits", NullSpace::joint_limits},
               {"none", NullSpace::none}})
         .doc(
-            "The null-space task of task-space control: away from the joint limits "
-            "(Liégeois), toward rest_posture, or none");
+            "The null-space task of task-space control: toward rest_posture (by default the "
+            "middle of every range, so also away from the limits), down the gradient of "
+            "Liégeois's joint-limit distance, or none. Measured on the shipped task pipelines: "
+            "the same paths on wam and icub; on the 4-joint hoap3 joint_limits (a gradient "
+            "that is weak at gain 1) let the shoulder roll reach its stop for 75 steps, "
+            "rest_posture never");
     t.number("null_space_gain", &S::null_space_gain, 1.0)
         .min(0)
         .doc("Gain of the null-space task (1/s)");

@@ -161,8 +161,7 @@ void KinematicArm::report_clamps() {
       what += (what.empty() ? "" : ", ") + joints[k].name + " held at its velocity limit in " +
               std::to_string(velocity_clamps_[k]) + " steps";
   }
-  if (!what.empty())
-    host().warn(std::string(spec_.id) + ": the last reproduction was clamped: " + what);
+  if (!what.empty()) host().warn("the last reproduction was clamped: " + what);
   std::fill(position_clamps_.begin(), position_clamps_.end(), 0);
   std::fill(velocity_clamps_.begin(), velocity_clamps_.end(), 0);
 }

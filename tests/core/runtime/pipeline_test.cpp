@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "core/runtime/data_source.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "plugins.hpp"
 
@@ -159,5 +160,29 @@ TEST(Pipeline, HugeIntegersAreComparedExactly) {
   EXPECT_NE(m.find("num_states: 9223372036854775807 is above the maximum"), std::string::npos) << m;
   EXPECT_EQ(error_of(kHostOnly, {"encoder.seed=9223372036854775807"}), "");
   EXPECT_NE(error_of(kHostOnly, {"encoder.seed=-9223372036854775808"}).find("below the minimum"),
+            std::string::npos);
+}
+
+// [data] lower/upper map the VITE unit box onto a box (a robot's joint ranges, or the space its
+// hand reaches): positions x -> lower + (upper - lower) x, velocities scaled alike.
+TEST(Pipeline, ViteDataAreMappedOntoTheGivenBox) {
+  const std::string base =
+      "[data]\nsource = \"vite\"\ndims = 2\nseed = 3\n[encoder]\nplugin = \"hmm\"\n"
+      "[controller]\nplugin = \"velocity\"\n[robot]\nplugin = \"point_mass\"\n";
+  const auto unit = mimic::load_demonstrations(resolve_text(base));
+  const auto boxed = mimic::load_demonstrations(
+      resolve_text(base, {"data.lower=[1.0, -2.0]", "data.upper=[3.0, -1.5]"}));
+  ASSERT_EQ(unit.size(), boxed.size());
+  const Eigen::Vector2d lower(1.0, -2.0), scale(2.0, 0.5);
+  for (std::size_t m = 0; m < unit.size(); ++m) {
+    const auto& u = unit.demos[m];
+    const auto& b = boxed.demos[m];
+    EXPECT_LT(((scale.asDiagonal() * u.position).colwise() + lower - b.position).norm(), 1e-12);
+    EXPECT_LT((scale.asDiagonal() * u.velocity - b.velocity).norm(), 1e-12);
+  }
+  EXPECT_NE(error_of(base, {"data.lower=[1.0]", "data.upper=[3.0]"}).find("dims = 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(base, {"data.lower=[1.0, 0.0]"}).find("upper"), std::string::npos);
+  EXPECT_NE(error_of(base, {"data.lower=[1.0, 0.0]", "data.upper=[0.5, 1.0]"}).find("below"),
             std::string::npos);
 }
