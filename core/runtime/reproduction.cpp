@@ -10,6 +10,7 @@
 #include "core/common/error.hpp"
 #include "core/data/perturbation.hpp"
 #include "core/runtime/cancellation.hpp"
+#include "mimic/ext/robot_kinematics.h"
 
 namespace mimic {
 
@@ -73,6 +74,13 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     mimic_error err;
     err.message[0] = '\0';
     std::chrono::steady_clock::duration retrieval{0};
+    // The robot's joints, where it tells them (in task space they are what DLS made of it).
+    const auto* kinematics =
+        static_cast<const mimic_robot_kinematics*>(robot.extension(MIMIC_EXT_ROBOT_KINEMATICS));
+    void* robot_self = const_cast<void*>(robot.instance());
+    const int dof = kinematics ? kinematics->num_joints(robot_self) : 0;
+    Eigen::VectorXd q(std::max(dof, 1));
+    if (dof > 0) out.joints.setConstant(dof, T, kNaN);
 
     for (int64_t k = 0; k < T; ++k) {
       // Ctrl-C stops a long reproduction too (checked between steps, off the plugins' calls).
@@ -90,6 +98,8 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
       out.t(k) = static_cast<double>(k) * o.dt;
       out.position.col(k) = x;
       out.velocity.col(k) = v;
+      if (dof > 0 && kinematics->joint_state(robot_self, q.data(), nullptr, dof, &err) == MIMIC_OK)
+        out.joints.col(k) = q;
 
       target.valid = 0;
       target.num_weights = 0;

@@ -49,7 +49,9 @@ struct Attempt {
   Eigen::VectorXd kp;               ///< T, κP used by the controller (NaN if not meaningful)
   Eigen::VectorXd log_likelihood;   ///< T, L(x) (NaN where the encoder gave none)
   Eigen::MatrixXd weights;          ///< num_weights x T, activation weights h_i
-  double retrieval_seconds = 0.0;   ///< M5: mean time of encoder + controller step
+  /// dof x T, the robot's joint angles (mimic.robot.kinematics/1); empty if it offers none.
+  Eigen::MatrixXd joints;
+  double retrieval_seconds = 0.0;  ///< M5: mean time of encoder + controller step
 };
 
 /// Runs every start. Throws mimic::Error naming the plugin, the attempt and the

@@ -16,7 +16,9 @@
 #include "core/eval/metrics.hpp"
 #include "core/runtime/analyze.hpp"
 #include "core/runtime/data_source.hpp"
+#include "core/runtime/joint_record.hpp"
 #include "core/runtime/plots.hpp"
+#include "core/runtime/robot_joints.hpp"
 
 namespace mimic {
 
@@ -247,6 +249,12 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
           p.origin + "\n\n" + p.to_toml());
   write_csv(out_dir / "demos.csv", demos);
   write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
+  // Where the robot's joints were (robots with mimic.robot.kinematics/1).
+  const std::optional<RobotJoints> joints = robot_joints(robot);
+  const bool joint_record =
+      joints && !result.attempts.empty() &&
+      result.attempts.front().joints.rows() == static_cast<Eigen::Index>(joints->joints.size());
+  if (joint_record) write_joints_csv(out_dir / "joints.csv", result.attempts, *joints);
   if (p.output.save_model) write_file_atomically(out_dir / "model.json", encoder.save());
   const std::string inspect = encoder.inspect();
   write_file_atomically(out_dir / "inspect.json", inspect + "\n");
@@ -277,6 +285,8 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
       spdlog::warn("plots: skipped after an error (check {}'s inspect output): {}", encoder.id(),
                    e.what());
     }
+    if (joint_record)
+      write_joint_plots(out_dir, result.attempts, *joints, p.name + ": " + robot.id());
   }
   if (!states && !unreadable) {
     spdlog::info("stability analysis: skipped ({} offers no {})", encoder.id(),

@@ -11,6 +11,7 @@
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/pipeline_settings.hpp"
 #include "core/runtime/plugin_registry.hpp"
+#include "core/runtime/robot_joints.hpp"
 #include "core/runtime/run.hpp"
 
 extern const char* const mimic_default_pipeline;
@@ -122,6 +123,13 @@ int describe(const std::string& id, const std::vector<fs::path>& dirs) {
         p->summary.c_str(), p->path.string().c_str(), capability_names(p->provides).c_str(),
         capability_names(p->needs).c_str(), kind_name(p->kind).c_str(), p->id.c_str(),
         schema.describe().c_str());
+    // A robot with kinematics: its joints, limits and frames, as its default configuration has
+    // them (the sources are cited in the plugin's summary and description files).
+    if (p->kind == MIMIC_KIND_ROBOT && (p->provides & MIMIC_CAP_KINEMATICS)) {
+      const RobotHandle robot(p, "");
+      if (const auto joints = robot_joints(robot))
+        std::printf("%s\n", describe_robot_joints(*joints).c_str());
+    }
   }
   if (!found)
     throw Error("no plugin or pipeline section '" + id +

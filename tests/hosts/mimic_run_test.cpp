@@ -150,8 +150,33 @@ TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTas
       for (const double d : e.end) EXPECT_LT(d, e.width) << name;
       std::printf("%s: ends at most %.3g from the path (width %.3g)\n", name.c_str(),
                   *std::max_element(e.end.begin(), e.end.end()), e.width);
+      // joints.csv: where the joints were, one named column per joint, every value finite.
+      std::ifstream joints(out / "joints.csv");
+      std::string header, row;
+      ASSERT_TRUE(std::getline(joints, header)) << name << ": no joints.csv";
+      const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+      EXPECT_EQ(columns, 3 + (std::string(robot) == "wam" ? 7
+                              : robot[0] == 'i'           ? 17
+                                                          : 8))
+          << header;
+      int rows = 0;
+      while (std::getline(joints, row)) {
+        ++rows;
+        EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns - 1);
+        EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
+      }
+      EXPECT_GT(rows, 300) << name;
       fs::remove_all(out);
     }
+}
+
+// `mimic describe <robot>` lists the joints with their limits and the frames (issue 12).
+TEST(MimicRun, DescribeARobotListsItsJointsLimitsAndFrames) {
+  const Result r = host("describe wam");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("elbow"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("-0.9"), std::string::npos) << r.output;  // Barrett's Table 6
+  EXPECT_NE(r.output.find("frames: wam_tool"), std::string::npos) << r.output;
 }
 
 TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
