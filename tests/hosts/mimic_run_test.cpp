@@ -138,36 +138,36 @@ TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneRetu
 }
 
 // Issue 12: the shipped robot pipelines learn a point-to-point skill on each robot, in joint and
-// in task space, and every reproduction from a demonstration's start ends on the demonstrated
-// path (within its width), through the robots' clamps and damped least squares.
+// in task space (the WAM also with the tool's orientation), and every reproduction from a
+// demonstration's start ends on the demonstrated path (within its width), through the robots'
+// clamps and damped least squares.
 TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTaskSpace) {
-  for (const char* robot : {"wam", "icub", "hoap3"})
-    for (const char* space : {"joint", "task"}) {
-      const std::string name = std::string(robot) + "_" + space;
-      const fs::path out = scratch(name);
-      const EndsOfAttempts e = run_and_measure_ends(name, out, " --set output.plots=false");
-      ASSERT_EQ(e.end.size(), 3u) << name;
-      for (const double d : e.end) EXPECT_LT(d, e.width) << name;
-      std::printf("%s: ends at most %.3g from the path (width %.3g)\n", name.c_str(),
-                  *std::max_element(e.end.begin(), e.end.end()), e.width);
-      // joints.csv: where the joints were, one named column per joint, every value finite.
-      std::ifstream joints(out / "joints.csv");
-      std::string header, row;
-      ASSERT_TRUE(std::getline(joints, header)) << name << ": no joints.csv";
-      const auto columns = std::count(header.begin(), header.end(), ',') + 1;
-      EXPECT_EQ(columns, 3 + (std::string(robot) == "wam" ? 7
-                              : robot[0] == 'i'           ? 17
-                                                          : 8))
-          << header;
-      int rows = 0;
-      while (std::getline(joints, row)) {
-        ++rows;
-        EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns - 1);
-        EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
-      }
-      EXPECT_GT(rows, 300) << name;
-      fs::remove_all(out);
+  const std::pair<const char*, int> pipelines[] = {
+      {"wam_joint", 7},  {"wam_task", 7},    {"wam_task_pose", 7}, {"icub_joint", 17},
+      {"icub_task", 17}, {"hoap3_joint", 8}, {"hoap3_task", 8}};
+  for (const auto& [pipeline, dof] : pipelines) {
+    const std::string name = pipeline;
+    const fs::path out = scratch(name);
+    const EndsOfAttempts e = run_and_measure_ends(name, out, " --set output.plots=false");
+    ASSERT_EQ(e.end.size(), 3u) << name;
+    for (const double d : e.end) EXPECT_LT(d, e.width) << name;
+    std::printf("%s: ends at most %.3g from the path (width %.3g)\n", name.c_str(),
+                *std::max_element(e.end.begin(), e.end.end()), e.width);
+    // joints.csv: where the joints were, one named column per joint, every value finite.
+    std::ifstream joints(out / "joints.csv");
+    std::string header, row;
+    ASSERT_TRUE(std::getline(joints, header)) << name << ": no joints.csv";
+    const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+    EXPECT_EQ(columns, 3 + dof) << header;
+    int rows = 0;
+    while (std::getline(joints, row)) {
+      ++rows;
+      EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns - 1);
+      EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
     }
+    EXPECT_GT(rows, 300) << name;
+    fs::remove_all(out);
+  }
 }
 
 // `mimic describe <robot>` lists the joints with their limits and the frames (issue 12).
@@ -369,9 +369,9 @@ TEST(MimicRun, AFixtureEncoderGetsStabilityAndAFieldPlotFromItsExtensionsAlone) 
   const fs::path out = scratch("extensions");
   const std::string dir = std::string(MIMIC_FIXTURE_DIR) + "/linear_system";
   fs::create_directories(out);
-  std::ofstream(out / "linear.toml")
-      << "[data]\nsource = \"vite\"\ndims = 2\n[encoder]\nplugin = \"linear_system\"\nrate = 2.5\n"
-         "[controller]\nplugin = \"fixed_gains\"\nkp = 40.0\n";
+  std::ofstream(out / "linear.toml") << "[data]\nsource = \"vite\"\ndims = 2\n[encoder]\nplugin "
+                                        "= \"linear_system\"\nrate = 2.5\n"
+                                        "[controller]\nplugin = \"fixed_gains\"\nkp = 40.0\n";
   const Result r = host("run -q --plugin-dir " + dir + " --out " + (out / "run").string() + " " +
                         (out / "linear.toml").string());
   ASSERT_EQ(r.code, 0) << r.output;
