@@ -11,6 +11,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # Robot kinematics: Orocos KDL (chains, forward kinematics, Jacobians) and urdfdom (URDF).
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 find_package(urdfdom REQUIRED)
+# The robots' simulated backend. Debian's mujoco::mujoco target names /usr/include/libqhull_r,
+# which only libqhull-dev creates; the library and its header are all mimic needs.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_library(mimic_mujoco INTERFACE)
+target_include_directories(mimic_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mimic_mujoco INTERFACE ${MUJOCO_LIBRARY})
 if(MIMIC_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -85,9 +85,12 @@ foreach(dir ${plugin_test_dirs})
     add_dependencies(mimic_${name}_tests mimic)
   endif()
 endforeach()
-# The robot arms' tests compare the plugins with core/kinematics on the same URDF files.
+# The robot arms' tests compare the plugins with core/kinematics on the same URDF files, and
+# MuJoCo's kinematics (the backend's simulation class, compiled in) with KDL's.
 if(TARGET mimic_arms_tests)
-  target_link_libraries(mimic_arms_tests PRIVATE mimic_kinematics)
+  target_sources(mimic_arms_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/robots/arms/mujoco_simulation.cpp)
+  target_include_directories(mimic_arms_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/robots/arms)
+  target_link_libraries(mimic_arms_tests PRIVATE mimic_kinematics mimic_mujoco)
 endif()
 
 # End-to-end: the host binary on real pipelines.

@@ -34,6 +34,12 @@ IkRefinement refine_ik(const KinematicChain& chain, const IkTarget& target,
   const int m = target.orientation ? 6 : 3;
   Eigen::VectorXd q = out.result.q;
   out.initial_residual = ik_error(chain, target, q).norm();
+  if (!std::isfinite(out.initial_residual)) {  // nothing to refine (and Ceres would log it)
+    out.final_residual = out.initial_residual;
+    out.ceres_status = "NOT_RUN";
+    out.result.status = "not refined: the error at the start is not finite";
+    return out;
+  }
 
   auto* cost = new ceres::DynamicNumericDiffCostFunction<TaskError, ceres::CENTRAL>(
       new TaskError{&chain, &target, Eigen::VectorXd(n)});

@@ -76,6 +76,12 @@ KDL::RigidBodyInertia to_kdl(const urdf::Inertial* inertial) {
 }
 
 KDL::Joint to_kdl(const urdf::Joint& j, const KDL::Frame& F, const std::string& where) {
+  const double axis = std::sqrt(j.axis.x * j.axis.x + j.axis.y * j.axis.y + j.axis.z * j.axis.z);
+  const bool one_axis = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS ||
+                        j.type == urdf::Joint::PRISMATIC;
+  if (one_axis && !(axis > 1e-12 && std::isfinite(axis)))
+    throw Error(where + ": joint '" + j.name + "' has no axis (<axis xyz> is zero or not finite)",
+                ErrorKind::argument);
   switch (j.type) {
     case urdf::Joint::FIXED:
       return KDL::Joint(j.name, KDL::Joint::Fixed);
@@ -99,6 +105,10 @@ JointLimits limits_of(const urdf::Joint& j, const std::string& where) {
       l.lower = j.limits->lower;
       l.upper = j.limits->upper;
     }
+    // URDF requires velocity and effort; 0 is read as "not given" (unbounded), below 0 is wrong.
+    if (j.limits->velocity < 0 || j.limits->effort < 0)
+      throw Error(where + ": joint '" + j.name + "': <limit> velocity and effort must be >= 0",
+                  ErrorKind::argument);
     if (j.limits->velocity > 0) l.velocity = j.limits->velocity;
     if (j.limits->effort > 0) l.effort = j.limits->effort;
   } else if (j.type != urdf::Joint::CONTINUOUS) {
@@ -118,6 +128,11 @@ void add_children(const urdf::Link& link, Tree& impl, const std::string& where) 
   for (const auto& child : link.child_links) {
     const urdf::Joint& j = *child->parent_joint;
     const KDL::Frame F = to_kdl(j.parent_to_joint_origin_transform);
+    // Every product of the kinematics stays finite only for finite, physical offsets.
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(F.p(k)) <= 1e6))
+        throw Error(where + ": joint '" + j.name + "': <origin xyz> is not finite or beyond 1e6 m",
+                    ErrorKind::argument);
     const KDL::Segment segment(child->name, to_kdl(j, F, where), F, to_kdl(child->inertial.get()));
     if (!impl.tree.addSegment(segment, link.name))
       throw Error(

@@ -10,12 +10,32 @@ namespace mimic {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+/// A gnuplot single-quoted string's content: quotes doubled, no line breaks.
+std::string gnuplot_text(const std::string& s) {
+  std::string q;
+  for (const char c : s)
+    q += c == '\'' ? std::string("''") : c == '\n' || c == '\r' ? " " : std::string(1, c);
+  return q;
+}
+
+}  // namespace
+
 void write_joints_csv(const fs::path& path, const std::vector<Attempt>& attempts,
                       const RobotJoints& joints) {
   write_file_atomically(path, [&](std::ostream& out) {
     out.precision(17);
     out << "attempt,step,t";
-    for (const auto& j : joints.joints) out << ',' << j.name;
+    for (const auto& j : joints.joints) out << ',' << csv_field(j.name);
     out << '\n';
     for (std::size_t a = 0; a < attempts.size(); ++a) {
       const Attempt& at = attempts[a];
@@ -54,12 +74,12 @@ void write_joint_plots(const fs::path& run_dir, const std::vector<Attempt>& atte
   gp << "# Each joint's angle over time (one line per attempt) against its limits (dashed).\n"
      << "set terminal pngcairo size " << 300 * cols << ',' << 220 * rows + 60
      << " noenhanced font ',9'\nset output 'joints.png.tmp'\n"
-     << "set multiplot layout " << rows << ',' << cols << " title \"" << title
-     << ": joints against their limits (dashed), one line per attempt\"\n"
+     << "set multiplot layout " << rows << ',' << cols << " title '" << gnuplot_text(title)
+     << ": joints against their limits (dashed), one line per attempt'\n"
      << "set grid\nset key off\nset xlabel 't (s)'\n";
   for (int j = 0; j < n; ++j) {
     const RobotJoint& J = joints.joints[static_cast<std::size_t>(j)];
-    gp << "set title '" << J.name << " (rad)'\n";
+    gp << "set title '" << gnuplot_text(J.name) << " (rad)'\n";
     gp << "plot for [a=0:" << std::max<std::size_t>(attempts.size(), 1) - 1
        << "] 'joints.dat' index a using 1:" << j + 2 << " with lines lw 1.5";
     if (std::isfinite(J.position_min))

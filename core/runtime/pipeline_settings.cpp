@@ -109,10 +109,12 @@ const ParamTable<DataSettings>& data_table() {
     t.number("dt", &S::dt, 0.003).min(1e-9).doc("vite: integration step (s)");
     t.numbers("lower", &S::lower)
         .doc(
-            "vite: with upper, the box the generated data are mapped onto, one value per "
+            "vite: with upper, the box the generator's unit box is mapped onto, one value per "
             "dimension: x -> lower + (upper - lower) x for positions, (upper - lower) x for "
-            "velocities (the VITE system is linear, so the result is VITE data in that box: a "
-            "robot's joint ranges, or the space its hand reaches); empty: the unit box");
+            "velocities (the VITE system is linear, so the result is VITE data over that box: "
+            "a robot's joint ranges, or the space its hand reaches; the keypoints' noise takes "
+            "the data out of the box by about noise times its size, so leave that margin to a "
+            "robot's limits); empty: the unit box");
     t.numbers("upper", &S::upper).doc("vite: the other corner of that box");
     t.check([](const S& s, const std::string& section) {
       if (s.lower.size() != s.upper.size())

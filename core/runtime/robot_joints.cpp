@@ -40,12 +40,12 @@ std::string describe_robot_joints(const RobotJoints& r) {
                   ", the order of a joint-space state; angles in rad, velocities in rad/s, "
                   "efforts in N m):\n";
   char line[256];
-  std::snprintf(line, sizeof line, "  %3s  %-20s %10s %10s %10s %10s\n", "#", "name", "min", "max",
+  std::snprintf(line, sizeof line, "  %3s  %-20s %12s %12s %10s %10s\n", "#", "name", "min", "max",
                 "velocity", "effort");
   s += line;
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const RobotJoint& J = r.joints[j];
-    std::snprintf(line, sizeof line, "  %3zu  %-20s %10.4g %10.4g %10.4g %10.4g\n", j + 1,
+    std::snprintf(line, sizeof line, "  %3zu  %-20s %12.7g %12.7g %10.4g %10.4g\n", j + 1,
                   J.name.c_str(), J.position_min, J.position_max, J.velocity_max, J.effort_max);
     s += line;
   }

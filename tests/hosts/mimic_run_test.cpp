@@ -138,36 +138,39 @@ TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneRetu
 }
 
 // Issue 12: the shipped robot pipelines learn a point-to-point skill on each robot, in joint and
-// in task space (the WAM also with the tool's orientation), and every reproduction from a
+// in task space (the WAM also with the tool's orientation), in both backends (kinematic, and
+// simulated in MuJoCo under computed torque), and every reproduction from a
 // demonstration's start ends on the demonstrated path (within its width), through the robots'
 // clamps and damped least squares.
 TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTaskSpace) {
   const std::pair<const char*, int> pipelines[] = {
       {"wam_joint", 7},  {"wam_task", 7},    {"wam_task_pose", 7}, {"icub_joint", 17},
       {"icub_task", 17}, {"hoap3_joint", 8}, {"hoap3_task", 8}};
-  for (const auto& [pipeline, dof] : pipelines) {
-    const std::string name = pipeline;
-    const fs::path out = scratch(name);
-    const EndsOfAttempts e = run_and_measure_ends(name, out, " --set output.plots=false");
-    ASSERT_EQ(e.end.size(), 3u) << name;
-    for (const double d : e.end) EXPECT_LT(d, e.width) << name;
-    std::printf("%s: ends at most %.3g from the path (width %.3g)\n", name.c_str(),
-                *std::max_element(e.end.begin(), e.end.end()), e.width);
-    // joints.csv: where the joints were, one named column per joint, every value finite.
-    std::ifstream joints(out / "joints.csv");
-    std::string header, row;
-    ASSERT_TRUE(std::getline(joints, header)) << name << ": no joints.csv";
-    const auto columns = std::count(header.begin(), header.end(), ',') + 1;
-    EXPECT_EQ(columns, 3 + dof) << header;
-    int rows = 0;
-    while (std::getline(joints, row)) {
-      ++rows;
-      EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns - 1);
-      EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
+  for (const auto& [pipeline, dof] : pipelines)
+    for (const char* backend : {"kinematic", "mujoco"}) {
+      const std::string name = std::string(pipeline) + " (" + backend + ")";
+      const fs::path out = scratch(std::string(pipeline) + "_" + backend);
+      const EndsOfAttempts e = run_and_measure_ends(
+          pipeline, out, std::string(" --set output.plots=false --set robot.backend=") + backend);
+      ASSERT_EQ(e.end.size(), 3u) << name;
+      for (const double d : e.end) EXPECT_LT(d, e.width) << name;
+      std::printf("%s: ends at most %.3g from the path (width %.3g)\n", name.c_str(),
+                  *std::max_element(e.end.begin(), e.end.end()), e.width);
+      // joints.csv: where the joints were, one named column per joint, every value finite.
+      std::ifstream joints(out / "joints.csv");
+      std::string header, row;
+      ASSERT_TRUE(std::getline(joints, header)) << name << ": no joints.csv";
+      const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+      EXPECT_EQ(columns, 3 + dof) << header;
+      int rows = 0;
+      while (std::getline(joints, row)) {
+        ++rows;
+        EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns - 1);
+        EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
+      }
+      EXPECT_GT(rows, 300) << name;
+      fs::remove_all(out);
     }
-    EXPECT_GT(rows, 300) << name;
-    fs::remove_all(out);
-  }
 }
 
 // `mimic describe <robot>` lists the joints with their limits and the frames (issue 12).

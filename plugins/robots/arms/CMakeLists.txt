@@ -11,5 +11,6 @@ foreach(robot icub wam hoap3)
     COMMENT "Embedding configs/robots/${robot}.urdf")
   list(APPEND embedded ${out})
 endforeach()
-mimic_add_plugin(arms KIND robot SOURCES arms.cpp arm_settings.cpp kinematic_arm.cpp ${embedded}
-  LIBRARIES mimic_sdk mimic_kinematics)
+mimic_add_plugin(arms KIND robot
+  SOURCES arms.cpp arm_settings.cpp kinematic_arm.cpp mujoco_simulation.cpp ${embedded}
+  LIBRARIES mimic_sdk mimic_kinematics mimic_mujoco)

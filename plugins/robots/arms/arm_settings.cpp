@@ -8,13 +8,16 @@ const ParamTable<ArmSettings>& table() {
     ParamTable<S> t;
     t.text("urdf", &S::urdf, "")
         .doc(
-            "The robot's URDF file; empty: the description shipped with mimic "
-            "(configs/robots/<robot>.urdf, built into the plugin), whose comments cite the "
-            "published tables it was written from");
-    t.choice("backend", &S::backend, "kinematic", {{"kinematic", Backend::kinematic}})
+            "The robot's URDF file (a relative path is taken from the working directory); "
+            "empty: the description shipped with mimic (configs/robots/<robot>.urdf, built "
+            "into the plugin), whose comments cite the published tables it was written from");
+    t.choice("backend", &S::backend, "kinematic",
+             {{"kinematic", Backend::kinematic}, {"mujoco", Backend::mujoco}})
         .doc(
-            "kinematic: integrates joint commands, clamps them to the position and velocity "
-            "limits and reports every clamp in the log");
+            "kinematic: integrates the joint commands, clamped to the position and velocity "
+            "limits; mujoco: MuJoCo 2.2.2 simulates the robot's dynamics with gravity from the "
+            "same URDF, the commanded joint accelerations tracked by computed torque (MuJoCo's "
+            "inverse dynamics) within the effort limits. Every clamp is reported in the log");
     t.choice("space", &S::space, "joint", {{"joint", Space::joint}, {"task", Space::task}})
         .doc(
             "What the encoder learns and the controller commands. joint: every joint's "

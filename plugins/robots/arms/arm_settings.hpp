@@ -9,7 +9,7 @@
 
 namespace mimic::arms {
 
-enum class Backend { kinematic };
+enum class Backend { kinematic, mujoco };
 enum class Space { joint, task };
 /// The null-space task of task-space control (Sec. V): toward the rest posture, away from the
 /// joint limits, or none.

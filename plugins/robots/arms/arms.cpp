@@ -57,7 +57,7 @@ class Hoap3 final : public KinematicArm {
 
 MIMIC_EXPORT_PLUGINS(
     MIMIC_ROBOT(Icub, "icub", "1.0.0",
-                "iCub upper body (iKin v1 DH: torso_pitch/roll/yaw + r_ and l_shoulder_pitch, "
+                "iCub upper body (iKin v1 DH: torso_pitch/roll/yaw + l_ and r_shoulder_pitch, "
                 "shoulder_roll, shoulder_yaw, elbow, wrist_prosup, wrist_pitch, wrist_yaw: 17 "
                 "joints, iKin's limits); frames r_hand, l_hand (iKin's end effectors), chest, "
                 "neck_base; kinematic backend, joint or task space (Sec. IV)",
@@ -69,7 +69,7 @@ MIMIC_EXPORT_PLUGINS(
                 "kinematic backend, joint or task space (Sec. V)",
                 mimic::sdk::params_toml(mimic::arms::table())),
     MIMIC_ROBOT(Hoap3, "hoap3", "1.0.0",
-                "Fujitsu HOAP-3 upper body (the manual's modified DH and limits: r_ and "
+                "Fujitsu HOAP-3 upper body (the manual's modified DH and limits: l_ and "
                 "l_shoulder_pitch, shoulder_roll, shoulder_torsion, elbow: 8 joints); frames "
                 "r_hand, l_hand (0.171 m along the forearm, approximate), r_elbow, l_elbow; "
                 "kinematic backend, joint or task space (Sec. VI)",

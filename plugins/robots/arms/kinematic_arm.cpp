@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "core/common/error.hpp"
@@ -20,6 +22,14 @@ std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw Error(path + ": could not be read");
+  return text.str();
 }
 
 void write_pose(const Eigen::Isometry3d& T, mimic_pose& out) noexcept {
@@ -55,6 +65,12 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
       throw Error("robot.rest_posture has " + std::to_string(settings_.rest_posture.size()) +
                   " angles, robot '" + spec.id + "' has " + std::to_string(dof_) + " joints");
     rest_ = Eigen::Map<const Eigen::VectorXd>(settings_.rest_posture.data(), dof_);
+    for (int j = 0; j < dof_; ++j)
+      if (!(rest_(j) >= lower_(j) && rest_(j) <= upper_(j)))
+        throw Error("robot.rest_posture[" + std::to_string(j) + "] = " + std::to_string(rest_(j)) +
+                    " puts joint '" + robot_->joints()[static_cast<std::size_t>(j)].name +
+                    "' outside its limits [" + std::to_string(lower_(j)) + ", " +
+                    std::to_string(upper_(j)) + "]");
   } else {
     rest_ =
         (0.5 * (lower_ + upper_)).unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
@@ -75,6 +91,9 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
                 "'");
   for (const auto& n : names) {
     Frame f{n, robot_->chain(spec.base, n), {}, {}};
+    if (f.chain.num_joints() == 0 && n == settings_.frame)
+      throw Error("robot.frame = \"" + n + "\": no joint moves it (it is the base '" + spec.base +
+                  "' or fixed to it); name a frame down an arm");
     f.q.setZero(f.chain.num_joints());
     f.J.setZero(6, f.chain.num_joints());
     frames_.push_back(std::move(f));
@@ -91,8 +110,23 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
   q_ = rest_;
   qd_.setZero(dof_);
   q_pred_.setZero(dof_);
+  qd_next_.setZero(dof_);
+  qdd_.setZero(dof_);
   position_clamps_.assign(static_cast<std::size_t>(dof_), 0);
   velocity_clamps_.assign(static_cast<std::size_t>(dof_), 0);
+  effort_clamps_.assign(static_cast<std::size_t>(dof_), 0);
+  if (settings_.backend == Backend::mujoco) {
+    std::vector<std::string> joint_names, frame_names;
+    Eigen::VectorXd effort(dof_);
+    for (int j = 0; j < dof_; ++j) {
+      joint_names.push_back(robot_->joints()[static_cast<std::size_t>(j)].name);
+      effort(j) = robot_->joints()[static_cast<std::size_t>(j)].limits.effort;
+    }
+    for (const auto& f : frames_) frame_names.push_back(f.name);
+    simulation_ = std::make_unique<MujocoSimulation>(
+        settings_.urdf.empty() ? std::string(spec.urdf) : read_text(settings_.urdf),
+        robot_->origin(), joint_names, frame_names, effort);
+  }
 }
 
 KinematicArm::~KinematicArm() {
@@ -160,16 +194,20 @@ void KinematicArm::report_clamps() {
     if (velocity_clamps_[k] > 0)
       what += (what.empty() ? "" : ", ") + joints[k].name + " held at its velocity limit in " +
               std::to_string(velocity_clamps_[k]) + " steps";
+    if (effort_clamps_[k] > 0)
+      what += (what.empty() ? "" : ", ") + joints[k].name + " held at its effort limit in " +
+              std::to_string(effort_clamps_[k]) + " steps";
   }
   if (!what.empty()) host().warn("the last reproduction was clamped: " + what);
   std::fill(position_clamps_.begin(), position_clamps_.end(), 0);
   std::fill(velocity_clamps_.begin(), velocity_clamps_.end(), 0);
+  std::fill(effort_clamps_.begin(), effort_clamps_.end(), 0);
 }
 
 void KinematicArm::reset(const mimic_state& start) {
   if (start.dim != dim())
-    throw Error("reset: the start has " + std::to_string(start.dim) + " values but robot '" +
-                spec_.id + "' in " +
+    throw Error("the start has " + std::to_string(start.dim) + " values but robot '" + spec_.id +
+                "' in " +
                 (mode_ == MIMIC_COMMAND_TASK_ACCELERATION
                      ? "task space has " + std::to_string(task_dim()) + " (frame " +
                            frames_[static_cast<std::size_t>(task_frame_)].name +
@@ -177,17 +215,23 @@ void KinematicArm::reset(const mimic_state& start) {
                      : "joint space has " + std::to_string(dof_) + " joints"));
   for (int k = 0; k < start.dim; ++k)
     if (!std::isfinite(start.position[k]) || (start.velocity && !std::isfinite(start.velocity[k])))
-      throw Error("reset: the start state is not finite");
+      throw Error("the start state is not finite");
   report_clamps();
+  if (!said_ignored_ && mode_ == MIMIC_COMMAND_JOINT_ACCELERATION &&
+      (!settings_.frame.empty() || settings_.orientation)) {
+    host().warn(
+        "robot.frame and robot.orientation apply to space = \"task\"; in joint space "
+        "they are ignored");
+    said_ignored_ = true;
+  }
   Eigen::VectorXd q = rest_, qd = Eigen::VectorXd::Zero(dof_);
   if (mode_ == MIMIC_COMMAND_JOINT_ACCELERATION) {
     for (int j = 0; j < dof_; ++j) {
       q(j) = start.position[j];
       if (q(j) < lower_(j) || q(j) > upper_(j))
-        throw Error("reset: the start puts joint '" +
-                    robot_->joints()[static_cast<std::size_t>(j)].name + "' at " +
-                    std::to_string(q(j)) + ", outside its limits [" + std::to_string(lower_(j)) +
-                    ", " + std::to_string(upper_(j)) + "]");
+        throw Error("the start puts joint '" + robot_->joints()[static_cast<std::size_t>(j)].name +
+                    "' at " + std::to_string(q(j)) + ", outside its limits [" +
+                    std::to_string(lower_(j)) + ", " + std::to_string(upper_(j)) + "]");
       if (start.velocity) qd(j) = start.velocity[j];
     }
   } else {
@@ -202,10 +246,12 @@ void KinematicArm::reset(const mimic_state& start) {
     const auto ik = kinematics::solve_position_ik(f.chain, target, f.q);
     const auto refined = kinematics::refine_ik(f.chain, target, ik.q);
     const auto& r = refined.result;
-    if (r.position_error > 1e-4 || r.orientation_error > 1e-3)
-      throw Error("reset: frame '" + f.name + "' of robot '" + spec_.id +
-                  "' cannot reach the start: " + std::to_string(r.position_error) + " m (and " +
-                  std::to_string(r.orientation_error) + " rad) away at best (" + r.status + ")");
+    if (!(r.position_error <= 1e-4) || !(r.orientation_error <= 1e-3))
+      throw Error("frame '" + f.name + "' of robot '" + spec_.id +
+                  "' cannot reach the start: it stays " + std::to_string(r.position_error) + " m" +
+                  (settings_.orientation ? " and " + std::to_string(r.orientation_error) + " rad"
+                                         : std::string()) +
+                  " away at best");
     const auto& idx = f.chain.joint_indices();
     for (std::size_t k = 0; k < idx.size(); ++k) q(idx[k]) = r.q(static_cast<Eigen::Index>(k));
     if (start.velocity) {  // the start's rate, resolved once as apply() resolves commands
@@ -230,6 +276,7 @@ void KinematicArm::reset(const mimic_state& start) {
   }
   q_ = q;
   qd_ = qd.cwiseMax(-velocity_max_).cwiseMin(velocity_max_);
+  if (simulation_) simulation_->reset(q_, qd_);
   t_ = 0;
   started_ = true;
   update_task_state();
@@ -258,8 +305,10 @@ mimic_status KinematicArm::apply(const double* a, int d, double dt, mimic_error*
   for (int k = 0; k < d; ++k)
     if (!std::isfinite(a[k]))
       return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: command is not finite");
+  // The joint velocity at the end of the step, q̇_d.
+  qd_next_ = qd_;
   if (mode_ == MIMIC_COMMAND_JOINT_ACCELERATION) {
-    for (int j = 0; j < dof_; ++j) qd_(j) += a[j] * dt;  // q̇ <- q̇ + q̈ Δt
+    for (int j = 0; j < dof_; ++j) qd_next_(j) += a[j] * dt;  // q̇ <- q̇ + q̈ Δt
   } else {
     Frame& f = frames_[static_cast<std::size_t>(task_frame_)];
     // The state's rate is measured at the end of the step, so the rate asked for is resolved
@@ -299,14 +348,28 @@ mimic_status KinematicArm::apply(const double* a, int d, double dt, mimic_error*
                      settings_.null_space == NullSpace::none ? nullptr : &qd0_chain_, qd_chain_))
       return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: the Jacobian is not finite");
     for (std::size_t k = 0; k < idx.size(); ++k)
-      qd_(idx[k]) = qd_chain_(static_cast<Eigen::Index>(k));
+      qd_next_(idx[k]) = qd_chain_(static_cast<Eigen::Index>(k));
+  }
+  for (int j = 0; j < dof_; ++j)
+    if (std::abs(qd_next_(j)) > velocity_max_(j)) {
+      qd_next_(j) = std::clamp(qd_next_(j), -velocity_max_(j), velocity_max_(j));
+      ++velocity_clamps_[static_cast<std::size_t>(j)];
+    }
+  if (!qd_next_.allFinite())
+    return fail(err, MIMIC_E_NUMERIC, spec_.id,
+                "apply: the joint velocities became non-finite (check the gains and the URDF)");
+  if (simulation_) {  // MuJoCo: q̈_d = (q̇_d - q̇) / Δt, tracked by computed torque
+    qdd_ = (qd_next_ - qd_) / dt;
+    simulation_->step(qdd_, dt, q_, qd_, effort_clamps_);
+    t_ += dt;
+    update_task_state();
+    if (!q_.allFinite() || !qd_.allFinite())
+      return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: MuJoCo's state became non-finite");
+    return MIMIC_OK;
   }
   for (int j = 0; j < dof_; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    if (std::abs(qd_(j)) > velocity_max_(j)) {
-      qd_(j) = std::clamp(qd_(j), -velocity_max_(j), velocity_max_(j));
-      ++velocity_clamps_[k];
-    }
+    qd_(j) = qd_next_(j);
     q_(j) += qd_(j) * dt;  // q <- q + q̇ Δt (semi-implicit)
     if (q_(j) < lower_(j)) {
       q_(j) = lower_(j);

@@ -16,6 +16,10 @@
 // gives (ẏ = [J_v q̇; E(q) J_ω q̇]): near a singularity or a limit the frame lags the command
 // rather than the joints running away.
 //
+// With backend = "mujoco" the step is simulated instead (mujoco_simulation.hpp): the joint
+// velocity the command asks for, clamped to the velocity limits, becomes the acceleration
+// q̈_d = (q̇_d - q̇) / Δt that computed-torque control tracks in MuJoCo.
+//
 // Every clamp is counted per joint and reported in the log when the next reproduction starts
 // or the robot is released. Nothing in read_state, apply or the [rt] kinematics allocates.
 #pragma once
@@ -30,6 +34,7 @@
 #include "core/kinematics/damped_least_squares.hpp"
 #include "core/kinematics/robot_description.hpp"
 #include "core/sdk/robot.hpp"
+#include "mujoco_simulation.hpp"
 
 namespace mimic::arms {
 
@@ -96,6 +101,7 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   uint32_t mode_ = MIMIC_COMMAND_JOINT_ACCELERATION;
   int task_frame_ = 0;
   bool started_ = false;
+  bool said_ignored_ = false;  ///< the warning about task-space keys in joint space, once
 
   // The state.
   Eigen::VectorXd q_, qd_;
@@ -108,8 +114,12 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   Eigen::VectorXd twist_, qd_chain_, qd0_chain_;
   Eigen::VectorXd q_pred_;  ///< q + q̇ Δt, where the step's rate is measured
 
+  // The joint velocity a step asks for, and the acceleration that gives it (mujoco).
+  Eigen::VectorXd qd_next_, qdd_;
+  std::unique_ptr<MujocoSimulation> simulation_;  ///< backend = "mujoco"
+
   // Clamps of the current reproduction, per joint.
-  std::vector<long long> position_clamps_, velocity_clamps_;
+  std::vector<long long> position_clamps_, velocity_clamps_, effort_clamps_;
 };
 
 }  // namespace mimic::arms

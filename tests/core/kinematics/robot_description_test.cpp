@@ -79,6 +79,19 @@ TEST(RobotDescription, BrokenFilesGiveTheParsersReasonWithTheFileName) {
     <limit lower="1" upper="-1" effort="1" velocity="1"/></joint></robot>)");
   EXPECT_NE(inverted.find("elbow"), std::string::npos) << inverted;
   EXPECT_NE(inverted.find("above upper"), std::string::npos) << inverted;
+  // A revolute joint without an axis, an absurd origin, a negative velocity limit.
+  const std::string no_axis = error_of(R"(<robot name="r"><link name="a"/><link name="b"/>
+    <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/>
+    <limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)");
+  EXPECT_NE(no_axis.find("no axis"), std::string::npos) << no_axis;
+  const std::string far = error_of(R"(<robot name="r"><link name="a"/><link name="b"/>
+    <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/>
+    <origin xyz="1e308 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)");
+  EXPECT_NE(far.find("1e6 m"), std::string::npos) << far;
+  const std::string slow = error_of(R"(<robot name="r"><link name="a"/><link name="b"/>
+    <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/>
+    <limit lower="0" upper="1" effort="1" velocity="-3"/></joint></robot>)");
+  EXPECT_NE(slow.find(">= 0"), std::string::npos) << slow;
   // A floating joint.
   const std::string floating = error_of(R"(<robot name="r"><link name="a"/><link name="b"/>
     <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)");

@@ -259,6 +259,10 @@ TEST(Arms, BadConfigurationsAndStartsAreClearErrors) {
   const std::string rest = error_of("hoap3", "rest_posture = [0.0, 0.0]");
   EXPECT_NE(rest.find("8 joints"), std::string::npos) << rest;
   EXPECT_NE(error_of("wam", "backend = \"gazebo\"").find("backend"), std::string::npos);
+  const std::string outside = error_of("wam", "rest_posture = [0, 0, 0, 5.0, 0, 0, 0]");
+  EXPECT_NE(outside.find("'elbow' outside its limits"), std::string::npos) << outside;
+  const std::string base = error_of("wam", "space = \"task\"\nframe = \"wam_base\"");
+  EXPECT_NE(base.find("no joint moves it"), std::string::npos) << base;
 
   auto joint = make("wam");
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
