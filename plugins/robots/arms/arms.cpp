@@ -39,19 +39,15 @@ const ArmSpec& hoap3_spec() {
   return s;
 }
 
-// One class per robot: the SDK keeps a plugin's id per class.
-class Icub final : public KinematicArm {
+// One class per robot (the SDK keeps a plugin's id per class), made by one template.
+template <const ArmSpec& (*Spec)()>
+class Arm final : public KinematicArm {
  public:
-  explicit Icub(const mimic::sdk::Config& c) : KinematicArm(icub_spec(), c) {}
+  explicit Arm(const mimic::sdk::Config& c) : KinematicArm(Spec(), c) {}
 };
-class Wam final : public KinematicArm {
- public:
-  explicit Wam(const mimic::sdk::Config& c) : KinematicArm(wam_spec(), c) {}
-};
-class Hoap3 final : public KinematicArm {
- public:
-  explicit Hoap3(const mimic::sdk::Config& c) : KinematicArm(hoap3_spec(), c) {}
-};
+using Icub = Arm<&icub_spec>;
+using Wam = Arm<&wam_spec>;
+using Hoap3 = Arm<&hoap3_spec>;
 
 }  // namespace
 

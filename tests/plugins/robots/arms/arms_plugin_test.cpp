@@ -215,11 +215,13 @@ TEST(Arms, KinematicsExtensionAgreesWithTheUrdfAndSolvesIk) {
   EXPECT_GT(result.position_residual, 2.0);
 }
 
+// In both backends: MuJoCo's mj_inverse and mj_step work in the arena mj_makeData allocated.
 TEST(Arms, ApplyAndTheRealTimeKinematicsAllocateNothing) {
   if (!mimic::test::allocation_counting_available())
     GTEST_SKIP() << "allocation counting is off in sanitizer builds";
   for (const std::string config :
-       {"", "space = \"task\"", "space = \"task\"\norientation = true"}) {
+       {"", "space = \"task\"", "space = \"task\"\norientation = true", "backend = \"mujoco\"",
+        "backend = \"mujoco\"\nspace = \"task\""}) {
     auto r = make("wam", config);
     const int dim = r.info().dim;
     Eigen::VectorXd start(dim);

@@ -1,7 +1,7 @@
 // The arms' MuJoCo backend (backend = "mujoco"): computed-torque control holds a posture under
 // gravity and tracks commanded joint accelerations as the kinematic backend integrates them,
-// its torques respect the effort limits, MuJoCo's kinematics of the shipped URDF agree with
-// core/kinematics (KDL), and a simulated step allocates nothing.
+// its torques respect the effort limits, and MuJoCo's kinematics of the shipped URDF agree with
+// core/kinematics (KDL). (A simulated step allocates nothing: arms_plugin_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,6 @@
 #include <random>
 #include <sstream>
 
-#include "allocation_counter.hpp"
 #include "core/kinematics/robot_description.hpp"
 #include "core/runtime/handles.hpp"
 #include "log_capture.hpp"
@@ -142,27 +141,5 @@ TEST(MujocoBackend, MujocosKinematicsOfTheShippedUrdfAgreeWithKdl) {
             << robot << " " << frames[f];
       }
     }
-  }
-}
-
-TEST(MujocoBackend, ASimulatedStepAllocatesNothing) {
-  if (!mimic::test::allocation_counting_available())
-    GTEST_SKIP() << "allocation counting is off in sanitizer builds";
-  for (const std::string config :
-       {"backend = \"mujoco\"", "backend = \"mujoco\"\nspace = \"task\""}) {
-    auto r = make("wam", config);
-    const int dim = r.info().dim;
-    Eigen::VectorXd start(dim);
-    if (dim == 7)
-      start.setConstant(0.2);
-    else
-      start = Eigen::Vector3d(0.3, 0.2, 0.6);
-    r.reset(start, Eigen::VectorXd());
-    std::vector<double> a(static_cast<std::size_t>(dim), 0.1);
-    mimic_error err{};
-    r.apply(a.data(), dim, 0.002, err);  // warm up
-    mimic::test::AllocationCounter counter;
-    for (int s = 0; s < 100; ++s) r.apply(a.data(), dim, 0.002, err);
-    EXPECT_EQ(counter.count(), 0) << config;
   }
 }
