@@ -31,12 +31,17 @@ mimic_add_test_dir(mimic_math_tests core/math LIBRARIES mimic_math)
 # into this binary (not linked from mimic_math) with a force-included header that defines
 # EIGEN_RUNTIME_NO_MALLOC and a counting eigen_assert in every translation unit, so the guard
 # is live inside the library code too, and even under NDEBUG (core/math/nomalloc/eigen_guard.hpp).
-file(GLOB mimic_math_nomalloc_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/math/*.cpp)
-mimic_add_gtest(mimic_math_nomalloc_tests
-  SOURCES core/math/nomalloc/nomalloc_test.cpp ${mimic_math_nomalloc_sources}
-  LIBRARIES mimic_common)
-target_compile_options(mimic_math_nomalloc_tests PRIVATE
-  "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/core/math/nomalloc/eigen_guard.hpp")
+# Not in the sanitizer build: it proves an allocation property the Release build already
+# proves on the same code, while mimic_math_tests runs that code under ASan + UBSan; compiling
+# core/math a second time there cost CI about two minutes.
+if(NOT MIMIC_SANITIZE)
+  file(GLOB mimic_math_nomalloc_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/math/*.cpp)
+  mimic_add_gtest(mimic_math_nomalloc_tests
+    SOURCES core/math/nomalloc/nomalloc_test.cpp ${mimic_math_nomalloc_sources}
+    LIBRARIES mimic_common)
+  target_compile_options(mimic_math_nomalloc_tests PRIVATE
+    "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/core/math/nomalloc/eigen_guard.hpp")
+endif()
 mimic_add_test_dir(mimic_params_tests core/params LIBRARIES mimic_params)
 mimic_add_gtest(mimic_kinematics_tests
   SOURCES core/kinematics/forward_kinematics_test.cpp core/kinematics/jacobian_test.cpp
