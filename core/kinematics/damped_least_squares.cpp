@@ -78,31 +78,29 @@ bool DampedLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
   return true;
 }
 
-Eigen::VectorXd rest_posture_velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& q_rest,
-                                      double gain) {
-  if (q.size() != q_rest.size())
-    throw Error("rest posture: " + std::to_string(q_rest.size()) + " values for " +
-                    std::to_string(q.size()) + " joints",
-                ErrorKind::argument);
-  return gain * (q_rest - q);
+bool rest_posture_velocity(const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& q_rest, double gain,
+                           Eigen::Ref<Eigen::VectorXd> qdot0) noexcept {
+  if (q_rest.size() != q.size() || qdot0.size() != q.size()) return false;
+  qdot0.noalias() = gain * (q_rest - q);
+  return true;
 }
 
-Eigen::VectorXd joint_limit_avoidance_velocity(const Eigen::VectorXd& q,
-                                               const Eigen::VectorXd& lower,
-                                               const Eigen::VectorXd& upper, double gain) {
-  if (lower.size() != q.size() || upper.size() != q.size())
-    throw Error("joint-limit avoidance: limits for " + std::to_string(lower.size()) + " / " +
-                    std::to_string(upper.size()) + " joints, q has " + std::to_string(q.size()),
-                ErrorKind::argument);
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(q.size());
+bool joint_limit_avoidance_velocity(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& lower,
+                                    const Eigen::Ref<const Eigen::VectorXd>& upper, double gain,
+                                    Eigen::Ref<Eigen::VectorXd> qdot0) noexcept {
+  if (lower.size() != q.size() || upper.size() != q.size() || qdot0.size() != q.size())
+    return false;
   const double n = static_cast<double>(q.size());
   for (Eigen::Index j = 0; j < q.size(); ++j) {
     const double range = upper(j) - lower(j);
-    if (!std::isfinite(range) || !(range > 0)) continue;
     const double centre = 0.5 * (lower(j) + upper(j));
-    v(j) = -gain * (q(j) - centre) / (n * range * range);  // -gain ∂H/∂q_j
+    qdot0(j) = std::isfinite(range) && range > 0
+                   ? -gain * (q(j) - centre) / (n * range * range)  // -gain ∂H/∂q_j
+                   : 0.0;
   }
-  return v;
+  return true;
 }
 
 }  // namespace mimic::kinematics

@@ -51,8 +51,6 @@ class DampedLeastSquares {
 
   double damping() const noexcept { return lambda_; }                ///< λ of the last solve
   double min_singular_value() const noexcept { return sigma_min_; }  ///< σ_min of the last solve
-  int task_dim() const noexcept { return m_; }
-  int num_joints() const noexcept { return n_; }
 
  private:
   int m_, n_;
@@ -69,15 +67,19 @@ class DampedLeastSquares {
   double lambda_ = 0, sigma_min_ = 0;
 };
 
-/// Null-space task toward a rest posture: q̇₀ = gain (q_rest - q).
-Eigen::VectorXd rest_posture_velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& q_rest,
-                                      double gain);
+/// Null-space task toward a rest posture into qdot0: q̇₀ = gain (q_rest - q). Returns false
+/// (qdot0 untouched) unless all three have one size. No allocation.
+bool rest_posture_velocity(const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& q_rest, double gain,
+                           Eigen::Ref<Eigen::VectorXd> qdot0) noexcept;
 
-/// Null-space task away from the joint limits (Liégeois 1977): q̇₀ = -gain ∂H/∂q with
+/// Null-space task away from the joint limits (Liégeois 1977) into qdot0: q̇₀ = -gain ∂H/∂q with
 /// H(q) = 1/(2n) Σ_j ((q_j - c_j) / (u_j - l_j))², c_j the middle of [l_j, u_j]; joints without
-/// finite limits are left alone.
-Eigen::VectorXd joint_limit_avoidance_velocity(const Eigen::VectorXd& q,
-                                               const Eigen::VectorXd& lower,
-                                               const Eigen::VectorXd& upper, double gain);
+/// finite limits are left alone (q̇₀_j = 0). Returns false (qdot0 untouched) unless all have one
+/// size. No allocation.
+bool joint_limit_avoidance_velocity(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& lower,
+                                    const Eigen::Ref<const Eigen::VectorXd>& upper, double gain,
+                                    Eigen::Ref<Eigen::VectorXd> qdot0) noexcept;
 
 }  // namespace mimic::kinematics

@@ -32,6 +32,7 @@ struct JointLimits {
 struct JointInfo {
   std::string name;
   JointLimits limits;
+  std::string child;  ///< the link it moves, whose origin lies on the joint's axis
 };
 
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;

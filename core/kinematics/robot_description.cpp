@@ -142,7 +142,7 @@ void add_children(const urdf::Link& link, Tree& impl, const std::string& where) 
     impl.parent[child->name] = link.name;
     if (j.type != urdf::Joint::FIXED) {
       impl.joint_index[j.name] = static_cast<int>(impl.joints.size());
-      impl.joints.push_back({j.name, limits_of(j, where)});
+      impl.joints.push_back({j.name, limits_of(j, where), child->name});
     }
     add_children(*child, impl, where);
   }
@@ -201,6 +201,13 @@ bool RobotDescription::has_frame(const std::string& frame) const noexcept {
   return std::find(impl_->frames.begin(), impl_->frames.end(), frame) != impl_->frames.end();
 }
 
+bool RobotDescription::is_below(const std::string& base, const std::string& tip) const noexcept {
+  if (!has_frame(base) || !has_frame(tip)) return false;
+  std::string up = tip;
+  while (up != base && impl_->parent.count(up)) up = impl_->parent.at(up);
+  return up == base;
+}
+
 KinematicChain RobotDescription::chain(const std::string& base, const std::string& tip) const {
   for (const std::string* f : {&base, &tip})
     if (!has_frame(*f))
@@ -208,9 +215,7 @@ KinematicChain RobotDescription::chain(const std::string& base, const std::strin
                       "' (frames: " + frame_list(impl_->frames) + ")",
                   ErrorKind::argument);
   // A chain goes down the tree only (KDL would also build one that runs up, then down).
-  std::string up = tip;
-  while (up != base && impl_->parent.count(up)) up = impl_->parent.at(up);
-  if (up != base)
+  if (!is_below(base, tip))
     throw Error(impl_->origin + ": frame '" + tip + "' is not below '" + base + "' in robot '" +
                     impl_->name +
                     "' (a chain runs from a frame down to a "

@@ -38,6 +38,8 @@ class RobotDescription {
   /// Every link (frame) name, depth first from the root.
   const std::vector<std::string>& frames() const noexcept;
   bool has_frame(const std::string& frame) const noexcept;
+  /// Whether `tip` is `base` or in its subtree (both frames of the robot).
+  bool is_below(const std::string& base, const std::string& tip) const noexcept;
   /// Every movable joint, depth first from the root, the children of a link in urdfdom's order
   /// (by name): the robot's joint vector. KinematicChain::joint_indices() index into it.
   const std::vector<JointInfo>& joints() const noexcept;

@@ -58,6 +58,10 @@ class RobotKinematics {
   virtual uint32_t command_modes() const noexcept = 0;
   /// [main] One MIMIC_COMMAND_* bit; frame for the task-space mode. Throws if refused.
   virtual void set_command_mode(uint32_t mode, int frame) = 0;
+  /// The mode of the next reproduction; frame: the frame it commands in task space, else -1.
+  virtual uint32_t command_mode(int& frame) const noexcept = 0;
+  /// The frame `index` hangs from (-1: the base; index is in range), for the stick figure.
+  virtual int frame_parent(int index) const noexcept = 0;
 };
 
 template <class T>
@@ -140,6 +144,17 @@ const void* robot_extension(const char* id) noexcept {
           if (!p) throw Error("null instance");
           static_cast<T*>(p)->set_command_mode(mode, frame);
         });
+      };
+      k.command_mode = [](void* p, int32_t* frame) -> uint32_t {
+        int f = -1;
+        const uint32_t mode = p ? static_cast<const T*>(p)->command_mode(f) : 0u;
+        if (frame) *frame = f;
+        return mode;
+      };
+      k.frame_parent = [](void* p, int32_t index) -> int32_t {
+        const T* t = static_cast<const T*>(p);
+        if (!t || index < 0 || index >= t->num_frames()) return -2;
+        return t->frame_parent(index);
       };
       return k;
     }();

@@ -41,7 +41,7 @@ extern "C" {
 
 /* A host refuses a plugin of another major version; minors only append. */
 #define MIMIC_ABI_MAJOR 2u
-#define MIMIC_ABI_MINOR 0u
+#define MIMIC_ABI_MINOR 1u
 
 /* Status codes returned by every fallible ABI function. */
 typedef int32_t mimic_status;

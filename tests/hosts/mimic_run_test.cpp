@@ -21,6 +21,7 @@
 
 #include "core/data/csv_loader.hpp"
 #include "demo_path.hpp"
+#include "mimic/abi.h"
 
 namespace fs = std::filesystem;
 
@@ -179,7 +180,9 @@ TEST(MimicRun, DescribeARobotListsItsJointsLimitsAndFrames) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("elbow"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("-0.9"), std::string::npos) << r.output;  // Barrett's Table 6
-  EXPECT_NE(r.output.find("frames: wam_tool"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  wam_tool <- wam_palm_yaw_joint\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  wam_base_yaw_joint <- base\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("commands: joint space"), std::string::npos) << r.output;
 }
 
 TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
@@ -424,7 +427,10 @@ TEST(MimicRun, AMissingCapabilityIsRefusedBeforeAnyDataIsRead) {
 TEST(MimicVersion, PrintsTheHostAndAbiVersions) {
   const Result r = host("--version");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("plugin ABI 2.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("plugin ABI " + std::to_string(MIMIC_ABI_MAJOR) + "." +
+                          std::to_string(MIMIC_ABI_MINOR)),
+            std::string::npos)
+      << r.output;
 }
 
 // Checks before work: a start of another dimension than the data's is refused before the fit.

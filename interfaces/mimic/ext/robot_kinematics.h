@@ -97,6 +97,18 @@ typedef struct mimic_robot_kinematics {
    * frame it commands; robot.h's dim becomes dof (joint modes) or 6 (task space; 3 for a robot
    * configured to command the position alone). Call before reset. */
   mimic_status (*set_command_mode)(void* self, uint32_t mode, int32_t frame, mimic_error* err);
+
+  /* ABI 2.1: a host reads the members below only when struct_size covers them and they are
+   * not NULL (a 2.0 plugin's table ends at set_command_mode). */
+
+  /* [any] The mode of the next reproduction (one MIMIC_COMMAND_* bit), and into *frame (when
+   * not NULL) the frame it commands in a task-space mode, -1 in a joint mode: what a host
+   * converts demonstrations to (joint angles, or that frame's pose). */
+  uint32_t (*command_mode)(void* self, int32_t* frame);
+  /* [any] The frame `index` hangs from in the kinematic tree, for drawing the robot as a stick
+   * figure: another frame's index, or -1 for the base (whose origin is (0, 0, 0)); -2 out of
+   * range. A robot lists, besides its end effectors, a frame at each joint for this. */
+  int32_t (*frame_parent)(void* self, int32_t index);
 } mimic_robot_kinematics;
 
 #ifdef __cplusplus

@@ -89,14 +89,41 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
   if (!robot_->has_frame(spec.base))
     throw Error(robot_->origin() + ": robot '" + spec.id + "' needs the base frame '" + spec.base +
                 "'");
-  for (const auto& n : names) {
-    Frame f{n, robot_->chain(spec.base, n), {}, {}};
+  // Frames at the joints, for drawing the robot (frame_parent): the link each joint moves,
+  // where it lies below the base.
+  for (const auto& j : joints)
+    if (std::find(names.begin(), names.end(), j.child) == names.end() &&
+        robot_->is_below(spec.base, j.child))
+      names.push_back(j.child);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& n = names[i];
+    Frame f{n, robot_->chain(spec.base, n), {}, {}, {}, -1};
     if (f.chain.num_joints() == 0 && n == settings_.frame)
       throw Error("robot.frame = \"" + n + "\": no joint moves it (it is the base '" + spec.base +
                   "' or fixed to it); name a frame down an arm");
     f.q.setZero(f.chain.num_joints());
     f.J.setZero(6, f.chain.num_joints());
+    f.rest.resize(f.chain.num_joints());
+    gather(f, rest_);
+    f.rest = f.q;
     frames_.push_back(std::move(f));
+  }
+  // Each frame hangs from the frame of the last joint before it on its chain (that joint's
+  // own frame for an end effector), or from the base.
+  std::vector<int> frame_of_joint(static_cast<std::size_t>(dof_), -1);
+  for (std::size_t i = 0; i < frames_.size(); ++i)
+    for (int j = 0; j < dof_; ++j)
+      if (joints[static_cast<std::size_t>(j)].child == frames_[i].name)
+        frame_of_joint[static_cast<std::size_t>(j)] = static_cast<int>(i);
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    const auto& idx = frames_[i].chain.joint_indices();
+    for (auto k = idx.rbegin(); k != idx.rend(); ++k) {
+      const int f = frame_of_joint[static_cast<std::size_t>(*k)];
+      if (f >= 0 && f != static_cast<int>(i)) {
+        frames_[i].parent = f;
+        break;
+      }
+    }
   }
   if (settings_.space == Space::task) {
     if (frames_.empty())
@@ -143,6 +170,18 @@ int KinematicArm::frame_index(const std::string& name) const {
   for (const auto& f : frames_) names.push_back(f.name);
   throw Error("robot '" + std::string(spec_.id) + "' has no frame '" + name +
               "' (named frames: " + joined(names) + ")");
+}
+
+bool KinematicArm::resolve_rate(Frame& f, const double* rate, const Eigen::VectorXd* qd0) noexcept {
+  f.chain.jacobian(f.q, f.J);
+  for (int k = 0; k < 3; ++k) twist_(k) = rate[k];
+  if (settings_.orientation) {
+    const Eigen::Quaterniond rotation(f.chain.forward(f.q).linear());
+    const Eigen::Vector3d vdot(rate[3], rate[4], rate[5]);
+    twist_.tail<3>() = kinematics::quaternion_vector_rate(rotation).inverse() * vdot;  // E⁻¹ v̇
+  }
+  J_task_ = f.J.topRows(task_dim());
+  return dls_->solve(J_task_, twist_, qd0, qd_chain_);
 }
 
 mimic_robot_info KinematicArm::info() const {
@@ -254,22 +293,9 @@ void KinematicArm::reset(const mimic_state& start) {
                   " away at best");
     const auto& idx = f.chain.joint_indices();
     for (std::size_t k = 0; k < idx.size(); ++k) q(idx[k]) = r.q(static_cast<Eigen::Index>(k));
-    if (start.velocity) {  // the start's rate, resolved once as apply() resolves commands
-      q_ = q;
-      qd_.setZero();
-      for (int k = 0; k < task_dim(); ++k) yd_(k) = 0;
-      Eigen::VectorXd a(task_dim());
-      for (int k = 0; k < task_dim(); ++k) a(k) = start.velocity[k];
-      // ẏ_d = 0 + a · 1 s: the same resolution as apply with dt = 1, without integrating.
-      gather(f, q_);
-      f.chain.jacobian(f.q, f.J);
-      twist_.head<3>() = a.head<3>();
-      if (settings_.orientation) {
-        const Eigen::Quaterniond rotation(f.chain.forward(f.q).linear());
-        twist_.tail<3>() = kinematics::quaternion_vector_rate(rotation).inverse() * a.tail<3>();
-      }
-      J_task_ = f.J.topRows(task_dim());
-      if (dls_->solve(J_task_, twist_, nullptr, qd_chain_))
+    if (start.velocity) {  // the start's rate, resolved as apply() resolves a rate
+      gather(f, q);
+      if (resolve_rate(f, start.velocity, nullptr))
         for (std::size_t k = 0; k < idx.size(); ++k)
           qd(idx[k]) = qd_chain_(static_cast<Eigen::Index>(k));
     }
@@ -311,42 +337,24 @@ mimic_status KinematicArm::apply(const double* a, int d, double dt, mimic_error*
     for (int j = 0; j < dof_; ++j) qd_next_(j) += a[j] * dt;  // q̇ <- q̇ + q̈ Δt
   } else {
     Frame& f = frames_[static_cast<std::size_t>(task_frame_)];
+    // The null-space task q̇₀ on the chain's joints, at the current posture.
+    gather(f, q_);
+    const double g = settings_.null_space_gain;
+    if (settings_.null_space == NullSpace::rest_posture)
+      kinematics::rest_posture_velocity(f.q, f.rest, g, qd0_chain_);
+    else if (settings_.null_space == NullSpace::joint_limits)
+      kinematics::joint_limit_avoidance_velocity(f.q, f.chain.lower_limits(),
+                                                 f.chain.upper_limits(), g, qd0_chain_);
     // The state's rate is measured at the end of the step, so the rate asked for is resolved
     // with the Jacobian there (at q + q̇ Δt): with J(q) it would miss J̇ q̇ Δt every step, the
     // centripetal term of ẍ = J q̈ + J̇ q̇, and the hand would drift off the commanded line.
     q_pred_.noalias() = q_ + qd_ * dt;
     gather(f, q_pred_);
-    f.chain.jacobian(f.q, f.J);
-    // The rate the command asks for, ẏ_d = ẏ + ÿ Δt, as a twist.
-    for (int k = 0; k < 3; ++k) twist_(k) = yd_(k) + a[k] * dt;
-    if (settings_.orientation) {
-      const Eigen::Quaterniond rotation(f.chain.forward(f.q).linear());
-      Eigen::Vector3d vdot;
-      for (int k = 0; k < 3; ++k) vdot(k) = yd_(3 + k) + a[3 + k] * dt;
-      twist_.tail<3>() =
-          kinematics::quaternion_vector_rate(rotation).inverse() * vdot;  // ω = E⁻¹ v̇
-    }
-    J_task_ = f.J.topRows(task_dim());
-    // The null-space task q̇₀ on the chain's joints.
-    const auto& idx = f.chain.joint_indices();
-    const double g = settings_.null_space_gain;
-    const double n = static_cast<double>(idx.size());
-    for (std::size_t k = 0; k < idx.size(); ++k) {
-      const int j = idx[k];
-      const auto e = static_cast<Eigen::Index>(k);
-      double v = 0;
-      if (settings_.null_space == NullSpace::rest_posture) {
-        v = g * (rest_(j) - q_(j));
-      } else if (settings_.null_space == NullSpace::joint_limits) {
-        const double range = upper_(j) - lower_(j);
-        if (std::isfinite(range) && range > 0)  // -g ∂H/∂q, H = 1/(2n) Σ ((q - c) / range)²
-          v = -g * (q_(j) - 0.5 * (lower_(j) + upper_(j))) / (n * range * range);
-      }
-      qd0_chain_(e) = v;
-    }
-    if (!dls_->solve(J_task_, twist_,
-                     settings_.null_space == NullSpace::none ? nullptr : &qd0_chain_, qd_chain_))
+    for (int k = 0; k < task_dim(); ++k) rate_(k) = yd_(k) + a[k] * dt;  // ẏ_d = ẏ + ÿ Δt
+    if (!resolve_rate(f, rate_.data(),
+                      settings_.null_space == NullSpace::none ? nullptr : &qd0_chain_))
       return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: the Jacobian is not finite");
+    const auto& idx = f.chain.joint_indices();
     for (std::size_t k = 0; k < idx.size(); ++k)
       qd_next_(idx[k]) = qd_chain_(static_cast<Eigen::Index>(k));
   }
@@ -505,6 +513,7 @@ void KinematicArm::set_command_mode(uint32_t mode, int frame) {
         task_dim(), n, kinematics::DlsOptions{settings_.max_damping, settings_.singular_region});
     J_task_.setZero(task_dim(), n);
     twist_.setZero(task_dim());
+    rate_.setZero(task_dim());
     qd_chain_.setZero(n);
     qd0_chain_.setZero(n);
     task_frame_ = frame;
@@ -513,6 +522,15 @@ void KinematicArm::set_command_mode(uint32_t mode, int frame) {
   y_.setZero(task_dim());
   yd_.setZero(task_dim());
   started_ = false;
+}
+
+uint32_t KinematicArm::command_mode(int& frame) const noexcept {
+  frame = mode_ == MIMIC_COMMAND_TASK_ACCELERATION ? task_frame_ : -1;
+  return mode_;
+}
+
+int KinematicArm::frame_parent(int index) const noexcept {
+  return frames_[static_cast<std::size_t>(index)].parent;
 }
 
 }  // namespace mimic::arms

@@ -26,7 +26,6 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,13 +75,17 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
                           mimic_error* err) noexcept override;
   uint32_t command_modes() const noexcept override;
   void set_command_mode(uint32_t mode, int frame) override;
+  uint32_t command_mode(int& frame) const noexcept override;
+  int frame_parent(int index) const noexcept override;
 
  private:
   struct Frame {
     std::string name;
     kinematics::KinematicChain chain;
+    Eigen::VectorXd rest;    ///< the rest posture of the chain's joints
     Eigen::VectorXd q;       ///< the chain's joints, scratch
     kinematics::Jacobian J;  ///< 6 x chain joints, scratch
+    int parent = -1;         ///< the frame it hangs from (-1: the base), for the stick figure
   };
 
   int task_dim() const noexcept { return settings_.orientation ? 6 : 3; }
@@ -90,6 +93,11 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   void gather(Frame& f, const Eigen::Ref<const Eigen::VectorXd>& q) const noexcept;
   int frame_index(const std::string& name) const;
   void update_task_state() noexcept;  ///< y, ẏ of the commanded frame from q, q̇
+  /// The chain's joint velocities (into qd_chain_) that give the commanded frame the task rate
+  /// `rate` (task_dim values: ṗ, and v̇ with orientation) at the chain posture in f.q:
+  /// twist = [ṗ; E⁻¹ v̇] resolved by DLS, with the null-space term qd0 (nullptr: none).
+  /// False if the Jacobian is not finite. No allocation.
+  bool resolve_rate(Frame& f, const double* rate, const Eigen::VectorXd* qd0) noexcept;
   void report_clamps();
 
   const ArmSpec& spec_;
@@ -110,8 +118,8 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
 
   // Scratch of apply() in task space.
   std::unique_ptr<kinematics::DampedLeastSquares> dls_;
-  Eigen::MatrixXd J_task_;  ///< task_dim x chain joints
-  Eigen::VectorXd twist_, qd_chain_, qd0_chain_;
+  Eigen::MatrixXd J_task_;                               ///< task_dim x chain joints
+  Eigen::VectorXd rate_, twist_, qd_chain_, qd0_chain_;  ///< ẏ_d, its twist, q̇ and q̇₀ (chain)
   Eigen::VectorXd q_pred_;  ///< q + q̇ Δt, where the step's rate is measured
 
   // The joint velocity a step asks for, and the acceleration that gives it (mujoco).

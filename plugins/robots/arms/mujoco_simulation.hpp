@@ -42,8 +42,6 @@ class MujocoSimulation {
   /// effort_clamps[j] counts the steps joint j's torque was clamped. No allocation.
   void step(const Eigen::VectorXd& qdd, double dt, Eigen::VectorXd& q, Eigen::VectorXd& qd,
             std::vector<long long>& effort_clamps) noexcept;
-  /// [rt] The last computed torques (mimic's joint order), N m.
-  const Eigen::VectorXd& torques() const noexcept { return tau_; }
   /// The position of frame `frame` (an index into frame_names) at q, from MuJoCo's kinematics.
   Eigen::Vector3d frame_position(const Eigen::VectorXd& q, int frame);
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "allocation_counter.hpp"
 #include "robot_test_support.hpp"
 
@@ -40,7 +42,8 @@ TEST(DampedLeastSquares, NullSpaceTermMovesTheJointsButNotTheTask) {
     const Eigen::MatrixXd J = chain.jacobian(q).topRows(3);
     if (Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues()(2) < 0.05) continue;
     const Eigen::Vector3d xdot = Eigen::Vector3d::Zero();
-    const Eigen::VectorXd qdot0 = mimic::kinematics::rest_posture_velocity(q, q_rest, 1.0);
+    Eigen::VectorXd qdot0(7);
+    ASSERT_TRUE(mimic::kinematics::rest_posture_velocity(q, q_rest, 1.0, qdot0));
     ASSERT_TRUE(dls.solve(J, xdot, &qdot0, with));
     ASSERT_TRUE(dls.solve(J, xdot, nullptr, without));
     EXPECT_LT(without.norm(), 1e-12);
@@ -52,7 +55,8 @@ TEST(DampedLeastSquares, NullSpaceTermMovesTheJointsButNotTheTask) {
     for (int s = 0; s < 200; ++s) {
       const Eigen::MatrixXd Js = chain.jacobian(q).topRows(3);
       const Eigen::Vector3d hold = 10.0 * (p0 - chain.forward(q).translation());
-      const Eigen::VectorXd v0 = mimic::kinematics::rest_posture_velocity(q, q_rest, 1.0);
+      Eigen::VectorXd v0(7);
+      ASSERT_TRUE(mimic::kinematics::rest_posture_velocity(q, q_rest, 1.0, v0));
       ASSERT_TRUE(dls.solve(Js, hold, &v0, with));
       q += 0.01 * with;
     }
@@ -111,6 +115,23 @@ TEST(DampedLeastSquares, RefusesWrongSizesAndNonFiniteInput) {
   EXPECT_THROW(DampedLeastSquares(3, 4, {-1.0, 0.05}), mimic::Error);
 }
 
+// Liégeois's gradient: each joint pushed toward the middle of its range, harder the farther it
+// is (relative to the range), an unbounded joint left alone; sizes checked.
+TEST(DampedLeastSquares, JointLimitAvoidancePushesTowardTheMiddleOfEachRange) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d lower(-1.0, 0.0, -inf), upper(1.0, 4.0, inf), q(0.5, 1.0, 3.0), v;
+  ASSERT_TRUE(mimic::kinematics::joint_limit_avoidance_velocity(q, lower, upper, 2.0, v));
+  // -g (q - c) / (n range²): joint 1: -2 (0.5) / (3 * 4), joint 2: -2 (-1) / (3 * 16).
+  EXPECT_DOUBLE_EQ(v(0), -2.0 * 0.5 / 12.0);
+  EXPECT_DOUBLE_EQ(v(1), 2.0 / 48.0);
+  EXPECT_EQ(v(2), 0.0);
+  Eigen::VectorXd wrong(2);
+  EXPECT_FALSE(mimic::kinematics::joint_limit_avoidance_velocity(q, lower, upper, 2.0, wrong));
+  EXPECT_FALSE(mimic::kinematics::rest_posture_velocity(q, Eigen::Vector2d::Zero(), 1.0, v));
+  ASSERT_TRUE(mimic::kinematics::rest_posture_velocity(q, Eigen::Vector3d::Zero(), 2.0, v));
+  EXPECT_EQ(v, -2.0 * q);
+}
+
 TEST(DampedLeastSquares, ForwardKinematicsJacobianAndSolveAllocateNothing) {
   if (!mimic::test::allocation_counting_available())
     GTEST_SKIP() << "allocation counting is off in sanitizer builds";
@@ -123,10 +144,16 @@ TEST(DampedLeastSquares, ForwardKinematicsJacobianAndSolveAllocateNothing) {
   qdot0.setConstant(0.01);
   Eigen::Isometry3d T;
   dls.solve(chain.jacobian(q), xdot, &qdot0, qdot);  // warm up
+  const Eigen::VectorXd lower = chain.lower_limits(), upper = chain.upper_limits();
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(10);
   mimic::test::AllocationCounter counter;
   for (int k = 0; k < 100; ++k) {
     T = chain.forward(q);
     chain.jacobian(q, J);
+    if (k % 2 == 0)
+      mimic::kinematics::rest_posture_velocity(q, rest, 0.5, qdot0);
+    else
+      mimic::kinematics::joint_limit_avoidance_velocity(q, lower, upper, 0.5, qdot0);
     dls.solve(J, xdot, &qdot0, qdot);
     q += 1e-3 * qdot;
   }

@@ -91,12 +91,16 @@ TEST(Loader, EveryShippedPluginChecksItsOwnConfigurationAgainstItsSchema) {
   }
 }
 
+// The version this host speaks, as its messages spell it.
+const std::string kHostAbi =
+    "ABI " + std::to_string(MIMIC_ABI_MAJOR) + "." + std::to_string(MIMIC_ABI_MINOR);
+
 TEST(Loader, RejectsAnotherAbiMajorNamingBothVersionsAndTheFile) {
   const fs::path path = kFixtures / "mimic_encoder_wrong_major.so";
   const std::string message = load_error(path);
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
   EXPECT_NE(message.find("ABI 99.3"), std::string::npos) << message;
-  EXPECT_NE(message.find("ABI 2.0"), std::string::npos) << message;
+  EXPECT_NE(message.find(kHostAbi), std::string::npos) << message;
 }
 
 // A plugin built against ABI 1.0 returned its descriptor from the same entry symbol, with
@@ -106,7 +110,8 @@ TEST(Loader, RefusesAnAbi1PluginNamingBothVersions) {
   const std::string message = load_error(path);
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
   EXPECT_NE(message.find("built for mimic ABI 1.0"), std::string::npos) << message;
-  EXPECT_NE(message.find("this host speaks ABI 2.0"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::string("this host speaks ") + kHostAbi), std::string::npos)
+      << message;
 }
 
 TEST(Loader, RejectsALibraryWithoutTheEntrySymbol) {
@@ -448,7 +453,8 @@ TEST(Extensions, RobotKinematicsOfAPlainCArm) {
   const auto* k =
       static_cast<const mimic_robot_kinematics*>(robot.extension(MIMIC_EXT_ROBOT_KINEMATICS));
   ASSERT_NE(k, nullptr);
-  ASSERT_GE(k->struct_size, sizeof(mimic_robot_kinematics));
+  // An ABI 2.0 table: it ends at set_command_mode.
+  ASSERT_EQ(k->struct_size, offsetof(mimic_robot_kinematics, command_mode));
   void* self = const_cast<void*>(robot.instance());
   ASSERT_EQ(k->num_joints(self), 2);
   mimic_joint j{};

@@ -10,6 +10,7 @@
 #include "core/kinematics/orientation.hpp"
 #include "core/kinematics/robot_description.hpp"
 #include "core/runtime/handles.hpp"
+#include "core/runtime/robot_joints.hpp"
 #include "log_capture.hpp"
 #include "plugins.hpp"
 
@@ -216,6 +217,55 @@ TEST(Arms, KinematicsExtensionAgreesWithTheUrdfAndSolvesIk) {
 }
 
 // In both backends: MuJoCo's mj_inverse and mj_step work in the arena mj_makeData allocated.
+// ABI 2.1's tree and mode, read as the host reads them: every joint has a frame, each frame
+// hangs from a frame nearer the base with no cycle, a frame keeps its distance from its parent
+// in every posture (they are one rigid link), and the mode follows robot.space and robot.frame.
+TEST(Arms, FramesFormTheKinematicTreeAndTheModeIsReported) {
+  std::mt19937 rng(5);
+  for (const auto& id : {"icub", "wam", "hoap3"}) {
+    auto r = make(id);
+    const auto joints = mimic::robot_joints(r);
+    ASSERT_TRUE(joints && joints->has_tree) << id;
+    ASSERT_TRUE(joints->task_space.has_value());
+    EXPECT_FALSE(*joints->task_space);
+    EXPECT_GE(static_cast<int>(joints->frames.size()), joints->dof()) << id;
+    const mimic::RobotKinematicsView view(r);
+    std::vector<Eigen::VectorXd> postures;
+    for (int k = 0; k < 5; ++k) {
+      Eigen::VectorXd q(joints->dof());
+      for (int j = 0; j < q.size(); ++j) {
+        const auto& J = joints->joints[static_cast<std::size_t>(j)];
+        q(j) = std::uniform_real_distribution<double>(J.position_min, J.position_max)(rng);
+      }
+      postures.push_back(q);
+    }
+    for (std::size_t f = 0; f < joints->frames.size(); ++f) {
+      int up = static_cast<int>(f), steps = 0;
+      while (up >= 0 && steps <= static_cast<int>(joints->frames.size()))
+        up = joints->frames[static_cast<std::size_t>(up)].parent, ++steps;
+      EXPECT_EQ(up, -1) << id << " frame " << joints->frames[f].name << " never reaches the base";
+      const int parent = joints->frames[f].parent;
+      auto distance = [&](const Eigen::VectorXd& q) {
+        const Eigen::Vector3d p = view.position(q, static_cast<int>(f));
+        return parent < 0 ? p.norm() : (p - view.position(q, parent)).norm();
+      };
+      for (const auto& q : postures)
+        EXPECT_NEAR(distance(q), distance(postures.front()), 1e-9)
+            << id << " " << joints->frames[f].name;
+    }
+  }
+  // The WAM's tool hangs from its seven joints' frames in turn.
+  auto wam = make("wam", "space = \"task\"\nframe = \"wam_link_4\"");
+  const auto joints = mimic::robot_joints(wam);
+  ASSERT_TRUE(joints && joints->task_space && *joints->task_space);
+  EXPECT_EQ(joints->frames[static_cast<std::size_t>(joints->task_frame)].name, "wam_link_4");
+  int depth = 0;
+  for (int f = joints->frame_index("wam_tool"); f >= 0;
+       f = joints->frames[static_cast<std::size_t>(f)].parent)
+    ++depth;
+  EXPECT_EQ(depth, 8);  // the tool and the 7 joints
+}
+
 TEST(Arms, ApplyAndTheRealTimeKinematicsAllocateNothing) {
   if (!mimic::test::allocation_counting_available())
     GTEST_SKIP() << "allocation counting is off in sanitizer builds";
