@@ -46,7 +46,7 @@ mimic_add_test_dir(mimic_params_tests core/params LIBRARIES mimic_params)
 mimic_add_gtest(mimic_kinematics_tests
   SOURCES core/kinematics/forward_kinematics_test.cpp core/kinematics/jacobian_test.cpp
           core/kinematics/damped_least_squares_test.cpp core/kinematics/inverse_kinematics_test.cpp
-          core/kinematics/robot_description_test.cpp core/kinematics/orientation_test.cpp
+          core/kinematics/robot_description_test.cpp
           $<TARGET_OBJECTS:mimic_test_alloc>
   LIBRARIES mimic_kinematics)
 mimic_add_test_dir(mimic_signal_tests core/signal LIBRARIES mimic_signal)

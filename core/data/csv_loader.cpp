@@ -64,8 +64,14 @@ struct PendingDemo {
 
 class CsvReader {
  public:
-  explicit CsvReader(const std::filesystem::path& path) : path_(path) {
+  /// named: the position columns may have any distinct names (load_named_csv).
+  CsvReader(const std::filesystem::path& path, bool named) : path_(path), named_(named) {
     where_.file = path.string();
+  }
+
+  /// The names of the position columns, after read().
+  std::vector<std::string> position_names() const {
+    return {names_.begin() + 2, names_.begin() + 2 + dim_};
   }
 
   DemoSet read() {
@@ -101,6 +107,10 @@ class CsvReader {
   void parse_header(std::string_view line) {
     names_.clear();
     for (std::string_view f : split_fields(line)) names_.emplace_back(f);
+    if (named_) {
+      parse_named_header(line);
+      return;
+    }
     const std::string expected =
         "expected 'demo,t,x1,...,xD' optionally followed by 'v1,...,vD', got '" +
         std::string(line) + "'";
@@ -127,6 +137,25 @@ class CsvReader {
                             "' but '" + want + "' was expected (" + expected + ")");
       }
     }
+  }
+
+  // 'demo,t,<name>,...': positions only, the names distinct and not empty.
+  void parse_named_header(std::string_view line) {
+    const std::string expected =
+        "expected 'demo,t,' then one named column per coordinate, got '" + std::string(line) + "'";
+    if (names_.size() < 3) fail_at(where_, "bad header: too few columns (" + expected + ")");
+    if (names_[0] != "demo" || names_[1] != "t")
+      fail_at(where_, "bad header: it must start with 'demo,t' (" + expected + ")");
+    std::unordered_set<std::string> seen;
+    for (std::size_t c = 2; c < names_.size(); ++c) {
+      if (names_[c].empty())
+        fail_at(where_, "bad header: column " + std::to_string(c + 1) + " has no name");
+      if (!seen.insert(names_[c]).second)
+        fail_at(where_, "bad header: column " + std::to_string(c + 1) + " ('" + names_[c] +
+                            "') appears twice");
+    }
+    with_velocity_ = false;
+    dim_ = static_cast<int>(names_.size() - 2);
   }
 
   std::string column(std::size_t c) const {
@@ -221,6 +250,7 @@ class CsvReader {
   }
 
   std::filesystem::path path_;
+  bool named_ = false;
   Where where_;
   std::vector<std::string> names_;
   int dim_ = 0;
@@ -240,10 +270,18 @@ void append_number(std::string& out, double value) {
 }  // namespace
 
 DemoSet load_csv(const std::filesystem::path& path) {
-  CsvReader reader(path);
+  CsvReader reader(path, false);
   DemoSet set = reader.read();
   set.source = path.string();
   return set;
+}
+
+NamedDemoSet load_named_csv(const std::filesystem::path& path) {
+  CsvReader reader(path, true);
+  NamedDemoSet out{reader.read(), {}};
+  out.set.source = path.string();
+  out.columns = reader.position_names();
+  return out;
 }
 
 void write_csv(const std::filesystem::path& path, const DemoSet& set) {

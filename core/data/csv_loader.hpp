@@ -13,6 +13,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/signal/demonstration.hpp"
 
@@ -21,6 +23,17 @@ namespace mimic {
 /// Reads a CSV file of demonstrations; labels are "<file name> demo <id>", source the path.
 /// Throws mimic::Error (io if the file cannot be read, argument for bad content).
 DemoSet load_csv(const std::filesystem::path& path);
+
+/// A set read from named columns, with those names.
+struct NamedDemoSet {
+  DemoSet set;
+  std::vector<std::string> columns;  ///< the position columns' names, in the file's order
+};
+
+/// Reads demonstrations whose position columns carry names, 'demo,t,<name>,...' (a robot's
+/// joints, a frame's x,y,z,qw,qx,qy,qz: data in robot terms), positions only, velocities by
+/// central differences; the names must be distinct and not empty. Otherwise as load_csv.
+NamedDemoSet load_named_csv(const std::filesystem::path& path);
 
 /// Writes `set` (validated first) in the format above, with velocities and demo ids 1..N,
 /// every number in the shortest form that reads back bit-exactly. Atomic: written to

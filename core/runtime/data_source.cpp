@@ -24,7 +24,8 @@ std::vector<int> selection(const DataSettings& d) {
 
 }  // namespace
 
-DemoSet load_demonstrations(const Pipeline& p) {
+DemoSet load_demonstrations(const Pipeline& p, std::vector<std::string>* columns) {
+  if (columns) columns->clear();
   const DataSettings& d = p.data;
   DemoSet set;
   if (d.source == DataSettings::Source::vite) {
@@ -55,7 +56,13 @@ DemoSet load_demonstrations(const Pipeline& p) {
       throw Error(p.origin + ": [data] path: source = \"" + d.source_name + "\" needs a file path");
     const auto path = resolve_data_path(p, d.path);
     if (d.source == DataSettings::Source::csv) {
-      set = load_csv(path);
+      if (d.space == DataSettings::Space::plain) {
+        set = load_csv(path);
+      } else {  // named columns: joints, or a frame's x, y, z (qw, qx, qy, qz)
+        NamedDemoSet named = load_named_csv(path);
+        set = std::move(named.set);
+        if (columns) *columns = std::move(named.columns);
+      }
       const auto sel = selection(d);
       if (!sel.empty()) {
         DemoSet picked;

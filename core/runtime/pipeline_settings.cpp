@@ -116,7 +116,43 @@ const ParamTable<DataSettings>& data_table() {
             "the data out of the box by about noise times its size, so leave that margin to a "
             "robot's limits); empty: the unit box");
     t.numbers("upper", &S::upper).doc("vite: the other corner of that box");
+    t.custom("space", {"string"}, toml::value<std::string>("plain"),
+             [](S& s, const toml::node& n, const std::string&) {
+               s.space_name = *n.value<std::string>();  // one of the choices
+               s.space = s.space_name == "joint"  ? S::Space::joint
+                         : s.space_name == "task" ? S::Space::task
+                                                  : S::Space::plain;
+             })
+        .choices({"plain", "joint", "task"})
+        .doc(
+            "What the demonstrations are in robot terms. plain: numbered coordinates (csv "
+            "header demo,t,x1,...,xD), learned as they are. joint: the robot's joint angles "
+            "(csv: demo,t then one column per joint, named as `mimic describe <robot>` lists "
+            "them, in any order; vite: dims = the robot's joints). task: a frame's position, "
+            "or position and orientation (csv: demo,t,x,y,z or demo,t,x,y,z,qw,qx,qy,qz, in m "
+            "and a unit quaternion in the robot's base frame; vite: dims = 3). Joint or task "
+            "data are converted into the space the robot is commanded in ([robot] space): "
+            "joint angles into the commanded frame's pose by forward kinematics (velocities by "
+            "its Jacobian), a frame's poses into joint angles by the robot's inverse kinematics "
+            "(each sample from the previous one's solution)");
+    t.text("frame", &S::frame, "")
+        .doc(
+            "space = \"task\": the frame the data hold (empty: the frame the robot commands "
+            "in task space, its first frame, the end effector, in joint space)");
     t.check([](const S& s, const std::string& section) {
+      if (s.space != S::Space::plain &&
+          (s.source == S::Source::lasa || s.source == S::Source::letters))
+        throw Error(section + ".space = \"" + s.space_name + "\" applies to source = \"csv\" or " +
+                    "\"vite\"; the " + s.source_name + " files are plain 2-D handwriting");
+      if (!s.frame.empty() && s.space != S::Space::task)
+        throw Error(section +
+                    ".frame applies to space = \"task\" (it names the frame the data "
+                    "hold)");
+      if (s.space == S::Space::task && s.source == S::Source::vite && s.dims != 3)
+        throw Error(section +
+                    ".space = \"task\" with source = \"vite\" generates a frame's "
+                    "position: dims must be 3, not " +
+                    std::to_string(s.dims));
       if (s.lower.size() != s.upper.size())
         throw Error(section + ".lower has " + std::to_string(s.lower.size()) + " values and " +
                     section + ".upper " + std::to_string(s.upper.size()));

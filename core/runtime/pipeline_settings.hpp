@@ -39,6 +39,12 @@ struct DataSettings {
   /// The box the generated data are mapped onto, x -> lower + (upper - lower) x per dimension
   /// (empty: the generator's unit box), so a robot's joint ranges or reachable space can hold it.
   std::vector<double> lower, upper;
+  /// What the demonstrations are in robot terms (robot_terms.hpp): plain coordinates, the
+  /// robot's joint angles, or a frame's pose; and that frame (empty: the robot's).
+  enum class Space { plain, joint, task };
+  Space space{};
+  std::string space_name;
+  std::string frame;
 };
 
 /// A start position as given ([reproduction] starts or extra_starts), its dimension checked

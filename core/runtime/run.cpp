@@ -19,6 +19,7 @@
 #include "core/runtime/joint_record.hpp"
 #include "core/runtime/plots.hpp"
 #include "core/runtime/robot_joints.hpp"
+#include "core/runtime/robot_terms.hpp"
 
 namespace mimic {
 
@@ -141,7 +142,9 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   RobotHandle robot(p.robot_lib, section_toml(p.robot));
   check_compatible(encoder, controller);
 
-  result.demos = load_demonstrations(p);
+  std::vector<std::string> columns;
+  result.demos = in_robot_terms(load_demonstrations(p, &columns), columns, p.data, robot,
+                                p.origin + ": [data]");
   const DemoSet& demos = result.demos;
   spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
                demos.source.empty() ? p.data.source_name : demos.source);

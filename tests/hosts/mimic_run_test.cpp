@@ -146,7 +146,7 @@ TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneRetu
 TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTaskSpace) {
   const std::pair<const char*, int> pipelines[] = {
       {"wam_joint", 7},  {"wam_task", 7},    {"wam_task_pose", 7}, {"icub_joint", 17},
-      {"icub_task", 17}, {"hoap3_joint", 8}, {"hoap3_task", 8}};
+      {"icub_task", 17}, {"hoap3_joint", 8}, {"hoap3_task", 8},    {"wam_task_from_joints", 7}};
   for (const auto& [pipeline, dof] : pipelines)
     for (const char* backend : {"kinematic", "mujoco"}) {
       const std::string name = std::string(pipeline) + " (" + backend + ")";

@@ -9,8 +9,8 @@
 
 #include "core/common/error.hpp"
 #include "core/kinematics/ik_refinement.hpp"
-#include "core/kinematics/orientation.hpp"
 #include "core/kinematics/position_ik.hpp"
+#include "core/math/orientation.hpp"
 
 namespace mimic::arms {
 
@@ -178,7 +178,7 @@ bool KinematicArm::resolve_rate(Frame& f, const double* rate, const Eigen::Vecto
   if (settings_.orientation) {
     const Eigen::Quaterniond rotation(f.chain.forward(f.q).linear());
     const Eigen::Vector3d vdot(rate[3], rate[4], rate[5]);
-    twist_.tail<3>() = kinematics::quaternion_vector_rate(rotation).inverse() * vdot;  // E⁻¹ v̇
+    twist_.tail<3>() = math::quaternion_vector_rate(rotation).inverse() * vdot;  // E⁻¹ v̇
   }
   J_task_ = f.J.topRows(task_dim());
   return dls_->solve(J_task_, twist_, qd0, qd_chain_);
@@ -216,9 +216,9 @@ void KinematicArm::update_task_state() noexcept {
   yd_.head<3>().noalias() = f.J.topRows<3>() * f.q;
   if (settings_.orientation) {
     const Eigen::Quaterniond rotation(T.linear());
-    y_.tail<3>() = kinematics::quaternion_vector(rotation);
+    y_.tail<3>() = math::quaternion_vector(rotation);
     const Eigen::Vector3d omega = f.J.bottomRows<3>() * f.q;
-    yd_.tail<3>() = kinematics::quaternion_vector_rate(rotation) * omega;  // v̇ = E(q) ω
+    yd_.tail<3>() = math::quaternion_vector_rate(rotation) * omega;  // v̇ = E(q) ω
   }
 }
 
@@ -279,7 +279,7 @@ void KinematicArm::reset(const mimic_state& start) {
     kinematics::IkTarget target;
     target.position = Eigen::Vector3d(start.position[0], start.position[1], start.position[2]);
     if (settings_.orientation)
-      target.orientation = kinematics::quaternion_from_vector(
+      target.orientation = math::quaternion_from_vector(
           Eigen::Vector3d(start.position[3], start.position[4], start.position[5]));
     gather(f, rest_);
     const auto ik = kinematics::solve_position_ik(f.chain, target, f.q);

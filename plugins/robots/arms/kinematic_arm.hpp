@@ -7,7 +7,7 @@
 // velocity that pushes it out.
 //
 // Task space (space = "task"): the state is y = [p; v] of the frame (v the three-component
-// quaternion of core/kinematics/orientation.hpp, with orientation = true) and ẏ, the command ÿ.
+// quaternion of core/math/orientation.hpp, with orientation = true) and ẏ, the command ÿ.
 // The robot resolves the velocity the command asks for, ẏ_d = ẏ + ÿ Δt, into joint velocities
 // by damped least squares with a null-space term (Sec. V; damped_least_squares.hpp), at the
 // posture q' = q + q̇ Δt where the step ends and its rate is measured:

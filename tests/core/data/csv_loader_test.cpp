@@ -109,6 +109,25 @@ TEST(CsvLoader, BadHeaderSaysWhatWasExpected) {
   expect_error([&] { load_csv(empty); }, {"empty.csv:1:", "empty"});
 }
 
+// Data in robot terms: 'demo,t,<name>,...' with any distinct names, positions only.
+TEST(CsvLoader, NamedColumnsAreReadWithTheirNamesAndChecked) {
+  ScratchDir dir;
+  std::string text = "demo,t,elbow,shoulder\n";
+  for (int k = 0; k < 5; ++k)
+    text += "7," + number(0.1 * k) + "," + number(x1(0.1 * k)) + "," + number(x2(0.1 * k)) + "\n";
+  const NamedDemoSet named = load_named_csv(dir.write("joints.csv", text));
+  ASSERT_EQ(named.columns, (std::vector<std::string>{"elbow", "shoulder"}));
+  ASSERT_EQ(named.set.size(), 1u);
+  EXPECT_DOUBLE_EQ(named.set.demos[0].position(1, 3), x2(0.3));
+  EXPECT_NEAR(named.set.demos[0].velocity(0, 2), 6 * 0.2 - 2, 1e-9);  // central differences
+  expect_error([&] { load_named_csv(dir.write("twice.csv", "demo,t,x,x\n1,0,0,0\n")); },
+               {"twice.csv:1:", "column 4 ('x') appears twice"});
+  expect_error([&] { load_named_csv(dir.write("unnamed.csv", "demo,t,x,\n1,0,0,0\n")); },
+               {"unnamed.csv:1:", "column 4 has no name"});
+  expect_error([&] { load_named_csv(dir.write("start.csv", "id,t,x\n1,0,0\n")); },
+               {"start.csv:1:", "must start with 'demo,t'"});
+}
+
 TEST(CsvLoader, NanValueNamesFileAndLine) {
   ScratchDir dir;
   const auto path = dir.write("nan.csv",

@@ -163,6 +163,22 @@ TEST(Pipeline, HugeIntegersAreComparedExactly) {
             std::string::npos);
 }
 
+// [data] space and frame (data in robot terms) are checked where they cannot apply.
+TEST(Pipeline, DataSpaceIsCheckedAgainstTheSourceAndFrame) {
+  const std::string base =
+      "[data]\nsource = \"vite\"\ndims = 2\n[encoder]\nplugin = \"hmm\"\n"
+      "[controller]\nplugin = \"velocity\"\n[robot]\nplugin = \"point_mass\"\n";
+  EXPECT_NE(error_of(base, {"data.space=\"task\""}).find("dims must be 3, not 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(base, {"data.frame=\"r_hand\""}).find("frame applies to space = \"task\""),
+            std::string::npos);
+  EXPECT_NE(error_of(base, {"data.source=\"lasa\"", "data.path=\"x.mat\"", "data.space=\"joint\""})
+                .find("plain 2-D handwriting"),
+            std::string::npos);
+  EXPECT_NE(error_of(base, {"data.space=\"hand\""}).find("plain"), std::string::npos);
+  EXPECT_EQ(error_of(base, {"data.space=\"joint\""}), "");
+}
+
 // [data] lower/upper map the VITE unit box onto a box (a robot's joint ranges, or the space its
 // hand reaches): positions x -> lower + (upper - lower) x, velocities scaled alike.
 TEST(Pipeline, ViteDataAreMappedOntoTheGivenBox) {

@@ -7,8 +7,8 @@
 
 #include "allocation_counter.hpp"
 #include "core/common/error.hpp"
-#include "core/kinematics/orientation.hpp"
 #include "core/kinematics/robot_description.hpp"
+#include "core/math/orientation.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/robot_joints.hpp"
 #include "log_capture.hpp"
@@ -139,7 +139,7 @@ TEST(Arms, TaskSpaceWithOrientationHoldsAPoseAndTurnsOnCommand) {
   q << 0.3, 0.5, -0.2, 1.2, 0.1, 0.4, -0.3;
   const Eigen::Isometry3d T = chain.forward(q);
   Eigen::VectorXd start(6);
-  start << T.translation(), mimic::kinematics::quaternion_vector(Eigen::Quaterniond(T.linear()));
+  start << T.translation(), mimic::math::quaternion_vector(Eigen::Quaterniond(T.linear()));
   r.reset(start, Eigen::VectorXd());
   EXPECT_LT((state(r) - start).norm(), 1e-5);
   mimic_error err{};

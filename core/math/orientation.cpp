@@ -1,9 +1,9 @@
-#include "core/kinematics/orientation.hpp"
+#include "core/math/orientation.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace mimic::kinematics {
+namespace mimic::math {
 
 namespace {
 
@@ -34,4 +34,4 @@ Eigen::Matrix3d quaternion_vector_rate(const Eigen::Quaterniond& q) {
   return 0.5 * (u.w() * Eigen::Matrix3d::Identity() - cross);
 }
 
-}  // namespace mimic::kinematics
+}  // namespace mimic::math

@@ -1,12 +1,12 @@
 // The paper's three-component quaternion (Sec. V): round trip, hemisphere, and the rate
 // matrix E(q) against the derivative of a rotation integrated at a known angular velocity.
-#include "core/kinematics/orientation.hpp"
+#include "core/math/orientation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-using namespace mimic::kinematics;
+using namespace mimic::math;
 
 TEST(Orientation, ThreeComponentsReconstructTheRotation) {
   std::mt19937_64 rng(41);

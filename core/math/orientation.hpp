@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace mimic::kinematics {
+namespace mimic::math {
 
 /// (x, y, z) of q, or of -q when q's w < 0 (q need not be normalised; it is).
 Eigen::Vector3d quaternion_vector(const Eigen::Quaterniond& q);
@@ -30,4 +30,4 @@ Eigen::Quaterniond quaternion_from_vector(const Eigen::Vector3d& v);
 /// E(q) = ½ (w I - [v]×) for q in the w >= 0 hemisphere (q is moved there first).
 Eigen::Matrix3d quaternion_vector_rate(const Eigen::Quaterniond& q);
 
-}  // namespace mimic::kinematics
+}  // namespace mimic::math
