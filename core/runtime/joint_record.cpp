@@ -20,14 +20,6 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-/// A gnuplot single-quoted string's content: quotes doubled, no line breaks.
-std::string gnuplot_text(const std::string& s) {
-  std::string q;
-  for (const char c : s)
-    q += c == '\'' ? std::string("''") : c == '\n' || c == '\r' ? " " : std::string(1, c);
-  return q;
-}
-
 }  // namespace
 
 void write_joints_csv(const fs::path& path, const std::vector<Attempt>& attempts,

@@ -40,6 +40,13 @@ void ellipse(std::ostream& out, const Eigen::Vector2d& mean, const Eigen::Matrix
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
+std::string gnuplot_text(const std::string& s) {
+  std::string q;
+  for (const char c : s)
+    q += c == '\'' ? std::string("''") : c == '\n' || c == '\r' ? " " : std::string(1, c);
+  return q;
+}
+
 bool render_gnuplot(const fs::path& dir, const std::string& name) {
   const std::string cmd = "cd " + shell_quote(dir.string()) + " && gnuplot " +
                           shell_quote(name + ".gp") + " >/dev/null 2>" + shell_quote(name + ".log");
@@ -108,9 +115,7 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
     out << "\n\n";
     attempts_block(false);
   });
-  // Gnuplot strings are single-quoted: a quote in the title is doubled.
-  std::string quoted_title;
-  for (char c : title) quoted_title += c == '\'' ? std::string("''") : std::string(1, c);
+  const std::string quoted_title = gnuplot_text(title);
   std::ostringstream gp;
   gp << "# Demonstrations (grey), reproductions from the demonstrations' starts (blue) and from "
         "other starts (orange), dots = starts, the Gaussians' 1-sigma ellipses (green).\n"

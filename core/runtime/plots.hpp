@@ -19,6 +19,9 @@ bool gnuplot_available();
 /// <name>.png on success. Returns false (with a warning) when gnuplot fails or is absent.
 bool render_gnuplot(const std::filesystem::path& dir, const std::string& name);
 
+/// Text for a gnuplot single-quoted string: quotes doubled, line breaks as spaces.
+std::string gnuplot_text(const std::string& s);
+
 /// The encoder's autonomous field f(x) (D = 2), or empty when it offers none.
 using FieldFn = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 

@@ -20,6 +20,7 @@
 #include "core/runtime/plots.hpp"
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/robot_terms.hpp"
+#include "core/runtime/task_record.hpp"
 
 namespace mimic {
 
@@ -257,7 +258,15 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   const bool joint_record =
       joints && !result.attempts.empty() &&
       result.attempts.front().joints.rows() == static_cast<Eigen::Index>(joints->joints.size());
-  if (joint_record) write_joints_csv(out_dir / "joints.csv", result.attempts, *joints);
+  std::optional<TaskPaths> task;  // where the robot's frame went (and the demonstrations')
+  if (joint_record) {
+    write_joints_csv(out_dir / "joints.csv", result.attempts, *joints);
+    task = task_paths(demos, result.attempts, *joints, RobotKinematicsView(robot));
+    if (task->attempts.empty())
+      task.reset();
+    else
+      write_task_csv(out_dir / "task.csv", *task);
+  }
   if (p.output.save_model) write_file_atomically(out_dir / "model.json", encoder.save());
   const std::string inspect = encoder.inspect();
   write_file_atomically(out_dir / "inspect.json", inspect + "\n");
@@ -290,6 +299,7 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     }
     if (joint_record)
       write_joint_plots(out_dir, result.attempts, *joints, p.name + ": " + robot.id());
+    if (task) write_task_plots(out_dir, *task, p.name + ": " + robot.id());
   }
   if (!states && !unreadable) {
     spdlog::info("stability analysis: skipped ({} offers no {})", encoder.id(),

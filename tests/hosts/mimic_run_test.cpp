@@ -87,6 +87,22 @@ std::vector<Eigen::VectorXd> last_positions(const fs::path& csv_path) {
   return last;
 }
 
+/// The rows of a CSV file after its header, each as numbers (an empty field: NaN).
+std::vector<std::vector<double>> csv_rows(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> fields;
+    std::stringstream row(line);
+    for (std::string f; std::getline(row, f, ',');)
+      fields.push_back(f.empty() ? std::nan("") : std::stod(f));
+    rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
 /// Runs a shipped pipeline and returns how far each attempt ends from the demonstrated path,
 /// and the path's width.
 struct EndsOfAttempts {
@@ -170,8 +186,52 @@ TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTas
         EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
       }
       EXPECT_GT(rows, 300) << name;
+      // task.csv: the robot's frame at every step, by forward kinematics of those joints; in
+      // task space it is the state the robot reported (reproductions.csv), to rounding.
+      const auto task = csv_rows(out / "task.csv");
+      const auto reproduced = csv_rows(out / "reproductions.csv");
+      ASSERT_EQ(static_cast<int>(task.size()), rows) << name;
+      if (std::string(pipeline).find("task") != std::string::npos) {
+        ASSERT_EQ(task.size(), reproduced.size()) << name;
+        double worst = 0;
+        for (std::size_t k = 0; k < task.size(); ++k)
+          for (std::size_t c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(task[k].at(3 + c) - reproduced[k].at(3 + c)));
+        EXPECT_LT(worst, 1e-9) << name;
+      }
       fs::remove_all(out);
     }
+}
+
+// plots/task.png: the frame's path in projections and the robot's posture as sticks, one per
+// frame, at four instants of the first attempt (the WAM has its tool, the elbow's DH frame and
+// seven joint frames).
+TEST(MimicRun, RobotRunsDrawTheFramesPathAndThePostureAsAStickFigure) {
+  const fs::path out = scratch("wam_task_plots");
+  const Result r =
+      host("run -q " + (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines/wam_task.toml").string() +
+           " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"task.csv", "plots/task.gp", "plots/task_posture.dat",
+                        "plots/task_attempts.dat", "plots/task_demos.dat", "plots/joints.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream posture(out / "plots/task_posture.dat");
+  int points = 0, blank_runs = 0, blanks = 0;
+  for (std::string line; std::getline(posture, line);) {
+    if (line.empty()) {
+      ++blanks;
+      continue;
+    }
+    if (blanks >= 2) ++blank_runs;  // a new instant
+    blanks = 0;
+    if (line[0] != '#') ++points;
+  }
+  EXPECT_EQ(points, 4 * 9 * 2);  // 4 instants, 9 sticks of two ends
+  EXPECT_EQ(blank_runs, 3);
+  if (fs::exists(out / "plots/trajectories.png")) {  // gnuplot is there: the figure too
+    EXPECT_GT(fs::file_size(out / "plots/task.png"), 10000u);
+  }
+  fs::remove_all(out);
 }
 
 // `mimic describe <robot>` lists the joints with their limits and the frames (issue 12).
