@@ -88,6 +88,20 @@ Jacobian KinematicChain::jacobian(const Eigen::Ref<const Eigen::VectorXd>& q) co
   return J;
 }
 
+Eigen::Matrix<double, 6, 1> KinematicChain::jacobian_dot_qdot(
+    const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd) const {
+  load(*this, impl_->qv.q, q);
+  load(*this, impl_->qv.qdot, qd);
+  if (impl_->jac_dot_solver->JntToJacDot(impl_->qv, impl_->jac_dot_qdot) < 0)
+    throw Error("chain " + base() + " -> " + tip() + ": J̇ q̇ failed", ErrorKind::numeric);
+  Eigen::Matrix<double, 6, 1> out;
+  for (int k = 0; k < 3; ++k) {
+    out(k) = impl_->jac_dot_qdot.vel(k);
+    out(3 + k) = impl_->jac_dot_qdot.rot(k);
+  }
+  return out;
+}
+
 std::vector<Eigen::Isometry3d> KinematicChain::frame_poses(
     const Eigen::Ref<const Eigen::VectorXd>& q) const {
   load(*this, impl_->q, q);

@@ -62,6 +62,11 @@ class KinematicChain {
   /// like forward(). No allocation otherwise.
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Jacobian& out) const;
   Jacobian jacobian(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// J̇ q̇ at (q, q̇): the tip's acceleration [a; α] when the joints do not accelerate, the term
+  /// acceleration-level control removes, ẍ = J q̈ + J̇ q̇ (KDL's ChainJntToJacDotSolver, in
+  /// the Jacobian's representation). Throws like forward(). No allocation.
+  Eigen::Matrix<double, 6, 1> jacobian_dot_qdot(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                const Eigen::Ref<const Eigen::VectorXd>& qd) const;
   /// The pose of every frame along the chain (the base, then each segment's tip), for drawing
   /// the robot's posture. Allocates.
   std::vector<Eigen::Isometry3d> frame_poses(const Eigen::Ref<const Eigen::VectorXd>& q) const;

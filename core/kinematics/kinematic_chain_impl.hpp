@@ -4,9 +4,11 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
+#include <kdl/jntarrayvel.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +39,9 @@ struct KinematicChain::Impl {
     jac = KDL::Jacobian(n);
     fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(chain);
     jac_solver = std::make_unique<KDL::ChainJntToJacSolver>(chain);
+    qv = KDL::JntArrayVel(n);
+    jac_dot_solver = std::make_unique<KDL::ChainJntToJacDotSolver>(chain);
+    jac_dot_solver->setHybridRepresentation();  // as jac: base-frame axes, point at the tip
   }
 
   KDL::Chain chain;
@@ -49,6 +54,9 @@ struct KinematicChain::Impl {
   mutable KDL::Jacobian jac;
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
   std::unique_ptr<KDL::ChainJntToJacSolver> jac_solver;
+  mutable KDL::JntArrayVel qv;
+  mutable KDL::Twist jac_dot_qdot;
+  std::unique_ptr<KDL::ChainJntToJacDotSolver> jac_dot_solver;
 };
 
 }  // namespace mimic::kinematics

@@ -34,4 +34,14 @@ Eigen::Matrix3d quaternion_vector_rate(const Eigen::Quaterniond& q) {
   return 0.5 * (u.w() * Eigen::Matrix3d::Identity() - cross);
 }
 
+Eigen::Matrix3d quaternion_vector_rate_dot(const Eigen::Quaterniond& q,
+                                           const Eigen::Vector3d& omega) {
+  const Eigen::Quaterniond u = upper_hemisphere(q);
+  const double w_dot = -0.5 * u.vec().dot(omega);                   // ẇ = -½ vᵀ ω
+  const Eigen::Vector3d v_dot = quaternion_vector_rate(u) * omega;  // v̇ = E ω
+  Eigen::Matrix3d cross;                                            // [v̇]×
+  cross << 0, -v_dot.z(), v_dot.y(), v_dot.z(), 0, -v_dot.x(), -v_dot.y(), v_dot.x(), 0;
+  return 0.5 * (w_dot * Eigen::Matrix3d::Identity() - cross);
+}
+
 }  // namespace mimic::math

@@ -30,4 +30,9 @@ Eigen::Quaterniond quaternion_from_vector(const Eigen::Vector3d& v);
 /// E(q) = ½ (w I - [v]×) for q in the w >= 0 hemisphere (q is moved there first).
 Eigen::Matrix3d quaternion_vector_rate(const Eigen::Quaterniond& q);
 
+/// Ė(q, ω) = ½ (ẇ I - [v̇]×) with ẇ = -½ vᵀ ω and v̇ = E(q) ω: the term of the vector's
+/// acceleration v̈ = E ω̇ + Ė ω that acceleration-level control removes, ω̇ = E⁻¹ (v̈ - Ė ω).
+Eigen::Matrix3d quaternion_vector_rate_dot(const Eigen::Quaterniond& q,
+                                           const Eigen::Vector3d& omega);
+
 }  // namespace mimic::math

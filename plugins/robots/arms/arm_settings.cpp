@@ -32,6 +32,15 @@ const ParamTable<ArmSettings>& table() {
         .doc(
             "With space = \"task\": also the frame's orientation, as the paper's "
             "three-component quaternion (Sec. V; dim 6), or the position alone (dim 3)");
+    t.choice("resolution", &S::resolution, "velocity",
+             {{"velocity", Resolution::velocity}, {"acceleration", Resolution::acceleration}})
+        .doc(
+            "With space = \"task\": how a task acceleration ÿ becomes joint motion. velocity: "
+            "the rate it asks for, ẏ + ÿ Δt, resolved into q̇ by damped least squares at the "
+            "posture where the step ends (no J̇ needed; the default, stable for any gains). "
+            "acceleration: q̈ = J#(ẍ - J̇ q̇) + (I - J# J) q̈₀ at the current posture, with the "
+            "null-space acceleration q̈₀ = g (q̇₀ - q̇) (g = null_space_gain, q̇₀ the null-space "
+            "velocity below; null_space = \"none\" leaves self-motion undamped)");
     t.numbers("rest_posture", &S::rest_posture)
         .doc(
             "The rest posture, one angle per joint (rad): where a task-space reproduction's "

@@ -14,6 +14,8 @@ enum class Space { joint, task };
 /// The null-space task of task-space control (Sec. V): toward the rest posture, away from the
 /// joint limits, or none.
 enum class NullSpace { rest_posture, joint_limits, none };
+/// How task-space commands become joint motion: at velocity or at acceleration level.
+enum class Resolution { velocity, acceleration };
 
 struct ArmSettings {
   std::string urdf;  ///< "" = the robot's shipped description (configs/robots, embedded)
@@ -21,6 +23,7 @@ struct ArmSettings {
   Space space{};
   std::string frame;  ///< task space: the commanded frame; "" = the robot's end effector
   bool orientation{};
+  Resolution resolution{};
   std::vector<double> rest_posture;  ///< one per joint; empty = the middle of every range
   NullSpace null_space{};
   double null_space_gain{};

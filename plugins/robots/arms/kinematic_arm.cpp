@@ -184,6 +184,31 @@ bool KinematicArm::resolve_rate(Frame& f, const double* rate, const Eigen::Vecto
   return dls_->solve(J_task_, twist_, qd0, qd_chain_);
 }
 
+bool KinematicArm::resolve_acceleration(Frame& f, const double* a, const Eigen::VectorXd* qd0,
+                                        double dt) noexcept {
+  // f.q holds the chain's q; its q̇ goes to qd_cur_chain_.
+  const auto& idx = f.chain.joint_indices();
+  for (std::size_t k = 0; k < idx.size(); ++k)
+    qd_cur_chain_(static_cast<Eigen::Index>(k)) = qd_(idx[k]);
+  f.chain.jacobian(f.q, f.J);
+  const Eigen::Matrix<double, 6, 1> jdqd = f.chain.jacobian_dot_qdot(f.q, qd_cur_chain_);
+  for (int k = 0; k < 3; ++k) twist_(k) = a[k] - jdqd(k);  // ẍ - J̇ q̇
+  if (settings_.orientation) {  // ω̇ = E⁻¹ (v̈ - Ė ω), then minus J̇_ω q̇
+    const Eigen::Quaterniond rotation(f.chain.forward(f.q).linear());
+    const Eigen::Vector3d omega = f.J.bottomRows<3>() * qd_cur_chain_;
+    const Eigen::Vector3d vddot(a[3], a[4], a[5]);
+    twist_.tail<3>() = math::quaternion_vector_rate(rotation).inverse() *
+                           (vddot - math::quaternion_vector_rate_dot(rotation, omega) * omega) -
+                       jdqd.tail<3>();
+  }
+  // The null-space acceleration q̈₀ = g (q̇₀ - q̇): self-motion toward q̇₀, damped.
+  if (qd0) qdd0_chain_.noalias() = settings_.null_space_gain * (*qd0 - qd_cur_chain_);
+  J_task_ = f.J.topRows(task_dim());
+  if (!dls_->solve(J_task_, twist_, qd0 ? &qdd0_chain_ : nullptr, qdd_chain_)) return false;
+  qd_chain_.noalias() = qd_cur_chain_ + qdd_chain_ * dt;  // q̇ + q̈ Δt
+  return true;
+}
+
 mimic_robot_info KinematicArm::info() const {
   mimic_robot_info i{};
   i.dim = dim();
@@ -345,15 +370,21 @@ mimic_status KinematicArm::apply(const double* a, int d, double dt, mimic_error*
     else if (settings_.null_space == NullSpace::joint_limits)
       kinematics::joint_limit_avoidance_velocity(f.q, f.chain.lower_limits(),
                                                  f.chain.upper_limits(), g, qd0_chain_);
-    // The state's rate is measured at the end of the step, so the rate asked for is resolved
-    // with the Jacobian there (at q + q̇ Δt): with J(q) it would miss J̇ q̇ Δt every step, the
-    // centripetal term of ẍ = J q̈ + J̇ q̇, and the hand would drift off the commanded line.
-    q_pred_.noalias() = q_ + qd_ * dt;
-    gather(f, q_pred_);
-    for (int k = 0; k < task_dim(); ++k) rate_(k) = yd_(k) + a[k] * dt;  // ẏ_d = ẏ + ÿ Δt
-    if (!resolve_rate(f, rate_.data(),
-                      settings_.null_space == NullSpace::none ? nullptr : &qd0_chain_))
-      return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: the Jacobian is not finite");
+    const Eigen::VectorXd* qd0 = settings_.null_space == NullSpace::none ? nullptr : &qd0_chain_;
+    if (settings_.resolution == Resolution::acceleration) {
+      if (!resolve_acceleration(f, a, qd0, dt))
+        return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: the Jacobian is not finite");
+    } else {
+      // The state's rate is measured at the end of the step, so the rate asked for is resolved
+      // with the Jacobian there (at q + q̇ Δt): with J(q) it would miss J̇ q̇ Δt every step,
+      // the centripetal term of ẍ = J q̈ + J̇ q̇, and the hand would drift off the commanded
+      // line.
+      q_pred_.noalias() = q_ + qd_ * dt;
+      gather(f, q_pred_);
+      for (int k = 0; k < task_dim(); ++k) rate_(k) = yd_(k) + a[k] * dt;  // ẏ_d = ẏ + ÿ Δt
+      if (!resolve_rate(f, rate_.data(), qd0))
+        return fail(err, MIMIC_E_NUMERIC, spec_.id, "apply: the Jacobian is not finite");
+    }
     const auto& idx = f.chain.joint_indices();
     for (std::size_t k = 0; k < idx.size(); ++k)
       qd_next_(idx[k]) = qd_chain_(static_cast<Eigen::Index>(k));
@@ -514,6 +545,9 @@ void KinematicArm::set_command_mode(uint32_t mode, int frame) {
     J_task_.setZero(task_dim(), n);
     twist_.setZero(task_dim());
     rate_.setZero(task_dim());
+    qd_cur_chain_.setZero(n);
+    qdd_chain_.setZero(n);
+    qdd0_chain_.setZero(n);
     qd_chain_.setZero(n);
     qd0_chain_.setZero(n);
     task_frame_ = frame;

@@ -98,6 +98,11 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   /// twist = [ṗ; E⁻¹ v̇] resolved by DLS, with the null-space term qd0 (nullptr: none).
   /// False if the Jacobian is not finite. No allocation.
   bool resolve_rate(Frame& f, const double* rate, const Eigen::VectorXd* qd0) noexcept;
+  /// resolution = "acceleration": q̈ = J#(ẍ - J̇ q̇) + (I - J# J) q̈₀ at the chain posture in
+  /// f.q (ẍ: the command a, with ω̇ = E⁻¹(v̈ - Ė ω) for orientation; q̈₀ = g (q̇₀ - q̇)), and
+  /// the chain's q̇ + q̈ Δt into qd_chain_. False if the Jacobian is not finite. No allocation.
+  bool resolve_acceleration(Frame& f, const double* a, const Eigen::VectorXd* qd0,
+                            double dt) noexcept;
   void report_clamps();
 
   const ArmSpec& spec_;
@@ -120,6 +125,7 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   std::unique_ptr<kinematics::DampedLeastSquares> dls_;
   Eigen::MatrixXd J_task_;                               ///< task_dim x chain joints
   Eigen::VectorXd rate_, twist_, qd_chain_, qd0_chain_;  ///< ẏ_d, its twist, q̇ and q̇₀ (chain)
+  Eigen::VectorXd qd_cur_chain_, qdd_chain_, qdd0_chain_;  ///< acceleration level: q̇, q̈, q̈₀
   Eigen::VectorXd q_pred_;  ///< q + q̇ Δt, where the step's rate is measured
 
   // The joint velocity a step asks for, and the acceleration that gives it (mujoco).

@@ -44,3 +44,27 @@ TEST(Jacobian, MatchesFiniteDifferencesOnEveryShippedChain) {
     }
   }
 }
+
+// J̇ q̇ is the derivative of J along the motion: (J(q + h q̇) - J(q - h q̇)) q̇ / 2h.
+TEST(Jacobian, JacobianDotTimesQdotIsTheDerivativeAlongTheMotion) {
+  std::mt19937_64 rng(12);
+  for (const auto& [robot, base, tip] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"wam", "wam_base", "wam_tool"}, {"icub", "root_link", "r_hand"}}) {
+    const auto chain = mimic::test::robot(robot).chain(base, tip);
+    std::normal_distribution<double> speed(0.0, 1.0);
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::VectorXd q = mimic::test::random_q(chain, rng);
+      Eigen::VectorXd qd(chain.num_joints());
+      for (Eigen::Index j = 0; j < qd.size(); ++j) qd(j) = speed(rng);
+      const double h = 1e-6;
+      const Eigen::VectorXd numeric =
+          (chain.jacobian(q + h * qd) - chain.jacobian(q - h * qd)) * qd / (2 * h);
+      const Eigen::Matrix<double, 6, 1> analytic = chain.jacobian_dot_qdot(q, qd);
+      EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-6 * (1 + numeric.norm()))
+          << robot << "\n"
+          << analytic.transpose() << "\n"
+          << numeric.transpose();
+    }
+  }
+}

@@ -41,3 +41,21 @@ TEST(Orientation, RateMatrixMapsTheAngularVelocityToTheVectorsRate) {
     EXPECT_NEAR(quaternion_vector_rate(q).determinant(), q.w() / 8, 1e-12);
   }
 }
+
+// Ė ω: the derivative of E(q(t)) ω while q turns at the constant ω.
+TEST(Orientation, RateMatrixDerivativeMatchesFiniteDifferences) {
+  std::mt19937_64 rng(43);
+  std::normal_distribution<double> n(0, 1);
+  const double h = 1e-6;
+  for (int k = 0; k < 100; ++k) {
+    Eigen::Quaterniond q(std::abs(n(rng)) + 0.3, n(rng), n(rng), n(rng));
+    q.normalize();
+    const Eigen::Vector3d omega(n(rng), n(rng), n(rng));
+    const auto turn = [&](double t) {
+      return Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * t, omega.normalized())) * q;
+    };
+    const Eigen::Matrix3d numeric =
+        (quaternion_vector_rate(turn(h)) - quaternion_vector_rate(turn(-h))) / (2 * h);
+    EXPECT_LT((quaternion_vector_rate_dot(q, omega) - numeric).norm(), 1e-7) << k;
+  }
+}

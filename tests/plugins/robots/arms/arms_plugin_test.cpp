@@ -94,64 +94,72 @@ TEST(Arms, JointSpaceIntegratesBySemiImplicitEulerAndClampsToTheLimits) {
   EXPECT_NE(line.find("elbow held at its velocity limit"), std::string::npos) << line;
 }
 
+// At velocity level (ẏ + ÿ Δt resolved at the step's end) and at acceleration level
+// (q̈ = J#(ẍ - J̇ q̇) + null space), the hand follows the commanded acceleration.
 TEST(Arms, TaskSpaceFollowsACommandedMotionOfTheHand) {
-  for (const auto& [id, frame] :
-       {std::pair{"wam", "wam_tool"}, std::pair{"icub", "r_hand"}, std::pair{"hoap3", "r_hand"}}) {
-    auto r = make(id, "space = \"task\"");
-    ASSERT_EQ(r.info().dim, 3) << id;
-    // Start where the rest posture puts the hand, then accelerate it along x for 0.1 s and
-    // brake for 0.1 s: it moves by a t² = 1 cm and stops.
-    const auto* k = kinematics_of(r);
-    void* self = const_cast<void*>(r.instance());
-    mimic_pose pose{};
-    pose.struct_size = sizeof pose;
-    mimic_error err{};
-    Eigen::VectorXd rest(k->num_joints(self));
-    for (int j = 0; j < rest.size(); ++j) {
-      mimic_joint jt{};
-      jt.struct_size = sizeof jt;
-      ASSERT_EQ(k->joint(self, j, &jt, &err), MIMIC_OK);
-      rest(j) = 0.5 * (jt.position_min + jt.position_max);
+  for (const char* resolution : {"velocity", "acceleration"})
+    for (const auto& [id, frame] : {std::pair{"wam", "wam_tool"}, std::pair{"icub", "r_hand"},
+                                    std::pair{"hoap3", "r_hand"}}) {
+      SCOPED_TRACE(resolution);
+      auto r = make(id, std::string("space = \"task\"\nresolution = \"") + resolution + "\"");
+      ASSERT_EQ(r.info().dim, 3) << id;
+      // Start where the rest posture puts the hand, then accelerate it along x for 0.1 s and
+      // brake for 0.1 s: it moves by a t² = 1 cm and stops.
+      const auto* k = kinematics_of(r);
+      void* self = const_cast<void*>(r.instance());
+      mimic_pose pose{};
+      pose.struct_size = sizeof pose;
+      mimic_error err{};
+      Eigen::VectorXd rest(k->num_joints(self));
+      for (int j = 0; j < rest.size(); ++j) {
+        mimic_joint jt{};
+        jt.struct_size = sizeof jt;
+        ASSERT_EQ(k->joint(self, j, &jt, &err), MIMIC_OK);
+        rest(j) = 0.5 * (jt.position_min + jt.position_max);
+      }
+      ASSERT_EQ(k->forward_kinematics(self, rest.data(), static_cast<int32_t>(rest.size()), 0,
+                                      &pose, &err),
+                MIMIC_OK);
+      const Eigen::Vector3d p0(pose.position[0], pose.position[1], pose.position[2]);
+      r.reset(p0, Eigen::VectorXd());
+      EXPECT_LT((state(r) - p0).norm(), 1e-6) << id;
+      const double dt = 0.001;
+      for (int s = 0; s < 200; ++s) {
+        const double a[3] = {s < 100 ? 1.0 : -1.0, 0, 0};
+        ASSERT_EQ(r.apply(a, 3, dt, err), MIMIC_OK) << err.message;
+      }
+      const Eigen::Vector3d moved = state(r) - p0;
+      EXPECT_NEAR(moved.x(), 0.01, 5e-4) << id << " " << frame << ": " << moved.transpose();
+      EXPECT_LT(std::abs(moved.y()) + std::abs(moved.z()), 5e-4) << id << ": " << moved.transpose();
+      EXPECT_LT(state(r, true).norm(), 0.01) << id;
     }
-    ASSERT_EQ(
-        k->forward_kinematics(self, rest.data(), static_cast<int32_t>(rest.size()), 0, &pose, &err),
-        MIMIC_OK);
-    const Eigen::Vector3d p0(pose.position[0], pose.position[1], pose.position[2]);
-    r.reset(p0, Eigen::VectorXd());
-    EXPECT_LT((state(r) - p0).norm(), 1e-6) << id;
-    const double dt = 0.001;
-    for (int s = 0; s < 200; ++s) {
-      const double a[3] = {s < 100 ? 1.0 : -1.0, 0, 0};
-      ASSERT_EQ(r.apply(a, 3, dt, err), MIMIC_OK) << err.message;
-    }
-    const Eigen::Vector3d moved = state(r) - p0;
-    EXPECT_NEAR(moved.x(), 0.01, 5e-4) << id << " " << frame << ": " << moved.transpose();
-    EXPECT_LT(std::abs(moved.y()) + std::abs(moved.z()), 5e-4) << id << ": " << moved.transpose();
-    EXPECT_LT(state(r, true).norm(), 0.01) << id;
-  }
 }
 
 TEST(Arms, TaskSpaceWithOrientationHoldsAPoseAndTurnsOnCommand) {
-  auto r = make("wam", "space = \"task\"\norientation = true");
-  ASSERT_EQ(r.info().dim, 6);
-  auto chain = description("wam").chain("wam_base", "wam_tool");
-  Eigen::VectorXd q(7);
-  q << 0.3, 0.5, -0.2, 1.2, 0.1, 0.4, -0.3;
-  const Eigen::Isometry3d T = chain.forward(q);
-  Eigen::VectorXd start(6);
-  start << T.translation(), mimic::math::quaternion_vector(Eigen::Quaterniond(T.linear()));
-  r.reset(start, Eigen::VectorXd());
-  EXPECT_LT((state(r) - start).norm(), 1e-5);
-  mimic_error err{};
-  const double zero[6] = {0, 0, 0, 0, 0, 0};
-  for (int s = 0; s < 100; ++s) ASSERT_EQ(r.apply(zero, 6, 0.001, err), MIMIC_OK);
-  EXPECT_LT((state(r) - start).norm(), 1e-6);  // at rest, it stays (the null space moves alone)
-  // A rate of the quaternion's z component, at constant position.
-  const double turn[6] = {0, 0, 0, 0, 0, 1.0};
-  for (int s = 0; s < 100; ++s) ASSERT_EQ(r.apply(turn, 6, 0.001, err), MIMIC_OK);
-  const Eigen::VectorXd moved = state(r) - start;
-  EXPECT_NEAR(moved(5), 0.5 * 1.0 * 0.1 * 0.1, 5e-4) << moved.transpose();
-  EXPECT_LT(moved.head<5>().norm(), 5e-4) << moved.transpose();
+  for (const char* resolution : {"velocity", "acceleration"}) {
+    SCOPED_TRACE(resolution);
+    auto r = make("wam", std::string("space = \"task\"\norientation = true\nresolution = \"") +
+                             resolution + "\"");
+    ASSERT_EQ(r.info().dim, 6);
+    auto chain = description("wam").chain("wam_base", "wam_tool");
+    Eigen::VectorXd q(7);
+    q << 0.3, 0.5, -0.2, 1.2, 0.1, 0.4, -0.3;
+    const Eigen::Isometry3d T = chain.forward(q);
+    Eigen::VectorXd start(6);
+    start << T.translation(), mimic::math::quaternion_vector(Eigen::Quaterniond(T.linear()));
+    r.reset(start, Eigen::VectorXd());
+    EXPECT_LT((state(r) - start).norm(), 1e-5);
+    mimic_error err{};
+    const double zero[6] = {0, 0, 0, 0, 0, 0};
+    for (int s = 0; s < 100; ++s) ASSERT_EQ(r.apply(zero, 6, 0.001, err), MIMIC_OK);
+    EXPECT_LT((state(r) - start).norm(), 1e-6);  // at rest, it stays (the null space moves alone)
+    // A rate of the quaternion's z component, at constant position.
+    const double turn[6] = {0, 0, 0, 0, 0, 1.0};
+    for (int s = 0; s < 100; ++s) ASSERT_EQ(r.apply(turn, 6, 0.001, err), MIMIC_OK);
+    const Eigen::VectorXd moved = state(r) - start;
+    EXPECT_NEAR(moved(5), 0.5 * 1.0 * 0.1 * 0.1, 5e-4) << moved.transpose();
+    EXPECT_LT(moved.head<5>().norm(), 5e-4) << moved.transpose();
+  }
 }
 
 TEST(Arms, KinematicsExtensionAgreesWithTheUrdfAndSolvesIk) {
@@ -270,8 +278,9 @@ TEST(Arms, ApplyAndTheRealTimeKinematicsAllocateNothing) {
   if (!mimic::test::allocation_counting_available())
     GTEST_SKIP() << "allocation counting is off in sanitizer builds";
   for (const std::string config :
-       {"", "space = \"task\"", "space = \"task\"\norientation = true", "backend = \"mujoco\"",
-        "backend = \"mujoco\"\nspace = \"task\""}) {
+       {"", "space = \"task\"", "space = \"task\"\norientation = true",
+        "space = \"task\"\norientation = true\nresolution = \"acceleration\"",
+        "backend = \"mujoco\"", "backend = \"mujoco\"\nspace = \"task\""}) {
     auto r = make("wam", config);
     const int dim = r.info().dim;
     Eigen::VectorXd start(dim);
