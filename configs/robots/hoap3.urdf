@@ -34,7 +34,10 @@
   LinkParametersSim.cf masses and CoM (in the DH frame of the joint), SL's rounded inertias
   (1e-4 kg m^2 diagonal; forearm 4e-4, 1e-4, 3e-4). Chest 3.26 kg (SL's first variant).
 
-  Geometry for visual and collision: none yet (kinematics and dynamics only).
+  Geometry for visual and collision: simple shapes, not the robot's meshes: a cylinder of radius
+  0.02 m along every joint's origin offset (on the joint's parent link) and, for the eye only, a
+  sphere at every movable joint. The collision cylinders carry no mass (MuJoCo is told not to
+  infer inertia from them) and contacts are off in mimic's simulation.
 -->
 <robot name="hoap3">
   <!-- the waist/body frame; chest mass 3.26 kg (SL), CoM and inertia APPROXIMATE (not in the sources) -->
@@ -44,6 +47,22 @@
       <mass value="3.26"/>
       <inertia ixx="0.01" ixy="0.0" ixz="0.0" iyy="0.01" iyz="0.0" izz="0.01"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.0175 -0.0555 0.0625" rpy="0 0.749733 -1.87624"/>
+      <geometry><cylinder radius="0.02" length="0.170795"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="-0.0175 -0.0555 0.0625" rpy="0 0.749733 -1.87624"/>
+      <geometry><cylinder radius="0.02" length="0.170795"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="-0.0175 0.0555 0.0625" rpy="0 0.749733 1.87624"/>
+      <geometry><cylinder radius="0.02" length="0.170795"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="-0.0175 0.0555 0.0625" rpy="0 0.749733 1.87624"/>
+      <geometry><cylinder radius="0.02" length="0.170795"/></geometry>
+    </collision>
   </link>
   <!-- DH frame 0 of the right arm (ARM_JOINT[0]) -->
   <link name="r_shoulder_base"/>
@@ -67,6 +86,9 @@
       <mass value="0.21"/>
       <inertia ixx="0.0001" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
   </link>
   <!-- d[i] = 0.0 m, theta[i] = q1 + 0.0 deg; limits [-90, 150] deg -->
   <joint name="r_shoulder_pitch" type="revolute">
@@ -90,6 +112,9 @@
       <mass value="0.234"/>
       <inertia ixx="0.0001" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
   </link>
   <!-- d[i] = 0.0 m, theta[i] = q2 + 90.0 deg; limits [-95, 0] deg -->
   <joint name="r_shoulder_roll" type="revolute">
@@ -99,7 +124,16 @@
     <axis xyz="0 0 1"/>
     <limit lower="-1.6580627893946132" upper="0.0" effort="3.0" velocity="3.0"/>
   </joint>
-  <link name="r_shoulder_torsion_dh"/>
+  <link name="r_shoulder_torsion_dh">
+    <visual>
+      <origin xyz="0 0 0.0555" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.02" length="0.111"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.0555" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.02" length="0.111"/></geometry>
+    </collision>
+  </link>
   <!-- ARM_JOINT[3]: a[i-1] = 0.0 m, alpha[i-1] = 90.0 deg -->
   <joint name="r_shoulder_torsion_dh" type="fixed">
     <parent link="r_shoulder_roll"/>
@@ -113,6 +147,9 @@
       <mass value="0.1965"/>
       <inertia ixx="0.0001" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
   </link>
   <!-- d[i] = 0.111 m, theta[i] = q3 + 90.0 deg; limits [-90, 90] deg -->
   <joint name="r_shoulder_torsion" type="revolute">
@@ -136,6 +173,17 @@
       <mass value="0.216"/>
       <inertia ixx="0.0004" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0003"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0.0855 0" rpy="0 1.5708 1.5708"/>
+      <geometry><cylinder radius="0.02" length="0.171"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0.0855 0" rpy="0 1.5708 1.5708"/>
+      <geometry><cylinder radius="0.02" length="0.171"/></geometry>
+    </collision>
   </link>
   <!-- d[i] = 0.0 m, theta[i] = q4 + 0.0 deg; limits [-114, 0] deg -->
   <joint name="r_elbow" type="revolute">
@@ -174,6 +222,9 @@
       <mass value="0.21"/>
       <inertia ixx="0.0001" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
   </link>
   <!-- d[i] = 0.0 m, theta[i] = q1 + 0.0 deg; limits [-90, 150] deg -->
   <joint name="l_shoulder_pitch" type="revolute">
@@ -197,6 +248,9 @@
       <mass value="0.234"/>
       <inertia ixx="0.0001" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
   </link>
   <!-- d[i] = 0.0 m, theta[i] = q2 + 90.0 deg; limits [0, 95] deg -->
   <joint name="l_shoulder_roll" type="revolute">
@@ -206,7 +260,16 @@
     <axis xyz="0 0 1"/>
     <limit lower="0.0" upper="1.6580627893946132" effort="3.0" velocity="3.0"/>
   </joint>
-  <link name="l_shoulder_torsion_dh"/>
+  <link name="l_shoulder_torsion_dh">
+    <visual>
+      <origin xyz="0 0 0.0555" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.02" length="0.111"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.0555" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.02" length="0.111"/></geometry>
+    </collision>
+  </link>
   <!-- ARM_JOINT[3]: a[i-1] = 0.0 m, alpha[i-1] = 90.0 deg -->
   <joint name="l_shoulder_torsion_dh" type="fixed">
     <parent link="l_shoulder_roll"/>
@@ -220,6 +283,9 @@
       <mass value="0.1965"/>
       <inertia ixx="0.0001" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
   </link>
   <!-- d[i] = 0.111 m, theta[i] = q3 + 90.0 deg; limits [-90, 90] deg -->
   <joint name="l_shoulder_torsion" type="revolute">
@@ -243,6 +309,17 @@
       <mass value="0.216"/>
       <inertia ixx="0.0004" ixy="0.0" ixz="0.0" iyy="0.0001" iyz="0.0" izz="0.0003"/>
     </inertial>
+    <visual>
+      <geometry><sphere radius="0.026"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0.0855 0" rpy="0 1.5708 1.5708"/>
+      <geometry><cylinder radius="0.02" length="0.171"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0.0855 0" rpy="0 1.5708 1.5708"/>
+      <geometry><cylinder radius="0.02" length="0.171"/></geometry>
+    </collision>
   </link>
   <!-- d[i] = 0.0 m, theta[i] = q4 + 0.0 deg; limits [-114, 0] deg -->
   <joint name="l_elbow" type="revolute">

@@ -26,7 +26,10 @@
   chest (4.81 kg, CoM in the DH frame 2 of iKin's iCubTorso chain, the neck base, here
   neck_base). Masses are iDyn's, good enough for simulation, not identified values.
 
-  Geometry for visual and collision: none yet (kinematics and dynamics only).
+  Geometry for visual and collision: simple shapes, not the robot's meshes: a cylinder of radius
+  0.025 m along every joint's origin offset (on the joint's parent link) and, for the eye only, a
+  sphere at every movable joint. The collision cylinders carry no mass (MuJoCo is told not to
+  infer inertia from them) and contacts are off in mimic's simulation.
 -->
 <robot name="icub">
   <!-- the waist: x backward, y right, z up -->
@@ -39,7 +42,19 @@
     <child link="torso_base"/>
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 -1.5707963267948966 0.0"/>
   </joint>
-  <link name="torso_pitch_joint"/>
+  <link name="torso_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0.016 0 0" rpy="0 1.5708 0"/>
+      <geometry><cylinder radius="0.025" length="0.032"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.016 0 0" rpy="0 1.5708 0"/>
+      <geometry><cylinder radius="0.025" length="0.032"/></geometry>
+    </collision>
+  </link>
   <!-- link 0: q_0 about z of the base frame torso_base -->
   <joint name="torso_pitch" type="revolute">
     <parent link="torso_base"/>
@@ -56,7 +71,19 @@
     <child link="torso_1"/>
     <origin xyz="0.032 0.0 0.0" rpy="1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="torso_roll_joint"/>
+  <link name="torso_roll_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.00275" rpy="0 3.14159 0"/>
+      <geometry><cylinder radius="0.025" length="0.0055"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.00275" rpy="0 3.14159 0"/>
+      <geometry><cylinder radius="0.025" length="0.0055"/></geometry>
+    </collision>
+  </link>
   <!-- link 1: q_1 about z of DH frame 0 -->
   <joint name="torso_roll" type="revolute">
     <parent link="torso_1"/>
@@ -74,7 +101,35 @@
     <origin xyz="0.0 0.0 -0.0055" rpy="1.5707963267948966 0.0 -1.5707963267948966"/>
   </joint>
   <!-- torso_yaw rotated frame (DH frame 1 turned by q_2) -->
-  <link name="chest"/>
+  <link name="chest">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.001155 -0.09665" rpy="0 3.12964 -1.5708"/>
+      <geometry><cylinder radius="0.025" length="0.193314"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 -0.001155 -0.09665" rpy="0 3.12964 -1.5708"/>
+      <geometry><cylinder radius="0.025" length="0.193314"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.00302361 0.0112843 -0.07165" rpy="0 2.97997 1.309"/>
+      <geometry><cylinder radius="0.025" length="0.145192"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.00302361 0.0112843 -0.07165" rpy="0 2.97997 1.309"/>
+      <geometry><cylinder radius="0.025" length="0.145192"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="-0.00302361 0.0112843 -0.07165" rpy="0 2.97997 1.8326"/>
+      <geometry><cylinder radius="0.025" length="0.145192"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="-0.00302361 0.0112843 -0.07165" rpy="0 2.97997 1.8326"/>
+      <geometry><cylinder radius="0.025" length="0.145192"/></geometry>
+    </collision>
+  </link>
   <!-- link 2: q_2 about z of DH frame 1, shared by both arms -->
   <joint name="torso_yaw" type="revolute">
     <parent link="torso_2"/>
@@ -105,7 +160,19 @@
     <child link="r_shoulder_base"/>
     <origin xyz="0.006047229343106869 0.022568567153496193 -0.1433" rpy="1.5707963267948966 0.0 -1.8325957145940461"/>
   </joint>
-  <link name="r_shoulder_pitch_joint"/>
+  <link name="r_shoulder_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.05387" rpy="0 3.14159 0"/>
+      <geometry><cylinder radius="0.025" length="0.10774"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.05387" rpy="0 3.14159 0"/>
+      <geometry><cylinder radius="0.025" length="0.10774"/></geometry>
+    </collision>
+  </link>
   <!-- link 3: q_3 about z of DH frame 2 -->
   <joint name="r_shoulder_pitch" type="revolute">
     <parent link="r_shoulder_base"/>
@@ -128,7 +195,11 @@
     <child link="r_link_3"/>
     <origin xyz="0.0 0.0 -0.10774" rpy="1.5707963267948966 0.0 -1.5707963267948966"/>
   </joint>
-  <link name="r_shoulder_roll_joint"/>
+  <link name="r_shoulder_roll_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+  </link>
   <!-- link 4: q_4 about z of DH frame 3 -->
   <joint name="r_shoulder_roll" type="revolute">
     <parent link="r_link_3"/>
@@ -151,7 +222,19 @@
     <child link="r_link_4"/>
     <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 -1.5707963267948966"/>
   </joint>
-  <link name="r_shoulder_yaw_joint"/>
+  <link name="r_shoulder_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0.00194114 0.00724444 -0.07614" rpy="0 3.04341 1.309"/>
+      <geometry><cylinder radius="0.025" length="0.153017"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.00194114 0.00724444 -0.07614" rpy="0 3.04341 1.309"/>
+      <geometry><cylinder radius="0.025" length="0.153017"/></geometry>
+    </collision>
+  </link>
   <!-- link 5: q_5 about z of DH frame 4 -->
   <joint name="r_shoulder_yaw" type="revolute">
     <parent link="r_link_4"/>
@@ -174,7 +257,19 @@
     <child link="r_link_5"/>
     <origin xyz="0.003882285676537813 0.014488887394336025 -0.15228" rpy="-1.5707963267948966 0.0 -1.8325957145940461"/>
   </joint>
-  <link name="r_elbow_joint"/>
+  <link name="r_elbow_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0.0075 0 0" rpy="0 1.5708 0"/>
+      <geometry><cylinder radius="0.025" length="0.015"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.0075 0 0" rpy="0 1.5708 0"/>
+      <geometry><cylinder radius="0.025" length="0.015"/></geometry>
+    </collision>
+  </link>
   <!-- link 6: q_6 about z of DH frame 5 -->
   <joint name="r_elbow" type="revolute">
     <parent link="r_link_5"/>
@@ -197,7 +292,19 @@
     <child link="r_link_6"/>
     <origin xyz="0.015 0.0 0.0" rpy="1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="r_wrist_prosup_joint"/>
+  <link name="r_wrist_prosup_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.06865" rpy="0 3.14159 0"/>
+      <geometry><cylinder radius="0.025" length="0.1373"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.06865" rpy="0 3.14159 0"/>
+      <geometry><cylinder radius="0.025" length="0.1373"/></geometry>
+    </collision>
+  </link>
   <!-- link 7: q_7 about z of DH frame 6 -->
   <joint name="r_wrist_prosup" type="revolute">
     <parent link="r_link_6"/>
@@ -220,7 +327,11 @@
     <child link="r_link_7"/>
     <origin xyz="0.0 0.0 -0.1373" rpy="1.5707963267948966 0.0 -1.5707963267948966"/>
   </joint>
-  <link name="r_wrist_pitch_joint"/>
+  <link name="r_wrist_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+  </link>
   <!-- link 8: q_8 about z of DH frame 7 -->
   <joint name="r_wrist_pitch" type="revolute">
     <parent link="r_link_7"/>
@@ -237,7 +348,19 @@
     <child link="r_link_8"/>
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 1.5707963267948966"/>
   </joint>
-  <link name="r_wrist_yaw_joint"/>
+  <link name="r_wrist_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="-0.03125 0 0.008" rpy="0 1.32018 3.14159"/>
+      <geometry><cylinder radius="0.025" length="0.0645155"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="-0.03125 0 0.008" rpy="0 1.32018 3.14159"/>
+      <geometry><cylinder radius="0.025" length="0.0645155"/></geometry>
+    </collision>
+  </link>
   <!-- link 9: q_9 about z of DH frame 8 -->
   <joint name="r_wrist_yaw" type="revolute">
     <parent link="r_link_8"/>
@@ -268,7 +391,19 @@
     <child link="l_shoulder_base"/>
     <origin xyz="-0.006047229343106869 0.022568567153496193 -0.1433" rpy="-1.5707963267948966 0.0 1.8325957145940461"/>
   </joint>
-  <link name="l_shoulder_pitch_joint"/>
+  <link name="l_shoulder_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.05387" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.10774"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.05387" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.10774"/></geometry>
+    </collision>
+  </link>
   <!-- link 3: q_3 about z of DH frame 2 -->
   <joint name="l_shoulder_pitch" type="revolute">
     <parent link="l_shoulder_base"/>
@@ -291,7 +426,11 @@
     <child link="l_link_3"/>
     <origin xyz="0.0 0.0 0.10774" rpy="-1.5707963267948966 0.0 1.5707963267948966"/>
   </joint>
-  <link name="l_shoulder_roll_joint"/>
+  <link name="l_shoulder_roll_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+  </link>
   <!-- link 4: q_4 about z of DH frame 3 -->
   <joint name="l_shoulder_roll" type="revolute">
     <parent link="l_link_3"/>
@@ -314,7 +453,19 @@
     <child link="l_link_4"/>
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 -1.5707963267948966"/>
   </joint>
-  <link name="l_shoulder_yaw_joint"/>
+  <link name="l_shoulder_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0.00194114 0.00724444 0.07614" rpy="0 0.098186 1.309"/>
+      <geometry><cylinder radius="0.025" length="0.153017"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.00194114 0.00724444 0.07614" rpy="0 0.098186 1.309"/>
+      <geometry><cylinder radius="0.025" length="0.153017"/></geometry>
+    </collision>
+  </link>
   <!-- link 5: q_5 about z of DH frame 4 -->
   <joint name="l_shoulder_yaw" type="revolute">
     <parent link="l_link_4"/>
@@ -337,7 +488,19 @@
     <child link="l_link_5"/>
     <origin xyz="0.003882285676537811 0.014488887394336025 0.15228" rpy="-1.5707963267948966 0.0 1.3089969389957472"/>
   </joint>
-  <link name="l_elbow_joint"/>
+  <link name="l_elbow_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="-0.0075 0 0" rpy="0 1.5708 3.14159"/>
+      <geometry><cylinder radius="0.025" length="0.015"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="-0.0075 0 0" rpy="0 1.5708 3.14159"/>
+      <geometry><cylinder radius="0.025" length="0.015"/></geometry>
+    </collision>
+  </link>
   <!-- link 6: q_6 about z of DH frame 5 -->
   <joint name="l_elbow" type="revolute">
     <parent link="l_link_5"/>
@@ -360,7 +523,19 @@
     <child link="l_link_6"/>
     <origin xyz="-0.015 0.0 0.0" rpy="1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="l_wrist_prosup_joint"/>
+  <link name="l_wrist_prosup_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.06865" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.1373"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.06865" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.1373"/></geometry>
+    </collision>
+  </link>
   <!-- link 7: q_7 about z of DH frame 6 -->
   <joint name="l_wrist_prosup" type="revolute">
     <parent link="l_link_6"/>
@@ -383,7 +558,11 @@
     <child link="l_link_7"/>
     <origin xyz="0.0 0.0 0.1373" rpy="1.5707963267948966 0.0 -1.5707963267948966"/>
   </joint>
-  <link name="l_wrist_pitch_joint"/>
+  <link name="l_wrist_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+  </link>
   <!-- link 8: q_8 about z of DH frame 7 -->
   <joint name="l_wrist_pitch" type="revolute">
     <parent link="l_link_7"/>
@@ -400,7 +579,19 @@
     <child link="l_link_8"/>
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 1.5707963267948966"/>
   </joint>
-  <link name="l_wrist_yaw_joint"/>
+  <link name="l_wrist_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.0325"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0.03125 0 -0.008" rpy="0 1.82141 0"/>
+      <geometry><cylinder radius="0.025" length="0.0645155"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.03125 0 -0.008" rpy="0 1.82141 0"/>
+      <geometry><cylinder radius="0.025" length="0.0645155"/></geometry>
+    </collision>
+  </link>
   <!-- link 9: q_9 about z of DH frame 8 -->
   <joint name="l_wrist_yaw" type="revolute">
     <parent link="l_link_8"/>

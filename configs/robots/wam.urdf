@@ -30,12 +30,19 @@
   2008": mass, centre of mass and inertia (about the centre of mass, axes of DH frame i) of link i
   in DH frame i.
 
-  Geometry for visual and collision: none yet (kinematics and dynamics only).
+  Geometry for visual and collision: simple shapes, not the robot's meshes: a cylinder of radius
+  0.04 m along every joint's origin offset (on the joint's parent link) and, for the eye only, a
+  sphere at every movable joint. The collision cylinders carry no mass (MuJoCo is told not to
+  infer inertia from them) and contacts are off in mimic's simulation.
 -->
 <robot name="wam">
   <!-- DH frame 0 -->
   <link name="wam_base"/>
-  <link name="wam_base_yaw_joint"/>
+  <link name="wam_base_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+  </link>
   <!-- joint 1: q_1 about z of DH frame 0 -->
   <joint name="base_yaw" type="revolute">
     <parent link="wam_base"/>
@@ -58,7 +65,11 @@
     <child link="wam_link_1"/>
     <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="wam_shoulder_pitch_joint"/>
+  <link name="wam_shoulder_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+  </link>
   <!-- joint 2: q_2 about z of DH frame 1 -->
   <joint name="shoulder_pitch" type="revolute">
     <parent link="wam_link_1"/>
@@ -81,7 +92,19 @@
     <child link="wam_link_2"/>
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="wam_shoulder_yaw_joint"/>
+  <link name="wam_shoulder_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0.0225 0 0.275" rpy="0 0.0816363 0"/>
+      <geometry><cylinder radius="0.04" length="0.551838"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.0225 0 0.275" rpy="0 0.0816363 0"/>
+      <geometry><cylinder radius="0.04" length="0.551838"/></geometry>
+    </collision>
+  </link>
   <!-- joint 3: q_3 about z of DH frame 2 -->
   <joint name="shoulder_yaw" type="revolute">
     <parent link="wam_link_2"/>
@@ -104,7 +127,19 @@
     <child link="wam_link_3"/>
     <origin xyz="0.045 0.0 0.55" rpy="-1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="wam_elbow_joint"/>
+  <link name="wam_elbow_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="-0.0225 0 0" rpy="0 1.5708 3.14159"/>
+      <geometry><cylinder radius="0.04" length="0.045"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="-0.0225 0 0" rpy="0 1.5708 3.14159"/>
+      <geometry><cylinder radius="0.04" length="0.045"/></geometry>
+    </collision>
+  </link>
   <!-- joint 4: q_4 about z of DH frame 3 -->
   <joint name="elbow" type="revolute">
     <parent link="wam_link_3"/>
@@ -127,7 +162,19 @@
     <child link="wam_link_4"/>
     <origin xyz="-0.045 0.0 0.0" rpy="1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="wam_wrist_yaw_joint"/>
+  <link name="wam_wrist_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.3"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.3"/></geometry>
+    </collision>
+  </link>
   <!-- joint 5: q_5 about z of DH frame 4 -->
   <joint name="wrist_yaw" type="revolute">
     <parent link="wam_link_4"/>
@@ -150,7 +197,11 @@
     <child link="wam_link_5"/>
     <origin xyz="0.0 0.0 0.3" rpy="-1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="wam_wrist_pitch_joint"/>
+  <link name="wam_wrist_pitch_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+  </link>
   <!-- joint 6: q_6 about z of DH frame 5 -->
   <joint name="wrist_pitch" type="revolute">
     <parent link="wam_link_5"/>
@@ -173,7 +224,19 @@
     <child link="wam_link_6"/>
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 0.0"/>
   </joint>
-  <link name="wam_palm_yaw_joint"/>
+  <link name="wam_palm_yaw_joint">
+    <visual>
+      <geometry><sphere radius="0.052"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.06"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.06"/></geometry>
+    </collision>
+  </link>
   <!-- joint 7: q_7 about z of DH frame 6 -->
   <joint name="palm_yaw" type="revolute">
     <parent link="wam_link_6"/>
@@ -202,5 +265,23 @@
     <parent link="wam_link_7"/>
     <child link="wam_tool"/>
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0"/>
+  </joint>
+  <!-- A table-tennis racket on the tool plate (Sec. V): the blade's centre 0.25 m out along the
+       tool's z axis, its face normal along the tool's x. Chosen for mimic (the paper gives no
+       dimensions): a kinematic frame only, no mass. -->
+  <link name="wam_racket">
+    <visual>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.075" length="0.01"/></geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.125" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.012" length="0.1"/></geometry>
+    </visual>
+  </link>
+  <joint name="racket_mount" type="fixed">
+    <parent link="wam_tool"/>
+    <child link="wam_racket"/>
+    <origin xyz="0.0 0.0 0.25" rpy="0.0 0.0 0.0"/>
   </joint>
 </robot>

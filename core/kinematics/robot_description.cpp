@@ -208,6 +208,11 @@ bool RobotDescription::is_below(const std::string& base, const std::string& tip)
   return up == base;
 }
 
+std::string RobotDescription::parent(const std::string& frame) const {
+  const auto at = impl_->parent.find(frame);
+  return at == impl_->parent.end() ? std::string() : at->second;
+}
+
 KinematicChain RobotDescription::chain(const std::string& base, const std::string& tip) const {
   for (const std::string* f : {&base, &tip})
     if (!has_frame(*f))

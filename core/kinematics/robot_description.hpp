@@ -40,6 +40,8 @@ class RobotDescription {
   bool has_frame(const std::string& frame) const noexcept;
   /// Whether `tip` is `base` or in its subtree (both frames of the robot).
   bool is_below(const std::string& base, const std::string& tip) const noexcept;
+  /// The frame `frame` hangs from: its parent link ("" for the root or an unknown frame).
+  std::string parent(const std::string& frame) const;
   /// Every movable joint, depth first from the root, the children of a link in urdfdom's order
   /// (by name): the robot's joint vector. KinematicChain::joint_indices() index into it.
   const std::vector<JointInfo>& joints() const noexcept;

@@ -204,8 +204,8 @@ TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTas
 }
 
 // plots/task.png: the frame's path in projections and the robot's posture as sticks, one per
-// frame, at four instants of the first attempt (the WAM has its tool, the elbow's DH frame and
-// seven joint frames).
+// frame, at four instants of the first attempt (the WAM has its tool, the racket, the elbow's DH
+// frame and seven joint frames).
 TEST(MimicRun, RobotRunsDrawTheFramesPathAndThePostureAsAStickFigure) {
   const fs::path out = scratch("wam_task_plots");
   const Result r =
@@ -226,7 +226,7 @@ TEST(MimicRun, RobotRunsDrawTheFramesPathAndThePostureAsAStickFigure) {
     blanks = 0;
     if (line[0] != '#') ++points;
   }
-  EXPECT_EQ(points, 4 * 9 * 2);  // 4 instants, 9 sticks of two ends
+  EXPECT_EQ(points, 4 * 10 * 2);  // 4 instants, 10 sticks of two ends
   EXPECT_EQ(blank_runs, 3);
   if (fs::exists(out / "plots/trajectories.png")) {  // gnuplot is there: the figure too
     EXPECT_GT(fs::file_size(out / "plots/task.png"), 10000u);

@@ -27,7 +27,7 @@ const ArmSpec& wam_spec() {
                          mimic_wam_urdf,
                          "configs/robots/wam.urdf (built in)",
                          "wam_base",
-                         {"wam_tool", "wam_link_4"}};
+                         {"wam_tool", "wam_racket", "wam_link_4"}};
   return s;
 }
 const ArmSpec& hoap3_spec() {
@@ -56,17 +56,18 @@ MIMIC_EXPORT_PLUGINS(
                 "iCub upper body (iKin v1 DH: torso_pitch/roll/yaw + l_ and r_shoulder_pitch, "
                 "shoulder_roll, shoulder_yaw, elbow, wrist_prosup, wrist_pitch, wrist_yaw: 17 "
                 "joints, iKin's limits); frames r_hand, l_hand (iKin's end effectors), chest, "
-                "neck_base; kinematic backend, joint or task space (Sec. IV)",
+                "neck_base; kinematic or MuJoCo backend, joint or task space (Sec. IV)",
                 mimic::sdk::params_toml(mimic::arms::table())),
     MIMIC_ROBOT(Wam, "wam", "1.0.0",
                 "Barrett WAM 7-DOF (Barrett's DH table and joint limits, libbarrett masses: "
                 "base_yaw, shoulder_pitch, shoulder_yaw, elbow, wrist_yaw, wrist_pitch, "
-                "palm_yaw); frames wam_tool (the tool plate, 0.91 m up at q = 0), wam_link_4; "
-                "kinematic backend, joint or task space (Sec. V)",
+                "palm_yaw); frames wam_tool (the tool plate, 0.91 m up at q = 0), wam_racket (a "
+                "table-tennis racket's blade, 0.25 m beyond the plate), wam_link_4; "
+                "kinematic or MuJoCo backend, joint or task space (Sec. V)",
                 mimic::sdk::params_toml(mimic::arms::table())),
     MIMIC_ROBOT(Hoap3, "hoap3", "1.0.0",
                 "Fujitsu HOAP-3 upper body (the manual's modified DH and limits: l_ and "
                 "l_shoulder_pitch, shoulder_roll, shoulder_torsion, elbow: 8 joints); frames "
                 "r_hand, l_hand (0.171 m along the forearm, approximate), r_elbow, l_elbow; "
-                "kinematic backend, joint or task space (Sec. VI)",
+                "kinematic or MuJoCo backend, joint or task space (Sec. VI)",
                 mimic::sdk::params_toml(mimic::arms::table())))

@@ -108,23 +108,17 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
     f.rest = f.q;
     frames_.push_back(std::move(f));
   }
-  // Each frame hangs from the frame of the last joint before it on its chain (that joint's
-  // own frame for an end effector), or from the base.
-  std::vector<int> frame_of_joint(static_cast<std::size_t>(dof_), -1);
-  for (std::size_t i = 0; i < frames_.size(); ++i)
-    for (int j = 0; j < dof_; ++j)
-      if (joints[static_cast<std::size_t>(j)].child == frames_[i].name)
-        frame_of_joint[static_cast<std::size_t>(j)] = static_cast<int>(i);
-  for (std::size_t i = 0; i < frames_.size(); ++i) {
-    const auto& idx = frames_[i].chain.joint_indices();
-    for (auto k = idx.rbegin(); k != idx.rend(); ++k) {
-      const int f = frame_of_joint[static_cast<std::size_t>(*k)];
-      if (f >= 0 && f != static_cast<int>(i)) {
-        frames_[i].parent = f;
+  // Each frame hangs from the nearest of the frames up the tree, or from the base.
+  for (Frame& f : frames_)
+    for (std::string up = robot_->parent(f.name); !up.empty() && up != spec.base;
+         up = robot_->parent(up)) {
+      const auto at = std::find_if(frames_.begin(), frames_.end(),
+                                   [&](const Frame& g) { return g.name == up; });
+      if (at != frames_.end()) {
+        f.parent = static_cast<int>(at - frames_.begin());
         break;
       }
     }
-  }
   if (settings_.space == Space::task) {
     if (frames_.empty())
       throw Error("robot.space = \"task\" needs a frame, and robot '" + std::string(spec.id) +

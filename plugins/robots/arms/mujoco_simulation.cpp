@@ -19,7 +19,8 @@ std::string with_mujoco_options(const std::string& urdf, const std::string& orig
   std::string out = urdf;
   out.insert(end + 1,
              "\n<mujoco><compiler balanceinertia=\"true\" boundmass=\"0.001\" "
-             "boundinertia=\"1e-6\" discardvisual=\"true\" fusestatic=\"false\"/></mujoco>\n");
+             "boundinertia=\"1e-6\" discardvisual=\"true\" fusestatic=\"false\" "
+             "inertiafromgeom=\"false\"/></mujoco>\n");
   return out;
 }
 
@@ -42,6 +43,9 @@ MujocoSimulation::MujocoSimulation(const std::string& urdf, const std::string& o
   model_.reset(mj_loadXML(name, vfs.get(), error, sizeof error));
   mj_deleteVFS(vfs.get());
   if (!model_) throw Error(origin + ": MuJoCo could not load it: " + error);
+  // The descriptions' collision shapes are simple cylinders that overlap at every joint:
+  // contacts between them would be artefacts, so the arm moves free of contacts.
+  model_->opt.disableflags |= mjDSBL_CONTACT;
   data_.reset(mj_makeData(model_.get()));
   if (!data_) throw Error(origin + ": MuJoCo could not allocate its data");
   for (const auto& j : joint_names) {

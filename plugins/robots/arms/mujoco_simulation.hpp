@@ -11,7 +11,9 @@
 //
 // Loading: the URDF is given to MuJoCo through its virtual file system with a <mujoco> compiler
 // element added (balanceinertia, boundmass 1e-3 kg and boundinertia 1e-6 kg m² for the massless
-// DH frames, fusestatic = "false" so that every named frame stays a body). mj_step works in the
+// DH frames, fusestatic = "false" so that every named frame stays a body, inertiafromgeom =
+// "false" so that the simple collision shapes add no mass); contacts are disabled (those shapes
+// overlap at every joint). mj_step works in the
 // mjData arena MuJoCo allocates once in mj_makeData: a step allocates nothing (tested).
 #pragma once
 
