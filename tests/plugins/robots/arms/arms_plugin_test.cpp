@@ -262,7 +262,7 @@ TEST(Arms, FramesFormTheKinematicTreeAndTheModeIsReported) {
             << id << " " << joints->frames[f].name;
     }
   }
-  // The WAM's tool hangs from its seven joints' frames in turn.
+  // The WAM's tool hangs from its seven joints' frames in turn (and the elbow's DH frame).
   auto wam = make("wam", "space = \"task\"\nframe = \"wam_link_4\"");
   const auto joints = mimic::robot_joints(wam);
   ASSERT_TRUE(joints && joints->task_space && *joints->task_space);
@@ -271,7 +271,7 @@ TEST(Arms, FramesFormTheKinematicTreeAndTheModeIsReported) {
   for (int f = joints->frame_index("wam_tool"); f >= 0;
        f = joints->frames[static_cast<std::size_t>(f)].parent)
     ++depth;
-  EXPECT_EQ(depth, 8);  // the tool and the 7 joints
+  EXPECT_EQ(depth, 9);  // the tool, the 7 joints and the DH frame 4 between elbow and wrist
 }
 
 TEST(Arms, ApplyAndTheRealTimeKinematicsAllocateNothing) {
