@@ -1,5 +1,7 @@
 #include "core/runtime/reproduction.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "core/common/error.hpp"
 #include "core/data/perturbation.hpp"
 #include "core/runtime/cancellation.hpp"
+#include "core/runtime/robot_joints.hpp"
 #include "mimic/ext/robot_kinematics.h"
 
 namespace mimic {
@@ -27,6 +30,14 @@ void fail_step(const PluginInstance& who, const char* what, const mimic_error& e
               status >= 1 && status <= 7 ? static_cast<ErrorKind>(status) : ErrorKind::internal);
 }
 
+std::string start_name(const ReproductionStart& start) {
+  if (start.demo >= 0) return "from the start of demonstration " + std::to_string(start.demo + 1);
+  std::string s = "from [";
+  for (Eigen::Index d = 0; d < start.position.size(); ++d)
+    s += (d ? ", " : "") + std::to_string(start.position(d));
+  return s + "]";
+}
+
 }  // namespace
 
 std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
@@ -35,14 +46,20 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
   if (!(o.dt > 0)) throw Error("reproduction: dt must be > 0");
   if (o.duration > 0) controller.set_time_scale(o.duration, o.sample_interval);
   std::vector<Attempt> attempts;
+  const std::optional<RobotJoints> joints = robot_joints(robot);  // for the clamps' names
   for (std::size_t a = 0; a < o.starts.size(); ++a) {
     const ReproductionStart& start = o.starts[a];
     const int D = static_cast<int>(start.position.size());
     const int64_t T = o.steps;
 
-    encoder.reset(start.position, start.velocity, o.dt);
-    controller.reset(D, o.dt);
-    robot.reset(start.position, start.velocity);
+    try {  // a start a plugin refuses is named with its attempt
+      encoder.reset(start.position, start.velocity, o.dt);
+      controller.reset(D, o.dt);
+      robot.reset(start.position, start.velocity);
+    } catch (const Error& e) {
+      throw Error("attempt " + std::to_string(a + 1) + " (" + start_name(start) + "): " + e.what(),
+                  e.kind());
+    }
     const int K = std::max(0, std::min(o.max_weights, encoder.info().num_components));
     std::optional<PerturbationForce> force;
     if (o.perturbation.sigma > 0)
@@ -127,6 +144,11 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     }
     out.retrieval_seconds =
         std::chrono::duration<double>(retrieval).count() / static_cast<double>(T);
+    // The robot's clamps in this attempt, named (robots that count them).
+    out.clamps = robot_clamps(robot);
+    if (out.clamps && out.clamps->any() && joints)
+      spdlog::warn("attempt {}: robot '{}' was clamped: {}", a + 1, robot.id(),
+                   describe_clamps(*out.clamps, *joints));
     attempts.push_back(std::move(out));
   }
   return attempts;

@@ -38,6 +38,12 @@ struct ReproductionOptions {
   double sample_interval = 0.0;
 };
 
+/// The steps of one attempt that held each joint at a limit (mimic.robot.kinematics/1, ABI 2.1).
+struct JointClamps {
+  std::vector<int64_t> position, velocity, effort;  ///< per joint
+  bool any() const;
+};
+
 /// One reproduction attempt, T = steps samples (sample k is the state before step k).
 struct Attempt {
   ReproductionStart start;
@@ -51,7 +57,8 @@ struct Attempt {
   Eigen::MatrixXd weights;          ///< num_weights x T, activation weights h_i
   /// dof x T, the robot's joint angles (mimic.robot.kinematics/1); empty if it offers none.
   Eigen::MatrixXd joints;
-  double retrieval_seconds = 0.0;  ///< M5: mean time of encoder + controller step
+  std::optional<JointClamps> clamps;  ///< where the robot counts them
+  double retrieval_seconds = 0.0;     ///< M5: mean time of encoder + controller step
 };
 
 /// Runs every start. Throws mimic::Error naming the plugin, the attempt and the

@@ -87,6 +87,46 @@ std::optional<RobotJoints> robot_joints(const RobotHandle& robot) {
   return out;
 }
 
+bool JointClamps::any() const {
+  for (const auto* v : {&position, &velocity, &effort})
+    for (const int64_t n : *v)
+      if (n > 0) return true;
+  return false;
+}
+
+std::optional<JointClamps> robot_clamps(const RobotHandle& robot) {
+  const mimic_robot_kinematics* k = table_of(robot);
+  if (k == nullptr || !covers(*k, offsetof(mimic_robot_kinematics, clamp_counts)) ||
+      k->clamp_counts == nullptr)
+    return std::nullopt;
+  void* self = const_cast<void*>(robot.instance());
+  const int dof = k->num_joints(self);
+  JointClamps c;
+  for (auto* v : {&c.position, &c.velocity, &c.effort}) v->assign(static_cast<std::size_t>(dof), 0);
+  mimic_error err{};
+  robot.check(
+      k->clamp_counts(self, c.position.data(), c.velocity.data(), c.effort.data(), dof, &err), err,
+      "clamp_counts");
+  return c;
+}
+
+std::string describe_clamps(const JointClamps& c, const RobotJoints& joints) {
+  std::string what;
+  const auto add = [&](std::size_t j, int64_t n, const char* limit) {
+    if (n <= 0) return;
+    const std::string name =
+        j < joints.joints.size() ? joints.joints[j].name : "joint " + std::to_string(j + 1);
+    what += (what.empty() ? "" : ", ") + name + " held at " + limit + " in " + std::to_string(n) +
+            (n == 1 ? " step" : " steps");
+  };
+  for (std::size_t j = 0; j < c.position.size(); ++j) {
+    add(j, c.position[j], "a position limit");
+    add(j, c.velocity[j], "its velocity limit");
+    add(j, c.effort[j], "its effort limit");
+  }
+  return what;
+}
+
 std::string describe_robot_joints(const RobotJoints& r) {
   std::string s = "joints (" + std::to_string(r.joints.size()) +
                   ", the order of a joint-space state; angles in rad, velocities in rad/s, "

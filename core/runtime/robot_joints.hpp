@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/runtime/handles.hpp"
+#include "core/runtime/reproduction.hpp"
 #include "mimic/ext/robot_kinematics.h"
 
 namespace mimic {
@@ -44,6 +45,13 @@ struct RobotJoints {
 /// The robot's joints and frames, or nothing when it offers no kinematics. Throws mimic::Error
 /// naming the robot if the extension answers badly.
 std::optional<RobotJoints> robot_joints(const RobotHandle& robot);
+
+/// The clamps of the robot's current reproduction, or nothing when it does not count them.
+/// Throws mimic::Error naming the robot if it reports an error.
+std::optional<JointClamps> robot_clamps(const RobotHandle& robot);
+
+/// "elbow held at a position limit in 12 steps, ..." (empty: no clamp).
+std::string describe_clamps(const JointClamps& clamps, const RobotJoints& joints);
 
 /// A table of the joints and frames for `mimic describe`.
 std::string describe_robot_joints(const RobotJoints& joints);

@@ -232,6 +232,22 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     j["M2"] = number_or_null(m2);
     j["M3"] = number_or_null(m3);
     j["M5"] = a.retrieval_seconds;
+    if (a.clamps) {  // the steps that held a joint at a limit, in total and per joint
+      nlohmann::json per_joint = nlohmann::json::object();
+      int64_t totals[3] = {0, 0, 0};
+      const auto robot_joint_names = robot_joints(robot);
+      for (std::size_t q = 0; q < a.clamps->position.size(); ++q) {
+        const int64_t n[3] = {a.clamps->position[q], a.clamps->velocity[q], a.clamps->effort[q]};
+        for (int c = 0; c < 3; ++c) totals[c] += n[c];
+        if (n[0] + n[1] + n[2] > 0 && robot_joint_names && q < robot_joint_names->joints.size())
+          per_joint[robot_joint_names->joints[q].name] = {
+              {"position", n[0]}, {"velocity", n[1]}, {"effort", n[2]}};
+      }
+      j["clamps"] = {{"position", totals[0]},
+                     {"velocity", totals[1]},
+                     {"effort", totals[2]},
+                     {"joints", per_joint}};
+    }
     s1 += m1;
     s2 += m2;
     s3 += m3;

@@ -62,6 +62,9 @@ class RobotKinematics {
   virtual uint32_t command_mode(int& frame) const noexcept = 0;
   /// The frame `index` hangs from (-1: the base; index is in range), for the stick figure.
   virtual int frame_parent(int index) const noexcept = 0;
+  /// The steps since the last reset that held joint j at its position, velocity and effort
+  /// limit, into the arrays that are not null (num_joints() values each).
+  virtual void clamp_counts(int64_t* position, int64_t* velocity, int64_t* effort) const = 0;
 };
 
 template <class T>
@@ -150,6 +153,15 @@ const void* robot_extension(const char* id) noexcept {
         const uint32_t mode = p ? static_cast<const T*>(p)->command_mode(f) : 0u;
         if (frame) *frame = f;
         return mode;
+      };
+      k.clamp_counts = [](void* p, int64_t* position, int64_t* velocity, int64_t* effort,
+                          int32_t dof, mimic_error* err) {
+        return guarded(err, C::id, "clamp_counts", [&] {
+          if (!p) throw Error("null instance");
+          const T* t = static_cast<const T*>(p);
+          if (dof != t->num_joints()) throw Error("dof differs from the robot's joints");
+          t->clamp_counts(position, velocity, effort);
+        });
       };
       k.frame_parent = [](void* p, int32_t index) -> int32_t {
         const T* t = static_cast<const T*>(p);

@@ -186,6 +186,13 @@ TEST(MimicRun, RobotPipelinesReproduceAPointToPointSkillOnEachRobotInJointAndTas
         EXPECT_EQ(row.find(",,"), std::string::npos) << name << ": a joint value is missing";
       }
       EXPECT_GT(rows, 300) << name;
+      // metrics.json: each attempt's clamps, in total and per joint.
+      const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+      for (const auto& attempt : m["attempts"]) {
+        ASSERT_TRUE(attempt.contains("clamps")) << name;
+        for (const char* kind : {"position", "velocity", "effort"})
+          EXPECT_GE(attempt["clamps"][kind].get<int64_t>(), 0) << name;
+      }
       // task.csv: the robot's frame at every step, by forward kinematics of those joints; in
       // task space it is the state the robot reported (reproductions.csv), to rounding.
       const auto task = csv_rows(out / "task.csv");
@@ -231,6 +238,20 @@ TEST(MimicRun, RobotRunsDrawTheFramesPathAndThePostureAsAStickFigure) {
   if (fs::exists(out / "plots/trajectories.png")) {  // gnuplot is there: the figure too
     EXPECT_GT(fs::file_size(out / "plots/task.png"), 10000u);
   }
+  fs::remove_all(out);
+}
+
+// A start the robot cannot take is refused naming the attempt and the start.
+TEST(MimicRun, AStartOutOfReachNamesTheAttempt) {
+  const fs::path out = scratch("wam_far_start");
+  const Result r =
+      host("run -q " + (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines/wam_task.toml").string() +
+           " --out " + out.string() +
+           " --set 'reproduction.starts=[[3.0, 0.0, 0.5]]' --set output.plots=false");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("attempt 1 (from [3.000000, 0.000000, 0.500000])"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("cannot reach the start"), std::string::npos) << r.output;
   fs::remove_all(out);
 }
 

@@ -20,7 +20,7 @@
   X(mimic_controller_gain_range, 16) X(mimic_score, 24) X(mimic_encoder_score, 16) \
   X(mimic_frame, 24) X(mimic_frame_set, 24) X(mimic_encoder_task_parameters, 40) \
   X(mimic_joint, 48) X(mimic_pose, 64) X(mimic_ik_result, 32) \
-  X(mimic_robot_kinematics, 112) X(mimic_time_scale, 24) X(mimic_controller_time_scale, 16)
+  X(mimic_robot_kinematics, 120) X(mimic_time_scale, 24) X(mimic_controller_time_scale, 16)
 
 /* X(struct, field, offset) */
 #define MIMIC_ABI_FIELDS(X) \
@@ -77,6 +77,7 @@
   X(mimic_robot_kinematics, task_state, 72) X(mimic_robot_kinematics, command_modes, 80) \
   X(mimic_robot_kinematics, set_command_mode, 88) \
   X(mimic_robot_kinematics, command_mode, 96) X(mimic_robot_kinematics, frame_parent, 104) \
+  X(mimic_robot_kinematics, clamp_counts, 112) \
   X(mimic_time_scale, duration, 8) X(mimic_time_scale, sample_interval, 16) \
   X(mimic_controller_time_scale, set_time_scale, 8)
 // clang-format on

@@ -109,6 +109,11 @@ typedef struct mimic_robot_kinematics {
    * figure: another frame's index, or -1 for the base (whose origin is (0, 0, 0)); -2 out of
    * range. A robot lists, besides its end effectors, a frame at each joint for this. */
   int32_t (*frame_parent)(void* self, int32_t index);
+  /* [main] How many steps of the current reproduction (since the last reset) held each joint
+   * at a limit: its position range, its velocity bound, its effort bound (dof values each into
+   * caller-owned arrays; any may be NULL). A host reports them per attempt, naming the joints. */
+  mimic_status (*clamp_counts)(void* self, int64_t* position, int64_t* velocity, int64_t* effort,
+                               int32_t dof, mimic_error* err);
 } mimic_robot_kinematics;
 
 #ifdef __cplusplus

@@ -150,12 +150,7 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
   }
 }
 
-KinematicArm::~KinematicArm() {
-  try {
-    report_clamps();
-  } catch (...) {  // a destructor must not throw; the report is only a log line
-  }
-}
+KinematicArm::~KinematicArm() = default;
 
 int KinematicArm::frame_index(const std::string& name) const {
   for (std::size_t i = 0; i < frames_.size(); ++i)
@@ -241,22 +236,7 @@ void KinematicArm::update_task_state() noexcept {
   }
 }
 
-void KinematicArm::report_clamps() {
-  std::string what;
-  const auto& joints = robot_->joints();
-  for (int j = 0; j < dof_; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    if (position_clamps_[k] > 0)
-      what += (what.empty() ? "" : ", ") + joints[k].name + " held at a position limit in " +
-              std::to_string(position_clamps_[k]) + " steps";
-    if (velocity_clamps_[k] > 0)
-      what += (what.empty() ? "" : ", ") + joints[k].name + " held at its velocity limit in " +
-              std::to_string(velocity_clamps_[k]) + " steps";
-    if (effort_clamps_[k] > 0)
-      what += (what.empty() ? "" : ", ") + joints[k].name + " held at its effort limit in " +
-              std::to_string(effort_clamps_[k]) + " steps";
-  }
-  if (!what.empty()) host().warn("the last reproduction was clamped: " + what);
+void KinematicArm::clear_clamps() noexcept {
   std::fill(position_clamps_.begin(), position_clamps_.end(), 0);
   std::fill(velocity_clamps_.begin(), velocity_clamps_.end(), 0);
   std::fill(effort_clamps_.begin(), effort_clamps_.end(), 0);
@@ -274,7 +254,7 @@ void KinematicArm::reset(const mimic_state& start) {
   for (int k = 0; k < start.dim; ++k)
     if (!std::isfinite(start.position[k]) || (start.velocity && !std::isfinite(start.velocity[k])))
       throw Error("the start state is not finite");
-  report_clamps();
+  clear_clamps();
   if (!said_ignored_ && mode_ == MIMIC_COMMAND_JOINT_ACCELERATION &&
       (!settings_.frame.empty() || settings_.orientation)) {
     host().warn(
@@ -555,6 +535,14 @@ void KinematicArm::set_command_mode(uint32_t mode, int frame) {
 uint32_t KinematicArm::command_mode(int& frame) const noexcept {
   frame = mode_ == MIMIC_COMMAND_TASK_ACCELERATION ? task_frame_ : -1;
   return mode_;
+}
+
+void KinematicArm::clamp_counts(int64_t* position, int64_t* velocity, int64_t* effort) const {
+  for (std::size_t j = 0; j < static_cast<std::size_t>(dof_); ++j) {
+    if (position) position[j] = position_clamps_[j];
+    if (velocity) velocity[j] = velocity_clamps_[j];
+    if (effort) effort[j] = effort_clamps_[j];
+  }
 }
 
 int KinematicArm::frame_parent(int index) const noexcept {

@@ -20,8 +20,9 @@
 // velocity the command asks for, clamped to the velocity limits, becomes the acceleration
 // q̈_d = (q̇_d - q̇) / Δt that computed-torque control tracks in MuJoCo.
 //
-// Every clamp is counted per joint and reported in the log when the next reproduction starts
-// or the robot is released. Nothing in read_state, apply or the [rt] kinematics allocates.
+// Every clamp is counted per joint over a reproduction and read by the host (clamp_counts, ABI
+// 2.1), which reports them per attempt in the run's log and metrics. Nothing in read_state, apply
+// or the [rt] kinematics allocates.
 #pragma once
 
 #include <Eigen/Core>
@@ -77,6 +78,7 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   void set_command_mode(uint32_t mode, int frame) override;
   uint32_t command_mode(int& frame) const noexcept override;
   int frame_parent(int index) const noexcept override;
+  void clamp_counts(int64_t* position, int64_t* velocity, int64_t* effort) const override;
 
  private:
   struct Frame {
@@ -103,7 +105,7 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   /// the chain's q̇ + q̈ Δt into qd_chain_. False if the Jacobian is not finite. No allocation.
   bool resolve_acceleration(Frame& f, const double* a, const Eigen::VectorXd* qd0,
                             double dt) noexcept;
-  void report_clamps();
+  void clear_clamps() noexcept;  ///< a new reproduction's counts start at 0
 
   const ArmSpec& spec_;
   ArmSettings settings_;
@@ -133,7 +135,7 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   std::unique_ptr<MujocoSimulation> simulation_;  ///< backend = "mujoco"
 
   // Clamps of the current reproduction, per joint.
-  std::vector<long long> position_clamps_, velocity_clamps_, effort_clamps_;
+  std::vector<int64_t> position_clamps_, velocity_clamps_, effort_clamps_;
 };
 
 }  // namespace mimic::arms

@@ -68,7 +68,7 @@ void MujocoSimulation::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
 }
 
 void MujocoSimulation::step(const Eigen::VectorXd& qdd, double dt, Eigen::VectorXd& q,
-                            Eigen::VectorXd& qd, std::vector<long long>& effort_clamps) noexcept {
+                            Eigen::VectorXd& qd, std::vector<int64_t>& effort_clamps) noexcept {
   model_->opt.timestep = dt;
   // τ = M q̈_d + c + g: MuJoCo's inverse dynamics at the current (q, q̇) and the desired q̈.
   for (std::size_t j = 0; j < dof_.size(); ++j)

@@ -43,7 +43,7 @@ class MujocoSimulation {
   /// [rt] One step of computed-torque control toward q̈_d over dt; the new state into q, qd.
   /// effort_clamps[j] counts the steps joint j's torque was clamped. No allocation.
   void step(const Eigen::VectorXd& qdd, double dt, Eigen::VectorXd& q, Eigen::VectorXd& qd,
-            std::vector<long long>& effort_clamps) noexcept;
+            std::vector<int64_t>& effort_clamps) noexcept;
   /// The position of frame `frame` (an index into frame_names) at q, from MuJoCo's kinematics.
   Eigen::Vector3d frame_position(const Eigen::VectorXd& q, int frame);
 

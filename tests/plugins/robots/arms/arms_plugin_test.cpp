@@ -83,15 +83,28 @@ TEST(Arms, JointSpaceIntegratesBySemiImplicitEulerAndClampsToTheLimits) {
   EXPECT_DOUBLE_EQ(state(r)(0), 0.01 * 0.01);  // the position uses the new velocity
   // A huge command: the velocity stops at the URDF's limit (3 rad/s), the position at the
   // elbow's upper stop (3.1 rad, Barrett's Table 6), with no velocity pushing outward.
-  mimic::test::LogCapture log;
   double big[7] = {0, 0, 0, 1e4, 0, 0, 0};
   for (int s = 0; s < 200; ++s) ASSERT_EQ(r.apply(big, 7, 0.01, err), MIMIC_OK);
   EXPECT_DOUBLE_EQ(state(r)(3), 3.1);
   EXPECT_DOUBLE_EQ(state(r, true)(3), 0.0);
-  r.reset(q0, Eigen::VectorXd());  // the clamps of the last reproduction are reported
-  const std::string line = log.last_with("clamped");
+  // Every clamped step is counted, per joint, as the host reads them (clamp_counts): the
+  // command asks the elbow for more than 3 rad/s in each of the 200 steps; at 3 rad/s it
+  // covers the 2.1 rad to its stop in 70 steps and is held there for the other 130; no other
+  // joint was clamped.
+  const auto clamps = mimic::robot_clamps(r);
+  ASSERT_TRUE(clamps);
+  EXPECT_EQ(clamps->velocity[3], 200);
+  EXPECT_NEAR(static_cast<double>(clamps->position[3]), 130.0, 1.0);
+  for (int j = 0; j < 7; ++j) {
+    if (j == 3) continue;
+    EXPECT_EQ(clamps->position[j] + clamps->velocity[j] + clamps->effort[j], 0) << j;
+  }
+  const auto joints = mimic::robot_joints(r);
+  const std::string line = mimic::describe_clamps(*clamps, *joints);
   EXPECT_NE(line.find("elbow held at a position limit"), std::string::npos) << line;
   EXPECT_NE(line.find("elbow held at its velocity limit"), std::string::npos) << line;
+  r.reset(q0, Eigen::VectorXd());  // a new reproduction counts from 0
+  EXPECT_FALSE(mimic::robot_clamps(r)->any());
 }
 
 // At velocity level (ẏ + ÿ Δt resolved at the step's end) and at acceleration level

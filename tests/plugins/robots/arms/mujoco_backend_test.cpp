@@ -11,6 +11,7 @@
 
 #include "core/kinematics/robot_description.hpp"
 #include "core/runtime/handles.hpp"
+#include "core/runtime/robot_joints.hpp"
 #include "log_capture.hpp"
 #include "mujoco_simulation.hpp"
 #include "plugins.hpp"
@@ -61,7 +62,6 @@ TEST(MujocoBackend, WithoutEnoughTorqueTheArmSagsAndTheClampIsReported) {
   }
   const std::string path = testing::TempDir() + "/weak_wam.urdf";
   std::ofstream(path) << weak;
-  mimic::test::LogCapture log;
   {
     auto r = make("wam", "backend = \"mujoco\"\nurdf = \"" + path + "\"");
     Eigen::VectorXd q0(7);
@@ -71,9 +71,12 @@ TEST(MujocoBackend, WithoutEnoughTorqueTheArmSagsAndTheClampIsReported) {
     mimic_error err{};
     for (int s = 0; s < 200; ++s) ASSERT_EQ(r.apply(zero, 7, 0.002, err), MIMIC_OK);
     EXPECT_GT((joint_state(r) - q0).norm(), 1e-2);
-  }  // released: the clamps are reported
-  const std::string line = log.last_with("effort limit");
-  EXPECT_NE(line.find("shoulder_pitch held at its effort limit"), std::string::npos) << line;
+    const auto clamps = mimic::robot_clamps(r);  // what the host reports per attempt
+    ASSERT_TRUE(clamps);
+    const std::string line = mimic::describe_clamps(*clamps, *mimic::robot_joints(r));
+    EXPECT_NE(line.find("shoulder_pitch held at its effort limit in 200 steps"), std::string::npos)
+        << line;
+  }
 }
 
 TEST(MujocoBackend, TracksASmoothJointTrajectoryAsTheKinematicBackendIntegratesIt) {
