@@ -11,6 +11,9 @@ function(mimic_add_gtest name)
     MIMIC_BUILD_PLUGIN_DIR="${MIMIC_BUILD_PLUGIN_DIR}"
     MIMIC_FIXTURE_DIR="${CMAKE_BINARY_DIR}/tests/fixtures"
     MIMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(MIMIC_SANITIZE)  # lighter quality evaluations there (tests/support/vite_evaluation.hpp)
+    target_compile_definitions(${name} PRIVATE MIMIC_SANITIZE_BUILD)
+  endif()
   if(TARGET mimic)
     target_compile_definitions(${name} PRIVATE MIMIC_HOST_BINARY="$<TARGET_FILE:mimic>")
   endif()

@@ -59,6 +59,8 @@ struct StepBuffers {
 inline void expect_step_allocates_nothing(const std::string& id, const std::string& config,
                                           int dims = 7) {
   SCOPED_TRACE(id + ": " + config);
+  if (!allocation_counting_available())  // before the fit: nothing to count without it
+    GTEST_SKIP() << "allocation counting is off in sanitizer builds";
   auto enc = make_encoder(id, config);
   const auto demos = vite(dims);
   enc.fit(demos);
@@ -77,8 +79,6 @@ inline void expect_step_allocates_nothing(const std::string& id, const std::stri
     allocations = counter.count();
   }
   EXPECT_EQ(status, MIMIC_OK) << b.err.message;
-  if (!allocation_counting_available())
-    GTEST_SKIP() << "allocation counting is off in sanitizer builds";
   EXPECT_EQ(allocations, 0);
 }
 

@@ -101,19 +101,32 @@ inline ViteScores evaluate_on_vite(const ViteCase& c, int first_seed, int last_s
   return scores;
 }
 
+/// How many seeds the quality evaluations run: 8, and 2 in the sanitizer build (a Debug build
+/// with Eigen's assertions, 10-20 times slower), where the same code paths run under ASan and
+/// UBSan while the Release build asserts the figures over all eight.
+#ifdef MIMIC_SANITIZE_BUILD
+inline constexpr int kViteSeeds = 2;
+#else
+inline constexpr int kViteSeeds = 8;
+#endif
+
 /// Evaluates seeds 1-8 and asserts the median and the worst attempt of M1 and M2 (relative to
 /// the demonstrations' spread) against the thresholds; prints the figures. Returns the scores.
+/// With kViteSeeds = 2 only the worst is asserted (the worst of two seeds is at most the worst
+/// of eight; their median is not the median of eight).
 inline ViteScores expect_vite_thresholds(const ViteCase& c, double median_at_most,
                                          double worst_at_most) {
-  const ViteScores s = evaluate_on_vite(c, 1, 8);
+  const ViteScores s = evaluate_on_vite(c, 1, kViteSeeds);
   std::printf(
       "%s D = %d: M1 / spread median %.2f max %.2f; M2 median %.2f max %.2f; M3 / demos "
       "median %.2f\n",
       c.encoder.c_str(), c.dims, ViteScores::median(s.m1), ViteScores::max(s.m1),
       ViteScores::median(s.m2), ViteScores::max(s.m2), ViteScores::median(s.m3));
-  EXPECT_EQ(s.m1.size(), 24u);
-  EXPECT_LE(ViteScores::median(s.m1), median_at_most);
-  EXPECT_LE(ViteScores::median(s.m2), median_at_most);
+  EXPECT_EQ(s.m1.size(), 3u * kViteSeeds);
+  if (kViteSeeds == 8) {
+    EXPECT_LE(ViteScores::median(s.m1), median_at_most);
+    EXPECT_LE(ViteScores::median(s.m2), median_at_most);
+  }
   EXPECT_LE(ViteScores::max(s.m1), worst_at_most);
   EXPECT_LE(ViteScores::max(s.m2), worst_at_most);
   return s;
