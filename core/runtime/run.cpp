@@ -204,7 +204,15 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   m["M4"] = result.learning_seconds;
   m["dt"] = options.dt;
   m["steps"] = options.steps;
-  m["demos_M3"] = mean_demo_jerk(demo_positions, median_sample_interval(demos));
+  {  // M3 needs 4 samples for a third difference: shorter demonstrations are left out
+    std::vector<Eigen::MatrixXd> long_enough;
+    for (const auto& d : demo_positions)
+      if (d.cols() >= 4) long_enough.push_back(d);
+    m["demos_M3"] =
+        long_enough.empty()
+            ? nlohmann::json()
+            : nlohmann::json(mean_demo_jerk(long_enough, median_sample_interval(demos)));
+  }
   // The demonstrations' own spread: M1 and M2 of each demonstration against the others.
   if (demo_positions.size() > 1) {
     double spread1 = 0, spread2 = 0;

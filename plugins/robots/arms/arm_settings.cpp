@@ -59,14 +59,20 @@ const ParamTable<ArmSettings>& table() {
             "rest_posture never");
     t.number("null_space_gain", &S::null_space_gain, 1.0)
         .min(0)
+        .max(1e4)
         .doc("Gain of the null-space task (1/s)");
+    // Upper bounds: a damping or region of a metre is larger than any of these arms' Jacobian
+    // singular values (at most about their reach), so it would damp every motion, not the
+    // singular ones.
     t.number("max_damping", &S::max_damping, 0.01)
         .min(0)
+        .max(1.0)
         .doc(
             "λ_max of damped least squares (m): the damping reached at a singularity, "
             "λ² = (1 - (σ_min/ε)²) λ_max² below ε = singular_region");
     t.number("singular_region", &S::singular_region, 0.02)
         .min(0)
+        .max(1.0)
         .doc("ε (m): damped least squares damps once the smallest singular value is below it");
     return t;
   }();

@@ -10,6 +10,7 @@
 
 #include "core/common/error.hpp"
 #include "core/data/csv_loader.hpp"
+#include "core/data/vite.hpp"
 #include "core/kinematics/robot_description.hpp"
 #include "core/math/orientation.hpp"
 #include "core/runtime/robot_joints.hpp"
@@ -229,4 +230,104 @@ TEST(RobotTerms, DataThatDoNotFitTheRobotAreRefusedNamingWhy) {
   auto point = make("point_mass");
   m = error_of([&] { mimic::in_robot_terms(xyz, {}, space(kTask, "task"), point, "[data]"); });
   EXPECT_NE(m.find("needs a robot with joints and frames"), std::string::npos) << m;
+}
+
+// Checks along the whole path, not only at the start: joint data within the joints' limits, a
+// task path the frame can follow (in task space too), one IK solution from sample to sample, an
+// orientation that stays clear of the three-component quaternion's fold, and columns and
+// quaternions that say what is wrong.
+TEST(RobotTerms, EverySampleIsCheckedAgainstTheRobot) {
+  const auto chain = wam_chain();
+  auto wam = make("wam");
+  auto wam_task = make("wam", "space = \"task\"");
+  auto wam_pose = make("wam", "space = \"task\"\norientation = true");
+  const mimic::DemoSet joints = wam_joint_demos(1, 40);
+  // A joint past its stop (the elbow's upper limit is 3.1 rad) at sample 7.
+  mimic::DemoSet past = joints;
+  past.demos[0].position(3, 6) = 3.5;
+  std::string m = error_of(
+      [&] { mimic::in_robot_terms(past, {}, space(kJoint, "joint"), wam_task, "[data]"); });
+  EXPECT_NE(m.find("demo 1, sample 7: joint 'elbow' at 3.500000 rad, outside its limits"),
+            std::string::npos)
+      << m;
+  // The tool's path, with one sample 0.8 m off: refused in task space as in joint space.
+  mimic::DemoSet path = joints;
+  for (auto& d : path.demos) {
+    Eigen::MatrixXd p(3, d.length());
+    for (Eigen::Index k = 0; k < d.length(); ++k)
+      p.col(k) = chain.forward(d.position.col(k)).translation();
+    d.position = p;
+  }
+  path.demos[0].position(0, 20) += 0.8;
+  for (auto* robot : {&wam, &wam_task}) {
+    m = error_of([&] {
+      mimic::in_robot_terms(path, {"x", "y", "z"}, space(kTask, "task"), *robot, "[data]");
+    });
+    EXPECT_NE(m.find("demo 1, sample 21: frame 'wam_tool' of robot 'wam' cannot reach it"),
+              std::string::npos)
+        << m;
+  }
+  // The palm turning through 180° from the base frame's orientation: v flips to -v there.
+  mimic::DemoSet turn = joints;
+  for (auto& d : turn.demos)
+    for (Eigen::Index k = 0; k < d.length(); ++k) {
+      d.position.col(k) << 0.3, 0.5, 0.0, 1.4, 0.0, -0.9,
+          -2.95 + 5.9 * static_cast<double>(k) / static_cast<double>(d.length() - 1);
+      d.velocity.col(k).setZero();
+    }
+  m = error_of(
+      [&] { mimic::in_robot_terms(turn, {}, space(kJoint, "joint"), wam_pose, "[data]"); });
+  EXPECT_NE(m.find("passes 180° from the base frame's"), std::string::npos) << m;
+  // A quaternion without qz; a quaternion of norm 1.9.
+  mimic::DemoSet poses = path;
+  poses.demos[0].position(0, 20) -= 0.8;
+  for (auto& d : poses.demos) {
+    Eigen::MatrixXd p(7, d.length());
+    p.topRows(3) = d.position;
+    p.bottomRows(4).setZero();
+    p.row(3).setOnes();
+    d.position = p;
+  }
+  m = error_of([&] {
+    mimic::in_robot_terms(poses, {"x", "y", "z", "qw", "qx", "qy", "qz"}, space(kTask, "task"),
+                          wam_pose, "[data]");
+  });
+  EXPECT_EQ(m.find("no unit quaternion"), std::string::npos) << m;  // (1, 0, 0, 0) is fine
+  mimic::DemoSet six = poses;
+  for (auto& d : six.demos) d.position.conservativeResize(6, Eigen::NoChange);
+  m = error_of([&] {
+    mimic::in_robot_terms(six, {"x", "y", "z", "qw", "qx", "qy"}, space(kTask, "task"), wam_pose,
+                          "[data]");
+  });
+  EXPECT_NE(m.find("missing: qz"), std::string::npos) << m;
+  poses.demos[0].position(3, 9) = 1.9;
+  m = error_of([&] {
+    mimic::in_robot_terms(poses, {"x", "y", "z", "qw", "qx", "qy", "qz"}, space(kTask, "task"),
+                          wam_pose, "[data]");
+  });
+  EXPECT_NE(m.find("demo 1, sample 10: qw,qx,qy,qz is no unit quaternion (its norm is 1.9"),
+            std::string::npos)
+      << m;
+}
+
+// A hand path the HOAP-3's four-joint arm follows only by switching IK solutions (VITE data of
+// seed 1 with noise 0.3 in a box at the edge of its reach, found by an attack on the build):
+// refused at the sample where a joint would jump, naming it, rather than learned with a jump
+// of 300 rad/s in it.
+TEST(RobotTerms, AnInverseKinematicsJumpIsRefusedNamingTheSampleAndJoint) {
+  mimic::ViteOptions o;
+  o.dims = 3;
+  o.seed = 1;
+  o.noise = 0.3;
+  o.dt = 0.006;
+  mimic::DemoSet set = mimic::generate_vite(o);
+  const Eigen::Vector3d lower(0.11, -0.28, 0.10), size(0.06, 0.06, 0.06);
+  for (auto& d : set.demos) d.position = (size.asDiagonal() * d.position).colwise() + lower;
+  auto hoap3 = make("hoap3");
+  const std::string m =
+      error_of([&] { mimic::in_robot_terms(set, {}, space(kTask, "task"), hoap3, "[data]"); });
+  EXPECT_NE(m.find("the inverse kinematics of frame 'r_hand' jumps to another solution there"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("demo 2, sample 62"), std::string::npos) << m;
 }
