@@ -8,6 +8,28 @@
 
 using namespace mimic::math;
 
+namespace {
+
+/// A random orientation with w > 0.3 (clear of the fold) turning at a random ω: q(t) =
+/// exp(ω t) q, for finite differences at t = ±h.
+struct Turning {
+  Eigen::Quaterniond q;
+  Eigen::Vector3d omega;  // base-frame axes
+  Eigen::Quaterniond at(double t) const {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * t, omega.normalized())) * q;
+  }
+};
+
+Turning random_turning(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  Turning r;
+  r.q = Eigen::Quaterniond(std::abs(n(rng)) + 0.3, n(rng), n(rng), n(rng)).normalized();
+  r.omega = Eigen::Vector3d(n(rng), n(rng), n(rng));
+  return r;
+}
+
+}  // namespace
+
 TEST(Orientation, ThreeComponentsReconstructTheRotation) {
   std::mt19937_64 rng(41);
   std::normal_distribution<double> n(0, 1);
@@ -26,36 +48,24 @@ TEST(Orientation, ThreeComponentsReconstructTheRotation) {
 
 TEST(Orientation, RateMatrixMapsTheAngularVelocityToTheVectorsRate) {
   std::mt19937_64 rng(42);
-  std::normal_distribution<double> n(0, 1);
   const double h = 1e-6;
   for (int k = 0; k < 100; ++k) {
-    Eigen::Quaterniond q(std::abs(n(rng)) + 0.3, n(rng), n(rng), n(rng));
-    q.normalize();
-    const Eigen::Vector3d omega(n(rng), n(rng), n(rng));  // base-frame axes
-    const auto turn = [&](double t) {
-      return Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * t, omega.normalized())) * q;
-    };
+    const Turning r = random_turning(rng);
     const Eigen::Vector3d numeric =
-        (quaternion_vector(turn(h)) - quaternion_vector(turn(-h))) / (2 * h);
-    EXPECT_LT((quaternion_vector_rate(q) * omega - numeric).norm(), 1e-7) << k;
-    EXPECT_NEAR(quaternion_vector_rate(q).determinant(), q.w() / 8, 1e-12);
+        (quaternion_vector(r.at(h)) - quaternion_vector(r.at(-h))) / (2 * h);
+    EXPECT_LT((quaternion_vector_rate(r.q) * r.omega - numeric).norm(), 1e-7) << k;
+    EXPECT_NEAR(quaternion_vector_rate(r.q).determinant(), r.q.w() / 8, 1e-12);
   }
 }
 
-// Ė ω: the derivative of E(q(t)) ω while q turns at the constant ω.
+// Ė ω: the derivative of E(q(t)) while q turns at the constant ω.
 TEST(Orientation, RateMatrixDerivativeMatchesFiniteDifferences) {
   std::mt19937_64 rng(43);
-  std::normal_distribution<double> n(0, 1);
   const double h = 1e-6;
   for (int k = 0; k < 100; ++k) {
-    Eigen::Quaterniond q(std::abs(n(rng)) + 0.3, n(rng), n(rng), n(rng));
-    q.normalize();
-    const Eigen::Vector3d omega(n(rng), n(rng), n(rng));
-    const auto turn = [&](double t) {
-      return Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * t, omega.normalized())) * q;
-    };
+    const Turning r = random_turning(rng);
     const Eigen::Matrix3d numeric =
-        (quaternion_vector_rate(turn(h)) - quaternion_vector_rate(turn(-h))) / (2 * h);
-    EXPECT_LT((quaternion_vector_rate_dot(q, omega) - numeric).norm(), 1e-7) << k;
+        (quaternion_vector_rate(r.at(h)) - quaternion_vector_rate(r.at(-h))) / (2 * h);
+    EXPECT_LT((quaternion_vector_rate_dot(r.q, r.omega) - numeric).norm(), 1e-7) << k;
   }
 }
