@@ -88,9 +88,8 @@ void check_continuity(const Eigen::VectorXd& before, const Eigen::VectorXd& afte
     const double allowed = std::isfinite(J.velocity_max) ? kJumpFactor * J.velocity_max * dt : 1.0;
     if (step > std::max(allowed, 1e-6))
       throw Error(where + d.label + ", sample " + std::to_string(k + 1) +
-                  ": the inverse "
-                  "kinematics of frame '" +
-                  frame + "' jumps to another solution there (joint '" + J.name + "' by " +
+                  ": the inverse kinematics of frame '" + frame +
+                  "' jumps to another solution there (joint '" + J.name + "' by " +
                   std::to_string(step) + " rad in " + std::to_string(dt) + " s, its limit " +
                   std::to_string(J.velocity_max) +
                   " rad/s): the path runs into a joint limit, a singularity or the edge of the "
@@ -245,7 +244,10 @@ DemoSet in_robot_terms(DemoSet set, const std::vector<std::string>& columns,
             "' cannot reach it: " + std::to_string(r.position_residual) + " m" +
             (oriented ? " and " + std::to_string(r.orientation_residual) + " rad" : std::string()) +
             " away at best");
-      if (k > 0) check_continuity(seed, solved, d.t(k) - d.t(k - 1), *R, prefix, d, k, frame);
+      // (In task space the robot resolves rates, never jumps: there a branch change of the
+      // IK only proves reachability.)
+      if (k > 0 && !robot_task)
+        check_continuity(seed, solved, d.t(k) - d.t(k - 1), *R, prefix, d, k, frame);
       seed = solved;
       q.col(k) = solved;
     }

@@ -15,13 +15,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The frame's path along joint trajectories q (dof x T; columns with a NaN are skipped).
+/// The frame's path along joint trajectories q (dof x T; NaN where a column of q has one, a
+/// step whose joints the robot did not tell).
 Eigen::Matrix3Xd path_of(const Eigen::MatrixXd& q, int frame, const RobotKinematicsView& view) {
   Eigen::Matrix3Xd p(3, q.cols());
-  Eigen::Index n = 0;
   for (Eigen::Index k = 0; k < q.cols(); ++k)
-    if (q.col(k).allFinite()) p.col(n++) = view.position(q.col(k), frame);
-  p.conservativeResize(3, n);
+    p.col(k) = q.col(k).allFinite() ? view.position(q.col(k), frame)
+                                    : Eigen::Vector3d::Constant(std::nan(""));
   return p;
 }
 
@@ -64,7 +64,7 @@ TaskPaths task_paths(const DemoSet& demos, const std::vector<Attempt>& attempts,
   for (const auto& a : attempts) {
     if (a.joints.rows() != robot.dof()) continue;
     out.attempts.push_back(path_of(a.joints, frame, view));
-    out.times.push_back(a.t.head(std::min(a.t.size(), out.attempts.back().cols())));
+    out.times.push_back(a.t);
   }
   if (robot.has_tree && !attempts.empty() && attempts.front().joints.rows() == robot.dof()) {
     const Attempt& a = attempts.front();
@@ -84,9 +84,14 @@ void write_task_csv(const fs::path& path, const TaskPaths& paths) {
     out.precision(17);
     out << "attempt,step,t,x,y,z\n";
     for (std::size_t a = 0; a < paths.attempts.size(); ++a)
-      for (Eigen::Index k = 0; k < paths.attempts[a].cols(); ++k)
-        out << a + 1 << ',' << k << ',' << paths.times[a](k) << ',' << paths.attempts[a](0, k)
-            << ',' << paths.attempts[a](1, k) << ',' << paths.attempts[a](2, k) << '\n';
+      for (Eigen::Index k = 0; k < paths.attempts[a].cols(); ++k) {
+        out << a + 1 << ',' << k << ',' << paths.times[a](k);
+        for (int c = 0; c < 3; ++c) {
+          out << ',';
+          if (std::isfinite(paths.attempts[a](c, k))) out << paths.attempts[a](c, k);
+        }
+        out << '\n';
+      }
   });
 }
 

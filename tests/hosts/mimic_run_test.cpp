@@ -264,6 +264,8 @@ TEST(MimicRun, DescribeARobotListsItsJointsLimitsAndFrames) {
   EXPECT_NE(r.output.find("  wam_tool <- wam_palm_yaw_joint\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("  wam_base_yaw_joint <- base\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("commands: joint space"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Sources: Barrett's WAM Arm User's Manual"), std::string::npos)
+      << r.output;
 }
 
 TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {

@@ -97,15 +97,16 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
       names.push_back(j.child);
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string& n = names[i];
-    Frame f{n, robot_->chain(spec.base, n), {}, {}, {}, -1};
+    Frame f{n, robot_->chain(spec.base, n), {}, {}, {}, {}, {}, -1};
     if (f.chain.num_joints() == 0 && n == settings_.frame)
       throw Error("robot.frame = \"" + n + "\": no joint moves it (it is the base '" + spec.base +
                   "' or fixed to it); name a frame down an arm");
     f.q.setZero(f.chain.num_joints());
     f.J.setZero(6, f.chain.num_joints());
-    f.rest.resize(f.chain.num_joints());
     gather(f, rest_);
     f.rest = f.q;
+    f.lower = f.chain.lower_limits();
+    f.upper = f.chain.upper_limits();
     frames_.push_back(std::move(f));
   }
   // Each frame hangs from the nearest of the frames up the tree, or from the base.
@@ -342,8 +343,7 @@ mimic_status KinematicArm::apply(const double* a, int d, double dt, mimic_error*
     if (settings_.null_space == NullSpace::rest_posture)
       kinematics::rest_posture_velocity(f.q, f.rest, g, qd0_chain_);
     else if (settings_.null_space == NullSpace::joint_limits)
-      kinematics::joint_limit_avoidance_velocity(f.q, f.chain.lower_limits(),
-                                                 f.chain.upper_limits(), g, qd0_chain_);
+      kinematics::joint_limit_avoidance_velocity(f.q, f.lower, f.upper, g, qd0_chain_);
     const Eigen::VectorXd* qd0 = settings_.null_space == NullSpace::none ? nullptr : &qd0_chain_;
     if (settings_.resolution == Resolution::acceleration) {
       if (!resolve_acceleration(f, a, qd0, dt))

@@ -84,10 +84,11 @@ class KinematicArm : public sdk::Robot, public sdk::RobotKinematics {
   struct Frame {
     std::string name;
     kinematics::KinematicChain chain;
-    Eigen::VectorXd rest;    ///< the rest posture of the chain's joints
-    Eigen::VectorXd q;       ///< the chain's joints, scratch
-    kinematics::Jacobian J;  ///< 6 x chain joints, scratch
-    int parent = -1;         ///< the frame it hangs from (-1: the base), for the stick figure
+    Eigen::VectorXd rest;          ///< the rest posture of the chain's joints
+    Eigen::VectorXd lower, upper;  ///< the chain's joint limits
+    Eigen::VectorXd q;             ///< the chain's joints, scratch
+    kinematics::Jacobian J;        ///< 6 x chain joints, scratch
+    int parent = -1;               ///< the frame it hangs from (-1: the base), for the stick figure
   };
 
   int task_dim() const noexcept { return settings_.orientation ? 6 : 3; }

@@ -293,7 +293,8 @@ TEST(Arms, ApplyAndTheRealTimeKinematicsAllocateNothing) {
   for (const std::string config :
        {"", "space = \"task\"", "space = \"task\"\norientation = true",
         "space = \"task\"\norientation = true\nresolution = \"acceleration\"",
-        "backend = \"mujoco\"", "backend = \"mujoco\"\nspace = \"task\""}) {
+        "space = \"task\"\nnull_space = \"joint_limits\"", "backend = \"mujoco\"",
+        "backend = \"mujoco\"\nspace = \"task\""}) {
     auto r = make("wam", config);
     const int dim = r.info().dim;
     Eigen::VectorXd start(dim);
