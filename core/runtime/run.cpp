@@ -226,6 +226,9 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     m["demos_M1"] = spread1 / static_cast<double>(demo_positions.size());
     m["demos_M2"] = spread2 / static_cast<double>(demo_positions.size());
   }
+  // The robot's joints and frames (robots with mimic.robot.kinematics/1): clamps' names,
+  // joints.csv, task.csv.
+  const std::optional<RobotJoints> joints = robot_joints(robot);
   nlohmann::json attempts = nlohmann::json::array();
   double s1 = 0, s2 = 0, s3 = 0, s5 = 0;
   for (const Attempt& a : result.attempts) {
@@ -243,12 +246,11 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     if (a.clamps) {  // the steps that held a joint at a limit, in total and per joint
       nlohmann::json per_joint = nlohmann::json::object();
       int64_t totals[3] = {0, 0, 0};
-      const auto robot_joint_names = robot_joints(robot);
       for (std::size_t q = 0; q < a.clamps->position.size(); ++q) {
         const int64_t n[3] = {a.clamps->position[q], a.clamps->velocity[q], a.clamps->effort[q]};
         for (int c = 0; c < 3; ++c) totals[c] += n[c];
-        if (n[0] + n[1] + n[2] > 0 && robot_joint_names && q < robot_joint_names->joints.size())
-          per_joint[robot_joint_names->joints[q].name] = {
+        if (n[0] + n[1] + n[2] > 0 && joints && q < joints->joints.size())
+          per_joint[joints->joints[q].name] = {
               {"position", n[0]}, {"velocity", n[1]}, {"effort", n[2]}};
       }
       j["clamps"] = {{"position", totals[0]},
@@ -277,8 +279,7 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
           p.origin + "\n\n" + p.to_toml());
   write_csv(out_dir / "demos.csv", demos);
   write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
-  // Where the robot's joints were (robots with mimic.robot.kinematics/1).
-  const std::optional<RobotJoints> joints = robot_joints(robot);
+  // Where the robot's joints were.
   const bool joint_record =
       joints && !result.attempts.empty() &&
       result.attempts.front().joints.rows() == static_cast<Eigen::Index>(joints->joints.size());
