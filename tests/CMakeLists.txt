@@ -1,9 +1,18 @@
 include(GoogleTest)
 
+# Each test binary compiles as one translation unit (CMake's unity build): its files share the
+# instantiations of gtest, Eigen and nlohmann-json, which are most of a test file's compile time
+# (measured: the test objects' compile time halves). Test files therefore keep their
+# file-local helpers' names distinct, or share them from support/.
+option(MIMIC_UNITY_TESTS "Compile each test binary as one translation unit" ON)
+
 # mimic_add_gtest(<name> SOURCES ... LIBRARIES ...): one gtest binary, each test a ctest entry.
 function(mimic_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if(MIMIC_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBRARIES} mimic_warnings GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
@@ -42,6 +51,8 @@ if(NOT MIMIC_SANITIZE)
   mimic_add_gtest(mimic_math_nomalloc_tests
     SOURCES core/math/nomalloc/nomalloc_test.cpp ${mimic_math_nomalloc_sources}
     LIBRARIES mimic_common)
+  # It compiles core/math's own sources, whose file-local helpers share names.
+  set_target_properties(mimic_math_nomalloc_tests PROPERTIES UNITY_BUILD OFF)
   target_compile_options(mimic_math_nomalloc_tests PRIVATE
     "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/core/math/nomalloc/eigen_guard.hpp")
 endif()
@@ -99,6 +110,12 @@ if(TARGET mimic_arms_tests)
   target_sources(mimic_arms_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/robots/arms/mujoco_simulation.cpp)
   target_include_directories(mimic_arms_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/robots/arms)
   target_link_libraries(mimic_arms_tests PRIVATE mimic_kinematics mimic_mujoco)
+endif()
+
+# The lwr tests check the bandwidth fit's Jacobian on the plugin's local regression, compiled in.
+if(TARGET mimic_lwr_tests)
+  target_sources(mimic_lwr_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/encoders/lwr/lwr_regression.cpp)
+  target_include_directories(mimic_lwr_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/encoders/lwr)
 endif()
 
 # End-to-end: the host binary on real pipelines.

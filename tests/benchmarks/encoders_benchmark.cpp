@@ -4,6 +4,7 @@
 //   hmm, M5, K = 4, D = 7: under 1 µs per encoder + controller step;
 //   hmm, M4, K = 4, D = 7, 3 demos of 201 samples: under 20 ms;
 //   hmm learning linear in the number of samples (1e3 .. 1e6) and polynomial in D (2 .. 28);
+//   lwr, M4, D = 3, 3 demos of 201 samples, bandwidth fitted: under 50 ms (issue 10);
 //   the baselines (tgmr, lwr, lwpr, dmp) beside hmm at K = 4 (or 4 basis functions / receptive
 //   fields), D = 7, each with the controller the paper pairs it with (Fig. 4-5).
 #include <benchmark/benchmark.h>
@@ -194,6 +195,16 @@ void BM_MethodLearning(benchmark::State& state, const Method& m) {
   check_model(state, encoder, 7, m.components);
   state.SetLabel(std::string(m.encoder) + " K=4 D=7 N=603");
 }
+
+// M4 of lwr on the 3-D VITE set of issue 10, its Ceres bandwidth fit included.
+void BM_LwrLearning3D(benchmark::State& state) {
+  const auto demos = vite(3, 3);
+  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, "lwr"), "");
+  for (auto _ : state) encoder.fit(demos);
+  check_model(state, encoder, 3, 603);
+  state.SetLabel("lwr D=3 N=603, bandwidth fitted");
+}
+BENCHMARK(BM_LwrLearning3D)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
 
 namespace mimic::test {
@@ -20,6 +21,11 @@ inline const PluginRegistry& build_registry() {
 
 inline std::shared_ptr<const Plugin> find_plugin(mimic_kind kind, const std::string& id) {
   return build_registry().find(kind, id);
+}
+
+/// A robot plugin of the build tree, configured from a TOML table's text.
+inline RobotHandle make_robot(const std::string& id, const std::string& config = "") {
+  return RobotHandle(find_plugin(MIMIC_KIND_ROBOT, id), config);
 }
 
 /// ../shared/data (or $MIMIC_SHARED_DATA); empty when absent.

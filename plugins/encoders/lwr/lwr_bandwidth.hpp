@@ -4,8 +4,9 @@
 //   Σ_{e ∈ E} || (ẋ̂_{-e}(x_e) - ẋ_e) ./ σ^ẋ ||²,
 // where ẋ̂_{-e} is the local regression without sample e's own demonstration
 // (leave_one_demo_out; leave_one_out drops only e) and E is `cv_points` evenly strided samples.
-// Levenberg-Marquardt on forward numerical derivatives (the error is smooth in log b; forward
-// differences cost D + 1 evaluations per iteration instead of 2D + 1).
+// Levenberg-Marquardt with the analytic Jacobian of the held-out residuals
+// (LocalRegression::velocity_width_gradient): one more pass over the neighbours per point, where
+// forward differences cost D more predictions.
 #pragma once
 
 #include <functional>
@@ -17,9 +18,6 @@ namespace mimic::lwr {
 
 /// Per-dimension standard deviations of the demonstrated positions (floored away from 0).
 Eigen::VectorXd position_scale(const LwrModel& m);
-
-/// The held-out RMS error (in velocity standard deviations) with widths h.
-double held_out_error(const LwrModel& m, const LwrConfig& c, const Eigen::VectorXd& h);
 
 /// Fits m.bandwidth from c.bandwidth (the start) and records the fit in m.fit.
 /// progress(iteration, max_iterations, held-out cost) after every solver iteration (may be empty).

@@ -1,6 +1,7 @@
 // The `lwr` encoder plugin: memory-based Locally Weighted Regression, the LWR baseline of
 // Sec. III-B. Fitting stores the demonstrations (and, with bandwidth = "fit", fits the kernel
 // widths with Ceres); every step regresses ẋ̂ and x̂ from all of them (lwr_regression.hpp).
+#include <limits>
 #include <optional>
 
 #include "core/common/error.hpp"
@@ -80,9 +81,14 @@ class LwrEncoder final : public sdk::ModelEncoder<LwrModel> {
   static double likelihood_min(const LwrModel& m) {
     const Eigen::MatrixXd scaled = m.bandwidth.cwiseInverse().asDiagonal() * m.positions;
     const Eigen::VectorXd inv_h = m.bandwidth.cwiseInverse();
+    const double log_peak = m.log_peak();
+    Eigen::VectorXd z(m.dim);
     return math::lowest_over_workspace(m.workspace, [&](const Eigen::VectorXd& q) {
-      const Eigen::VectorXd z = q.cwiseProduct(inv_h);
-      return m.log_peak() - 0.5 * (scaled.colwise() - z).colwise().squaredNorm().minCoeff();
+      z = q.cwiseProduct(inv_h);
+      double d2_min = std::numeric_limits<double>::infinity();
+      for (Eigen::Index n = 0; n < scaled.cols(); ++n)
+        d2_min = std::min(d2_min, (scaled.col(n) - z).squaredNorm());
+      return log_peak - 0.5 * d2_min;
     });
   }
 

@@ -38,6 +38,17 @@ class LocalRegression {
                  Eigen::Ref<Eigen::VectorXd> x_hat, Eigen::Index exclude_first = 0,
                  Eigen::Index exclude_last = 0) noexcept;
 
+  /// ∂ẋ̂/∂log h_d at the query of the last successful predict() (its weights), column d
+  /// of dv_dlogh (D x D), for the bandwidth fit's Jacobian. The intercept of the weighted fit is
+  /// invariant to a rescaling of z, so h acts through the weights alone:
+  ///   ∂w_n/∂log h_d = w_n z_n,d²,   ∂θ/∂w_n = M⁻¹ (v_n e_nᵀ - Λ' θ),
+  /// with M the normal matrix, v_n = [1; z_n], e_n = ẋ_n - θᵀ v_n the local fit's residual and
+  /// Λ' = ∂M/∂(Σ w) the ridge's growth with the total weight; so
+  ///   ∂ẋ̂/∂log h_d = Σ_n w_n z_n,d² ((aᵀ v_n) e_n - θᵀ (Λ' a)),   a = M⁻¹ e₀.
+  /// Neglected: the ridge on slopes is applied in z, so h also rescales it (a relative effect of
+  /// the order of `ridge`, 1e-6 by default). One more pass over the near samples. No allocation.
+  void velocity_width_gradient(Eigen::Ref<Eigen::MatrixXd> dv_dlogh) noexcept;
+
   const Eigen::VectorXd& bandwidth() const { return h_; }
 
  private:
@@ -48,9 +59,11 @@ class LocalRegression {
   Eigen::VectorXd h_, inv_h_;
   const Eigen::MatrixXd* positions_;
   const Eigen::MatrixXd* velocities_;
-  Eigen::MatrixXd scaled_;  ///< D x N, x_n ./ h
+  Eigen::MatrixXd scaled_;       ///< D x N, x_n ./ h
+  Eigen::MatrixXd scaled_rows_;  ///< N x D, the same, each dimension contiguous
+  Eigen::VectorXd weight_;       ///< N, the last predict()'s kernel weights (0: excluded)
   // Buffers.
-  Eigen::VectorXd query_, d2_, v_;
+  Eigen::VectorXd query_, d2_, v_, a_, ridge_term_, residual_;
   Eigen::MatrixXd A_, b_, beta_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };

@@ -21,7 +21,8 @@ mimic::Pipeline resolve_text(const std::string& text,
   return mimic::resolve_pipeline(doc, "test.toml", {}, "test", mimic::test::build_registry());
 }
 
-std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+std::string pipeline_error(const std::string& text,
+                           const std::vector<std::string>& overrides = {}) {
   try {
     resolve_text(text, overrides);
   } catch (const Error& e) {
@@ -74,38 +75,42 @@ TEST(Pipeline, MissingFileIsAnErrorNamingIt) {
 }
 
 TEST(Pipeline, UnknownKeyNamesFileLineSectionAndKey) {
-  const std::string m = error_of(std::string(kHostOnly) + "[data]\nsource = \"vite\"\nsorce = 2\n");
+  const std::string m =
+      pipeline_error(std::string(kHostOnly) + "[data]\nsource = \"vite\"\nsorce = 2\n");
   EXPECT_NE(m.find("test.toml:6:1: [data] sorce: unknown key"), std::string::npos) << m;
 }
 
 TEST(Pipeline, UnknownKeyInAPluginSectionIsCheckedAgainstThePluginSchema) {
-  const std::string m = error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_maximum = 3.0\n");
+  const std::string m =
+      pipeline_error("[controller]\nplugin = \"adaptive_pd\"\nkp_maximum = 3.0\n");
   EXPECT_NE(m.find("test.toml:3:1: [controller] kp_maximum: unknown key"), std::string::npos) << m;
   EXPECT_NE(m.find("kp_max"), std::string::npos) << m;  // lists the known keys
 }
 
 TEST(Pipeline, WrongTypeNamesTheExpectedType) {
-  const std::string m = error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_max = \"high\"\n");
+  const std::string m =
+      pipeline_error("[controller]\nplugin = \"adaptive_pd\"\nkp_max = \"high\"\n");
   EXPECT_NE(m.find("test.toml:3:1: [controller] kp_max: \"high\" is not one of: auto"),
             std::string::npos)
       << m;
 }
 
 TEST(Pipeline, OutOfRangeAndBadChoiceAreErrors) {
-  EXPECT_NE(
-      error_of("[controller]\nplugin = \"adaptive_pd\"\nkp_max = -1\n").find("below the minimum"),
-      std::string::npos);
-  EXPECT_NE(error_of("[data]\nsource = \"wav\"\n").find("is not one of: vite, csv, lasa, letters"),
+  EXPECT_NE(pipeline_error("[controller]\nplugin = \"adaptive_pd\"\nkp_max = -1\n")
+                .find("below the minimum"),
             std::string::npos);
+  EXPECT_NE(
+      pipeline_error("[data]\nsource = \"wav\"\n").find("is not one of: vite, csv, lasa, letters"),
+      std::string::npos);
 }
 
 TEST(Pipeline, UnknownSectionIsAnError) {
-  EXPECT_NE(error_of("[encodr]\nplugin = \"hmm\"\n").find("unknown section [encodr]"),
+  EXPECT_NE(pipeline_error("[encodr]\nplugin = \"hmm\"\n").find("unknown section [encodr]"),
             std::string::npos);
 }
 
 TEST(Pipeline, UnknownPluginIsAnErrorNamingTheAvailableOnes) {
-  const std::string m = error_of("[controller]\nplugin = \"pid\"\n");
+  const std::string m = pipeline_error("[controller]\nplugin = \"pid\"\n");
   EXPECT_NE(m.find("no controller plugin 'pid'"), std::string::npos) << m;
 }
 
@@ -116,7 +121,7 @@ TEST(Pipeline, SetOverridesAnyKeyAndIsNamedInErrors) {
   EXPECT_EQ(p.data.dims, 5);
   EXPECT_EQ(p.data.source,
             mimic::DataSettings::Source::csv);  // unquoted strings are taken as strings
-  const std::string m = error_of(kHostOnly, {"data.dimz=5"});
+  const std::string m = pipeline_error(kHostOnly, {"data.dimz=5"});
   EXPECT_NE(m.find("--set data.dimz: [data] dimz: unknown key"), std::string::npos) << m;
   EXPECT_THROW(resolve_text(kHostOnly, {"nonsense"}), Error);
 }
@@ -136,11 +141,11 @@ TEST(Pipeline, DefaultsAreFilledIn) {
 // is a directory or a device is refused instead of read as empty (or for ever).
 TEST(Pipeline, ANameWithAPathAndAPipelineThatIsNotAFileAreRefused) {
   for (const char* name : {"../up", "/tmp/abs", "a/b", "..", "."}) {
-    const std::string m = error_of(std::string("name = \"") + name + "\"\n");
+    const std::string m = pipeline_error(std::string("name = \"") + name + "\"\n");
     EXPECT_NE(m.find("expected a plain name (no '/', not '.' or '..')"), std::string::npos)
         << name << ": " << m;
   }
-  EXPECT_EQ(error_of("name = \"fig-2_extended\"\n"), "");
+  EXPECT_EQ(pipeline_error("name = \"fig-2_extended\"\n"), "");
   for (const char* path : {"/tmp", "/dev/zero"}) {
     try {
       mimic::read_pipeline_file(path);
@@ -156,11 +161,12 @@ TEST(Pipeline, ANameWithAPathAndAPipelineThatIsNotAFileAreRefused) {
 // Integers beyond what a double holds exactly (2^63 - 1) are compared as integers: above a
 // maximum, never "below the minimum".
 TEST(Pipeline, HugeIntegersAreComparedExactly) {
-  const std::string m = error_of(kHostOnly, {"encoder.num_states=9223372036854775807"});
+  const std::string m = pipeline_error(kHostOnly, {"encoder.num_states=9223372036854775807"});
   EXPECT_NE(m.find("num_states: 9223372036854775807 is above the maximum"), std::string::npos) << m;
-  EXPECT_EQ(error_of(kHostOnly, {"encoder.seed=9223372036854775807"}), "");
-  EXPECT_NE(error_of(kHostOnly, {"encoder.seed=-9223372036854775808"}).find("below the minimum"),
-            std::string::npos);
+  EXPECT_EQ(pipeline_error(kHostOnly, {"encoder.seed=9223372036854775807"}), "");
+  EXPECT_NE(
+      pipeline_error(kHostOnly, {"encoder.seed=-9223372036854775808"}).find("below the minimum"),
+      std::string::npos);
 }
 
 // [data] space and frame (data in robot terms) are checked where they cannot apply.
@@ -168,15 +174,17 @@ TEST(Pipeline, DataSpaceIsCheckedAgainstTheSourceAndFrame) {
   const std::string base =
       "[data]\nsource = \"vite\"\ndims = 2\n[encoder]\nplugin = \"hmm\"\n"
       "[controller]\nplugin = \"velocity\"\n[robot]\nplugin = \"point_mass\"\n";
-  EXPECT_NE(error_of(base, {"data.space=\"task\""}).find("dims must be 3, not 2"),
+  EXPECT_NE(pipeline_error(base, {"data.space=\"task\""}).find("dims must be 3, not 2"),
             std::string::npos);
-  EXPECT_NE(error_of(base, {"data.frame=\"r_hand\""}).find("frame applies to space = \"task\""),
-            std::string::npos);
-  EXPECT_NE(error_of(base, {"data.source=\"lasa\"", "data.path=\"x.mat\"", "data.space=\"joint\""})
-                .find("plain 2-D handwriting"),
-            std::string::npos);
-  EXPECT_NE(error_of(base, {"data.space=\"hand\""}).find("plain"), std::string::npos);
-  EXPECT_EQ(error_of(base, {"data.space=\"joint\""}), "");
+  EXPECT_NE(
+      pipeline_error(base, {"data.frame=\"r_hand\""}).find("frame applies to space = \"task\""),
+      std::string::npos);
+  EXPECT_NE(
+      pipeline_error(base, {"data.source=\"lasa\"", "data.path=\"x.mat\"", "data.space=\"joint\""})
+          .find("plain 2-D handwriting"),
+      std::string::npos);
+  EXPECT_NE(pipeline_error(base, {"data.space=\"hand\""}).find("plain"), std::string::npos);
+  EXPECT_EQ(pipeline_error(base, {"data.space=\"joint\""}), "");
 }
 
 // [data] lower/upper map the VITE unit box onto a box (a robot's joint ranges, or the space its
@@ -196,9 +204,9 @@ TEST(Pipeline, ViteDataAreMappedOntoTheGivenBox) {
     EXPECT_LT(((scale.asDiagonal() * u.position).colwise() + lower - b.position).norm(), 1e-12);
     EXPECT_LT((scale.asDiagonal() * u.velocity - b.velocity).norm(), 1e-12);
   }
-  EXPECT_NE(error_of(base, {"data.lower=[1.0]", "data.upper=[3.0]"}).find("dims = 2"),
+  EXPECT_NE(pipeline_error(base, {"data.lower=[1.0]", "data.upper=[3.0]"}).find("dims = 2"),
             std::string::npos);
-  EXPECT_NE(error_of(base, {"data.lower=[1.0, 0.0]"}).find("upper"), std::string::npos);
-  EXPECT_NE(error_of(base, {"data.lower=[1.0, 0.0]", "data.upper=[0.5, 1.0]"}).find("below"),
+  EXPECT_NE(pipeline_error(base, {"data.lower=[1.0, 0.0]"}).find("upper"), std::string::npos);
+  EXPECT_NE(pipeline_error(base, {"data.lower=[1.0, 0.0]", "data.upper=[0.5, 1.0]"}).find("below"),
             std::string::npos);
 }

@@ -12,6 +12,7 @@
 #include "core/data/mat_loader.hpp"
 #include "core/math/linear_systems.hpp"
 #include "encoder_checks.hpp"
+#include "json_eigen.hpp"
 #include "real_data_evaluation.hpp"
 
 using mimic::test::make_encoder;
@@ -19,19 +20,8 @@ using mimic::test::vite;
 
 namespace {
 
-Eigen::VectorXd vec(const nlohmann::json& j) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = j[i].get<double>();
-  return v;
-}
-
-Eigen::MatrixXd mat(const nlohmann::json& j) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
-  for (std::size_t r = 0; r < j.size(); ++r)
-    for (std::size_t c = 0; c < j[r].size(); ++c)
-      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = j[r][c].get<double>();
-  return m;
-}
+using mimic::test::json_matrix;
+using mimic::test::json_vector;
 
 double log_gaussian(const Eigen::VectorXd& x, const Eigen::VectorXd& mu, const Eigen::MatrixXd& S) {
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
@@ -50,13 +40,13 @@ TEST(HmmScore, EqualsBruteForceEnumerationOnATinyModel) {
   const auto demos = vite(2);
   enc.fit(demos);
   const auto model = nlohmann::json::parse(enc.save())["model"];
-  const Eigen::VectorXd prior = vec(model["prior"]);
-  const Eigen::MatrixXd a = mat(model["transition"]);
+  const Eigen::VectorXd prior = json_vector(model["prior"]);
+  const Eigen::MatrixXd a = json_matrix(model["transition"]);
   std::vector<Eigen::VectorXd> mu;
   std::vector<Eigen::MatrixXd> sigma;
   for (const auto& s : model["states"]) {
-    mu.push_back(vec(s["mean"]));
-    sigma.push_back(mat(s["covariance"]));
+    mu.push_back(json_vector(s["mean"]));
+    sigma.push_back(json_matrix(s["covariance"]));
   }
   const int K = 3, T = 6;
   mimic::Demonstration trajectory = demos.demos[1];
@@ -150,8 +140,8 @@ TEST(HmmStateSpace, SystemsAreEq2OfTheReproductionsGaussiansAndTheFieldIsTheirMi
   Eigen::VectorXd log_w(static_cast<Eigen::Index>(states->size()));
   for (std::size_t i = 0; i < states->size(); ++i) {
     const auto& st = (*states)[i];
-    const mimic::math::Gaussian g{vec(inspect["gaussians"][i]["mean"]),
-                                  mat(inspect["gaussians"][i]["covariance"])};
+    const mimic::math::Gaussian g{json_vector(inspect["gaussians"][i]["mean"]),
+                                  json_matrix(inspect["gaussians"][i]["covariance"])};
     const auto basic = mimic::math::basic_system(g, 2);
     EXPECT_TRUE(st.A.isApprox(basic.A, 1e-10));
     EXPECT_TRUE(st.b.isApprox(basic.b, 1e-10));
@@ -191,7 +181,7 @@ TEST(HmmStateSpace, ATerminalStateReportsTheGoalAsEquilibriumAndItsTargetReading
   const auto states = enc.linear_states();
   ASSERT_TRUE(states.has_value());
   const auto inspect = nlohmann::json::parse(enc.inspect());
-  const Eigen::VectorXd g = vec(inspect["goal"]);
+  const Eigen::VectorXd g = json_vector(inspect["goal"]);
   int terminal = 0;
   for (std::size_t i = 0; i < states->size(); ++i) {
     if (!inspect["gaussians"][i]["terminal"].get<bool>()) continue;

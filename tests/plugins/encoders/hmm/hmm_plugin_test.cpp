@@ -13,6 +13,7 @@
 #include "core/data/vite.hpp"
 #include "core/runtime/handles.hpp"
 #include "encoder_checks.hpp"
+#include "json_eigen.hpp"
 #include "plugins.hpp"
 
 namespace {
@@ -174,17 +175,8 @@ TEST(HmmPlugin, AllocationCounterSeesThePluginsAllocations) {
 
 namespace {
 
-Eigen::VectorXd vec(const nlohmann::json& j) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = j[i].get<double>();
-  return v;
-}
-
-Eigen::MatrixXd mat(const nlohmann::json& j) {  // rows of a JSON matrix
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
-  for (std::size_t r = 0; r < j.size(); ++r) m.row(static_cast<Eigen::Index>(r)) = vec(j[r]);
-  return m;
-}
+using mimic::test::json_matrix;
+using mimic::test::json_vector;
 
 /// How many of the inspected states are terminal; each terminal state's linear system of Eq. (2)
 /// must have its equilibrium at the goal with a contracting symmetric part.
@@ -192,14 +184,14 @@ int expect_terminal_states_anchored(const std::string& config) {
   auto enc = make(config);
   enc.fit(vite(2));
   const auto j = nlohmann::json::parse(enc.inspect());
-  const Eigen::VectorXd goal = vec(j["goal"]);
+  const Eigen::VectorXd goal = json_vector(j["goal"]);
   const Eigen::Index D = goal.size();
   int terminal = 0;
   for (const auto& g : j["gaussians"]) {
     if (!g["terminal"].get<bool>()) continue;
     ++terminal;
-    const Eigen::VectorXd mu = vec(g["mean"]);
-    const Eigen::MatrixXd S = mat(g["covariance"]);
+    const Eigen::VectorXd mu = json_vector(g["mean"]);
+    const Eigen::MatrixXd S = json_matrix(g["covariance"]);
     const Eigen::MatrixXd A =
         S.topLeftCorner(D, D).ldlt().solve(S.topRightCorner(D, D)).transpose();  // Σ^ẋx (Σ^x)⁻¹
     const Eigen::VectorXd b = mu.tail(D) - A * mu.head(D);
@@ -229,7 +221,7 @@ TEST(HmmPlugin, TheGoalIsAnEquilibriumOfTheTarget) {
   auto enc = make();
   const auto demos = vite(2);
   enc.fit(demos);
-  const Eigen::VectorXd goal = vec(nlohmann::json::parse(enc.inspect())["goal"]);
+  const Eigen::VectorXd goal = json_vector(nlohmann::json::parse(enc.inspect())["goal"]);
   enc.reset(goal, Eigen::VectorXd(), 0.003);
   StepBuffers b(2, 4);
   b.x = goal;

@@ -16,9 +16,7 @@
 
 namespace {
 
-mimic::RobotHandle make(const std::string& id, const std::string& config = "") {
-  return mimic::RobotHandle(mimic::test::find_plugin(MIMIC_KIND_ROBOT, id), config);
-}
+using mimic::test::make_robot;
 
 struct Buffer {
   double x[32], v[32];
@@ -40,7 +38,7 @@ const mimic_robot_kinematics* kinematics_of(mimic::RobotHandle& r) {
 
 std::string error_of(const std::string& id, const std::string& config) {
   try {
-    make(id, config);
+    make_robot(id, config);
   } catch (const mimic::Error& e) {
     return e.what();
   }
@@ -57,7 +55,7 @@ mimic::kinematics::RobotDescription description(const std::string& robot) {
 TEST(Arms, TheThreeRobotsLoadWithTheirJointsAndOfferKinematics) {
   for (const auto& [id, dof] :
        {std::pair{"icub", 17}, std::pair{"wam", 7}, std::pair{"hoap3", 8}}) {
-    auto r = make(id);
+    auto r = make_robot(id);
     EXPECT_TRUE(r.capabilities().provides & MIMIC_CAP_KINEMATICS) << id;
     EXPECT_EQ(r.info().dof, dof) << id;
     EXPECT_EQ(r.info().dim, dof) << id;  // joint space by default
@@ -72,7 +70,7 @@ TEST(Arms, TheThreeRobotsLoadWithTheirJointsAndOfferKinematics) {
 }
 
 TEST(Arms, JointSpaceIntegratesBySemiImplicitEulerAndClampsToTheLimits) {
-  auto r = make("wam");
+  auto r = make_robot("wam");
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(7);
   q0(3) = 1.0;  // the elbow, bent
   r.reset(q0, Eigen::VectorXd());
@@ -114,7 +112,7 @@ TEST(Arms, TaskSpaceFollowsACommandedMotionOfTheHand) {
     for (const auto& [id, frame] : {std::pair{"wam", "wam_tool"}, std::pair{"icub", "r_hand"},
                                     std::pair{"hoap3", "r_hand"}}) {
       SCOPED_TRACE(resolution);
-      auto r = make(id, std::string("space = \"task\"\nresolution = \"") + resolution + "\"");
+      auto r = make_robot(id, std::string("space = \"task\"\nresolution = \"") + resolution + "\"");
       ASSERT_EQ(r.info().dim, 3) << id;
       // Start where the rest posture puts the hand, then accelerate it along x for 0.1 s and
       // brake for 0.1 s: it moves by a t² = 1 cm and stops.
@@ -151,8 +149,9 @@ TEST(Arms, TaskSpaceFollowsACommandedMotionOfTheHand) {
 TEST(Arms, TaskSpaceWithOrientationHoldsAPoseAndTurnsOnCommand) {
   for (const char* resolution : {"velocity", "acceleration"}) {
     SCOPED_TRACE(resolution);
-    auto r = make("wam", std::string("space = \"task\"\norientation = true\nresolution = \"") +
-                             resolution + "\"");
+    auto r =
+        make_robot("wam", std::string("space = \"task\"\norientation = true\nresolution = \"") +
+                              resolution + "\"");
     ASSERT_EQ(r.info().dim, 6);
     auto chain = description("wam").chain("wam_base", "wam_tool");
     Eigen::VectorXd q(7);
@@ -176,7 +175,7 @@ TEST(Arms, TaskSpaceWithOrientationHoldsAPoseAndTurnsOnCommand) {
 }
 
 TEST(Arms, KinematicsExtensionAgreesWithTheUrdfAndSolvesIk) {
-  auto r = make("icub");
+  auto r = make_robot("icub");
   const auto* k = kinematics_of(r);
   void* self = const_cast<void*>(r.instance());
   const auto icub = description("icub");
@@ -244,7 +243,7 @@ TEST(Arms, KinematicsExtensionAgreesWithTheUrdfAndSolvesIk) {
 TEST(Arms, FramesFormTheKinematicTreeAndTheModeIsReported) {
   std::mt19937 rng(5);
   for (const auto& id : {"icub", "wam", "hoap3"}) {
-    auto r = make(id);
+    auto r = make_robot(id);
     const auto joints = mimic::robot_joints(r);
     ASSERT_TRUE(joints && joints->has_tree) << id;
     ASSERT_TRUE(joints->task_space.has_value());
@@ -276,7 +275,7 @@ TEST(Arms, FramesFormTheKinematicTreeAndTheModeIsReported) {
     }
   }
   // The WAM's tool hangs from its seven joints' frames in turn (and the elbow's DH frame).
-  auto wam = make("wam", "space = \"task\"\nframe = \"wam_link_4\"");
+  auto wam = make_robot("wam", "space = \"task\"\nframe = \"wam_link_4\"");
   const auto joints = mimic::robot_joints(wam);
   ASSERT_TRUE(joints && joints->task_space && *joints->task_space);
   EXPECT_EQ(joints->frames[static_cast<std::size_t>(joints->task_frame)].name, "wam_link_4");
@@ -295,7 +294,7 @@ TEST(Arms, ApplyAndTheRealTimeKinematicsAllocateNothing) {
         "space = \"task\"\norientation = true\nresolution = \"acceleration\"",
         "space = \"task\"\nnull_space = \"joint_limits\"", "backend = \"mujoco\"",
         "backend = \"mujoco\"\nspace = \"task\""}) {
-    auto r = make("wam", config);
+    auto r = make_robot("wam", config);
     const int dim = r.info().dim;
     Eigen::VectorXd start(dim);
     if (dim == 7)
@@ -339,7 +338,7 @@ TEST(Arms, BadConfigurationsAndStartsAreClearErrors) {
   const std::string base = error_of("wam", "space = \"task\"\nframe = \"wam_base\"");
   EXPECT_NE(base.find("no joint moves it"), std::string::npos) << base;
 
-  auto joint = make("wam");
+  auto joint = make_robot("wam");
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
   q(3) = 4.0;  // beyond the elbow's stop
   try {
@@ -350,7 +349,7 @@ TEST(Arms, BadConfigurationsAndStartsAreClearErrors) {
   }
   EXPECT_THROW(joint.reset(Eigen::VectorXd::Zero(3), Eigen::VectorXd()), mimic::Error);
 
-  auto task = make("hoap3", "space = \"task\"");
+  auto task = make_robot("hoap3", "space = \"task\"");
   try {
     task.reset(Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::VectorXd());  // 2 m from a 28 cm arm
     FAIL() << "no error";

@@ -18,9 +18,7 @@
 
 namespace {
 
-mimic::RobotHandle make(const std::string& id, const std::string& config) {
-  return mimic::RobotHandle(mimic::test::find_plugin(MIMIC_KIND_ROBOT, id), config);
-}
+using mimic::test::make_robot;
 
 Eigen::VectorXd joint_state(mimic::RobotHandle& r) {
   double x[32], v[32];
@@ -37,7 +35,7 @@ std::string urdf_path(const std::string& robot) {
 }  // namespace
 
 TEST(MujocoBackend, ComputedTorqueHoldsAPostureUnderGravity) {
-  auto r = make("wam", "backend = \"mujoco\"");
+  auto r = make_robot("wam", "backend = \"mujoco\"");
   Eigen::VectorXd q0(7);
   q0 << 0.0, 0.8, 0.0, 1.2, 0.0, 0.4, 0.0;  // the arm reaching forward: gravity pulls it down
   r.reset(q0, Eigen::VectorXd());
@@ -63,7 +61,7 @@ TEST(MujocoBackend, WithoutEnoughTorqueTheArmSagsAndTheClampIsReported) {
   const std::string path = testing::TempDir() + "/weak_wam.urdf";
   std::ofstream(path) << weak;
   {
-    auto r = make("wam", "backend = \"mujoco\"\nurdf = \"" + path + "\"");
+    auto r = make_robot("wam", "backend = \"mujoco\"\nurdf = \"" + path + "\"");
     Eigen::VectorXd q0(7);
     q0 << 0.0, 0.8, 0.0, 1.2, 0.0, 0.4, 0.0;
     r.reset(q0, Eigen::VectorXd());
@@ -81,8 +79,8 @@ TEST(MujocoBackend, WithoutEnoughTorqueTheArmSagsAndTheClampIsReported) {
 
 TEST(MujocoBackend, TracksASmoothJointTrajectoryAsTheKinematicBackendIntegratesIt) {
   for (const char* robot : {"wam", "hoap3", "icub"}) {
-    auto sim = make(robot, "backend = \"mujoco\"");
-    auto kin = make(robot, "");
+    auto sim = make_robot(robot, "backend = \"mujoco\"");
+    auto kin = make_robot(robot, "");
     const int n = sim.info().dof;
     Eigen::VectorXd q0(n);
     const auto description = mimic::kinematics::RobotDescription::from_file(urdf_path(robot));

@@ -22,9 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-mimic::RobotHandle make(const std::string& id, const std::string& config = "") {
-  return mimic::RobotHandle(mimic::test::find_plugin(MIMIC_KIND_ROBOT, id), config);
-}
+using mimic::test::make_robot;
 
 mimic::kinematics::KinematicChain wam_chain() {
   return mimic::kinematics::RobotDescription::from_file(std::string(MIMIC_SOURCE_DIR) +
@@ -81,7 +79,7 @@ const auto kTask = mimic::DataSettings::Space::task;
 TEST(RobotTerms, JointAnglesBecomeTheCommandedFramesPoseWithItsJacobiansRate) {
   const auto chain = wam_chain();
   for (const bool orientation : {false, true}) {
-    auto robot = make(
+    auto robot = make_robot(
         "wam", std::string("space = \"task\"\norientation = ") + (orientation ? "true" : "false"));
     const mimic::DemoSet joints = wam_joint_demos();
     const mimic::DemoSet task =
@@ -109,7 +107,7 @@ TEST(RobotTerms, JointAnglesBecomeTheCommandedFramesPoseWithItsJacobiansRate) {
 }
 
 TEST(RobotTerms, NamedJointColumnsAreMatchedInAnyOrderAndChecked) {
-  auto robot = make("wam");
+  auto robot = make_robot("wam");
   const auto joints = mimic::robot_joints(robot);
   ASSERT_TRUE(joints);
   const fs::path csv = fs::temp_directory_path() / "mimic_robot_terms_joints.csv";
@@ -163,7 +161,7 @@ TEST(RobotTerms, AFramesPathBecomesJointAnglesWhoseKinematicsRetraceIt) {
     const std::vector<std::string> columns =
         orientation ? std::vector<std::string>{"x", "y", "z", "qw", "qx", "qy", "qz"}
                     : std::vector<std::string>{"x", "y", "z"};
-    auto robot = make("wam");
+    auto robot = make_robot("wam");
     const mimic::DemoSet q =
         mimic::in_robot_terms(poses, columns, space(kTask, "task"), robot, "[data]");
     ASSERT_EQ(q.dim(), 7);
@@ -189,7 +187,7 @@ TEST(RobotTerms, AFramesPathBecomesJointAnglesWhoseKinematicsRetraceIt) {
 TEST(RobotTerms, DataThatDoNotFitTheRobotAreRefusedNamingWhy) {
   const mimic::DemoSet joints = wam_joint_demos(1, 10);
   // Task data for a robot commanding another frame, or orientation without it.
-  auto elbow = make("wam", "space = \"task\"\nframe = \"wam_link_4\"");
+  auto elbow = make_robot("wam", "space = \"task\"\nframe = \"wam_link_4\"");
   mimic::DemoSet xyz = joints;  // the tool's path
   const auto chain = wam_chain();
   for (auto& d : xyz.demos) {
@@ -205,7 +203,7 @@ TEST(RobotTerms, DataThatDoNotFitTheRobotAreRefusedNamingWhy) {
   EXPECT_NE(m.find("hold frame 'wam_tool' but robot 'wam' commands frame 'wam_link_4'"),
             std::string::npos)
       << m;
-  auto posed = make("wam", "space = \"task\"\norientation = true");
+  auto posed = make_robot("wam", "space = \"task\"\norientation = true");
   m = error_of([&] {
     mimic::in_robot_terms(xyz, {"x", "y", "z"}, space(kTask, "task"), posed, "[data]");
   });
@@ -217,7 +215,7 @@ TEST(RobotTerms, DataThatDoNotFitTheRobotAreRefusedNamingWhy) {
   // A point out of reach is named with its sample and the residual.
   mimic::DemoSet far = xyz;
   far.demos[0].position.col(4) << 3.0, 0.0, 0.5;
-  auto wam = make("wam");
+  auto wam = make_robot("wam");
   m = error_of([&] {
     mimic::in_robot_terms(far, {"x", "y", "z"}, space(kTask, "task"), wam, "[data]");
   });
@@ -227,7 +225,7 @@ TEST(RobotTerms, DataThatDoNotFitTheRobotAreRefusedNamingWhy) {
   // Joint data of the wrong size; a robot without joints.
   m = error_of([&] { mimic::in_robot_terms(xyz, {}, space(kJoint, "joint"), wam, "[data]"); });
   EXPECT_NE(m.find("D = 3 but robot 'wam' has 7 joints"), std::string::npos) << m;
-  auto point = make("point_mass");
+  auto point = make_robot("point_mass");
   m = error_of([&] { mimic::in_robot_terms(xyz, {}, space(kTask, "task"), point, "[data]"); });
   EXPECT_NE(m.find("needs a robot with joints and frames"), std::string::npos) << m;
 }
@@ -238,9 +236,9 @@ TEST(RobotTerms, DataThatDoNotFitTheRobotAreRefusedNamingWhy) {
 // quaternions that say what is wrong.
 TEST(RobotTerms, EverySampleIsCheckedAgainstTheRobot) {
   const auto chain = wam_chain();
-  auto wam = make("wam");
-  auto wam_task = make("wam", "space = \"task\"");
-  auto wam_pose = make("wam", "space = \"task\"\norientation = true");
+  auto wam = make_robot("wam");
+  auto wam_task = make_robot("wam", "space = \"task\"");
+  auto wam_pose = make_robot("wam", "space = \"task\"\norientation = true");
   const mimic::DemoSet joints = wam_joint_demos(1, 40);
   // A joint past its stop (the elbow's upper limit is 3.1 rad) at sample 7.
   mimic::DemoSet past = joints;
@@ -323,7 +321,7 @@ TEST(RobotTerms, AnInverseKinematicsJumpIsRefusedNamingTheSampleAndJoint) {
   mimic::DemoSet set = mimic::generate_vite(o);
   const Eigen::Vector3d lower(0.11, -0.28, 0.10), size(0.06, 0.06, 0.06);
   for (auto& d : set.demos) d.position = (size.asDiagonal() * d.position).colwise() + lower;
-  auto hoap3 = make("hoap3");
+  auto hoap3 = make_robot("hoap3");
   const std::string m =
       error_of([&] { mimic::in_robot_terms(set, {}, space(kTask, "task"), hoap3, "[data]"); });
   EXPECT_NE(m.find("the inverse kinematics of frame 'r_hand' jumps to another solution there"),
