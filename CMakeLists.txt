@@ -19,6 +19,15 @@ endif()
 option(MIMIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIMIC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(MIMIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# CMake's unity build: each library and plugin compiles its sources in batches, each test binary
+# as one translation unit, so that they share the instantiations of Eigen, gtest and
+# nlohmann-json, most of a file's compile time (measured: the Release build's compile time falls
+# by 30 %, 1106 s to 781 s of CPU). Sources therefore keep their file-local names distinct, or
+# share them from a header. Off: one translation unit per file (faster to rebuild one file).
+option(MIMIC_UNITY_BUILD "Compile sources in batches (CMake unity build)" ON)
+if(MIMIC_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)

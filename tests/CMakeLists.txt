@@ -1,17 +1,11 @@
 include(GoogleTest)
 
-# Each test binary compiles as one translation unit (CMake's unity build): its files share the
-# instantiations of gtest, Eigen and nlohmann-json, which are most of a test file's compile time
-# (measured: the test objects' compile time halves). Test files therefore keep their
-# file-local helpers' names distinct, or share them from support/.
-option(MIMIC_UNITY_TESTS "Compile each test binary as one translation unit" ON)
-
 # mimic_add_gtest(<name> SOURCES ... LIBRARIES ...): one gtest binary, each test a ctest entry.
 function(mimic_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  if(MIMIC_UNITY_TESTS)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  if(MIMIC_UNITY_BUILD)  # one translation unit per test binary (CMakeLists.txt)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBRARIES} mimic_warnings GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)

@@ -2,6 +2,7 @@
 // caught at every ABI boundary and turned into a status plus a message.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -29,5 +30,10 @@ class Error : public std::runtime_error {
  private:
   ErrorKind kind_;
 };
+
+/// "rows x cols", for the messages of a wrong shape.
+inline std::string shape(std::int64_t rows, std::int64_t cols) {
+  return std::to_string(rows) + " x " + std::to_string(cols);
+}
 
 }  // namespace mimic

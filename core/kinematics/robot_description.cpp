@@ -15,7 +15,9 @@
 
 namespace mimic::kinematics {
 
-namespace {
+// A named namespace, not an anonymous one: Impl derives from it (GCC's -Wsubobject-linkage in
+// the unity build).
+namespace detail {
 
 struct Tree {
   std::string name, origin, root;
@@ -26,9 +28,9 @@ struct Tree {
   std::map<std::string, std::string> parent;  // link -> its parent link
 };
 
-}  // namespace
+}  // namespace detail
 
-struct RobotDescription::Impl : Tree {};
+struct RobotDescription::Impl : detail::Tree {};
 
 namespace {
 
@@ -124,7 +126,7 @@ JointLimits limits_of(const urdf::Joint& j, const std::string& where) {
   return l;
 }
 
-void add_children(const urdf::Link& link, Tree& impl, const std::string& where) {
+void add_children(const urdf::Link& link, detail::Tree& impl, const std::string& where) {
   for (const auto& child : link.child_links) {
     const urdf::Joint& j = *child->parent_joint;
     const KDL::Frame F = to_kdl(j.parent_to_joint_origin_transform);

@@ -10,8 +10,6 @@
 namespace mimic::math {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 void check_shapes(const Eigen::VectorXd& log_prior, const Eigen::MatrixXd& log_transition,
                   const Eigen::MatrixXd& log_b) {
   const Eigen::Index K = log_prior.size();

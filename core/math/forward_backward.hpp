@@ -13,8 +13,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 namespace mimic::math {
+
+/// Log space: log 0 = -kInf.
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct ForwardBackwardResult {
   Eigen::MatrixXd log_alpha;  ///< K x T, log α̂ (each column sums to 1 in probability)

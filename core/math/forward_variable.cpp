@@ -6,12 +6,11 @@
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/math/forward_backward.hpp"
 #include "core/math/gaussian.hpp"
 
 namespace mimic::math {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool is_nan_or_pos_inf(double v) noexcept { return std::isnan(v) || v == kInf; }
 

@@ -9,13 +9,6 @@
 #include "core/common/error.hpp"
 
 namespace mimic::math {
-namespace {
-
-std::string shape(Eigen::Index rows, Eigen::Index cols) {
-  return std::to_string(rows) + " x " + std::to_string(cols);
-}
-
-}  // namespace
 
 GaussianDensity::GaussianDensity(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance) {
   const Eigen::Index d = mean.size();

@@ -14,10 +14,6 @@
 namespace mimic::math {
 namespace {
 
-std::string shape(Eigen::Index rows, Eigen::Index cols) {
-  return std::to_string(rows) + " x " + std::to_string(cols);
-}
-
 /// norm_in / norm_out filled in with ones where the options leave them empty.
 LwprOptions resolved(LwprOptions options, int n_in, int n_out) {
   if (options.norm_in.size() == 0) options.norm_in = Eigen::VectorXd::Ones(n_in);

@@ -17,6 +17,7 @@
 #include "core/runtime/analyze.hpp"
 #include "core/runtime/data_source.hpp"
 #include "core/runtime/joint_record.hpp"
+#include "core/runtime/json_values.hpp"
 #include "core/runtime/plots.hpp"
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/robot_terms.hpp"
@@ -40,12 +41,6 @@ std::string read_file(const fs::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-nlohmann::json vector_json(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
 }
 
 /// NaN is not JSON: write null instead.

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/math/linear_systems.hpp"
+#include "core/runtime/json_values.hpp"
 
 namespace mimic {
 
@@ -24,10 +25,6 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
     rows.push_back(row);
   }
   return rows;
-}
-
-nlohmann::json vector_json(const Eigen::VectorXd& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 Eigen::MatrixXd matrix_from(const nlohmann::json& j, Eigen::Index rows, Eigen::Index cols,
