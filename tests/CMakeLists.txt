@@ -45,8 +45,6 @@ if(NOT MIMIC_SANITIZE)
   mimic_add_gtest(mimic_math_nomalloc_tests
     SOURCES core/math/nomalloc/nomalloc_test.cpp ${mimic_math_nomalloc_sources}
     LIBRARIES mimic_common)
-  # It compiles core/math's own sources, whose file-local helpers share names.
-  set_target_properties(mimic_math_nomalloc_tests PROPERTIES UNITY_BUILD OFF)
   target_compile_options(mimic_math_nomalloc_tests PRIVATE
     "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/core/math/nomalloc/eigen_guard.hpp")
 endif()

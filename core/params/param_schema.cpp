@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/params/toml_nesting.hpp"
 
 namespace mimic {
 
@@ -78,6 +79,7 @@ std::string where(const toml::node& node, const std::string& file, const std::st
 ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& origin) {
   ParamSchema schema;
   toml::table doc;
+  check_toml_nesting(toml_text, origin);
   try {
     doc = toml::parse(toml_text, origin);
   } catch (const toml::parse_error& e) {

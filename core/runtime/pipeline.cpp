@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/params/toml_nesting.hpp"
 
 namespace mimic {
 
@@ -48,6 +49,7 @@ toml::table resolve_plugin_section(const toml::table* section, const std::string
 }  // namespace
 
 toml::table parse_pipeline_text(std::string_view text, const std::string& origin) {
+  check_toml_nesting(text, origin);
   try {
     return toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
@@ -77,6 +79,11 @@ void apply_override(toml::table& doc, std::string_view assignment) {
   const std::string value = a.substr(eq + 1);
   // The value as TOML, else as a string; parsed with the source "--set <key>" so that
   // messages about it name the override.
+  const std::string shown = path.size() > 80 ? path.substr(0, 80) + "..." : path;
+  if (std::count(path.begin(), path.end(), '.') >= kMaxTomlNesting)
+    throw Error("--set " + shown + ": a key path of more than " + std::to_string(kMaxTomlNesting) +
+                " parts");
+  check_toml_nesting("v = " + value, "--set " + shown);
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value, "--set " + path);

@@ -3,11 +3,13 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/params/toml_nesting.hpp"
 
 namespace mimic::sdk {
 
 Config::Config(std::string_view toml_text, std::string section, std::string_view schema_toml)
     : section_(std::move(section)) {
+  check_toml_nesting(toml_text, section_ + " configuration");
   try {
     table_ = toml::parse(toml_text);
   } catch (const toml::parse_error& e) {

@@ -47,6 +47,7 @@ LocalRegression::Result LocalRegression::predict(const Eigen::Ref<const Eigen::V
                                                  Eigen::Index exclude_first,
                                                  Eigen::Index exclude_last) noexcept {
   query_ = x.cwiseProduct(inv_h_);
+  if (!query_.allFinite()) return {-INFINITY, false};
   // Squared scaled distances, one dimension at a time over contiguous rows (vectorised); the
   // excluded samples at +inf, so their weight is 0.
   d2_ = (scaled_rows_.col(0).array() - query_(0)).square().matrix();

@@ -210,3 +210,18 @@ TEST(Pipeline, ViteDataAreMappedOntoTheGivenBox) {
   EXPECT_NE(pipeline_error(base, {"data.lower=[1.0, 0.0]", "data.upper=[0.5, 1.0]"}).find("below"),
             std::string::npos);
 }
+
+// Issue 14: a pipeline, or a --set override, nested deep enough to overflow toml++'s stack is
+// refused before parsing, naming the file (or the override) and the line.
+TEST(Pipeline, DeeplyNestedTomlIsRefusedBeforeParsing) {
+  std::string deep = "a";
+  for (int i = 0; i < 40000; ++i) deep += ".a";
+  EXPECT_NE(pipeline_error(std::string(kHostOnly) + deep + " = 1\n")
+                .find("test.toml:4: TOML nests deeper than 64 levels"),
+            std::string::npos);
+  EXPECT_NE(pipeline_error(kHostOnly, {"controller.kp_max=" + std::string(10000, '[')})
+                .find("--set controller.kp_max:1: TOML nests deeper"),
+            std::string::npos);
+  EXPECT_NE(pipeline_error(kHostOnly, {deep + "=1"}).find("a key path of more than 64 parts"),
+            std::string::npos);
+}
