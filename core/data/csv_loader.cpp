@@ -15,6 +15,7 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/data/validate.hpp"
 #include "core/signal/differentiation.hpp"
 
@@ -75,6 +76,10 @@ class CsvReader {
   }
 
   DemoSet read() {
+    {
+      std::error_code ec;
+      if (std::filesystem::exists(path_, ec)) check_input_file(path_, kMaxDataBytes, "CSV file");
+    }
     std::ifstream in(path_, std::ios::binary);
     if (!in) {
       throw Error(where_.file + ": cannot open the file for reading", ErrorKind::io);

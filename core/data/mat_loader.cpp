@@ -15,6 +15,7 @@
 #include <unordered_set>
 
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/data/validate.hpp"
 #include "core/signal/differentiation.hpp"
 
@@ -144,6 +145,7 @@ class MatReader {
     if (std::filesystem::is_directory(path_, ec)) {
       fail("is a directory (expected a MAT-file)", ErrorKind::io);
     }
+    check_input_file(path_, kMaxDataBytes, "MAT-file");  // before opening: a FIFO would block
     if (!std::ifstream(path_, std::ios::binary)) {
       fail("cannot open the file for reading", ErrorKind::io);
     }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/kinematics/kinematic_chain_impl.hpp"
 
 namespace mimic::kinematics {
@@ -167,11 +168,8 @@ RobotDescription RobotDescription::from_file(const std::filesystem::path& path) 
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(path.string() + ": no such robot description (a URDF file)", ErrorKind::io);
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) throw Error(path.string() + ": could not be read", ErrorKind::io);
-  return from_xml(text.str(), path.string());
+  return from_xml(read_input_file(path, kMaxRobotDescriptionBytes, "robot description (URDF)"),
+                  path.string());
 }
 
 RobotDescription RobotDescription::from_xml(const std::string& xml, const std::string& origin) {

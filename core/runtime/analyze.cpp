@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/plots.hpp"
 
@@ -17,13 +18,11 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in)
+  std::error_code ec;
+  if (!fs::exists(p, ec))
     throw Error(p.string() + ": cannot open (is this a run folder written by `mimic run`?)",
                 ErrorKind::io);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(p, kMaxModelBytes, "run folder's file");
 }
 
 nlohmann::json read_json(const fs::path& p) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/params/toml_nesting.hpp"
 
 namespace mimic {
@@ -63,11 +64,8 @@ toml::table read_pipeline_file(const fs::path& file) {
   std::error_code ec;
   if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
     throw Error(file.string() + ": not a pipeline file (a directory or a device)", ErrorKind::io);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open the pipeline file", ErrorKind::io);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_pipeline_text(s.str(), file.string());
+  return parse_pipeline_text(read_input_file(file, kMaxPipelineBytes, "pipeline file"),
+                             file.string());
 }
 
 void apply_override(toml::table& doc, std::string_view assignment) {

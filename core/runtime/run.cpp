@@ -11,6 +11,7 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/data/csv_loader.hpp"
 #include "core/data/validate.hpp"
 #include "core/eval/metrics.hpp"
@@ -36,11 +37,7 @@ std::string section_toml(const toml::table& t) {
 }
 
 std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot open the model file", ErrorKind::io);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(path, kMaxModelBytes, "model file");
 }
 
 /// NaN is not JSON: write null instead.

@@ -225,3 +225,13 @@ TEST(Pipeline, DeeplyNestedTomlIsRefusedBeforeParsing) {
   EXPECT_NE(pipeline_error(kHostOnly, {deep + "=1"}).find("a key path of more than 64 parts"),
             std::string::npos);
 }
+
+// Issue 14: /dev/zero as a pipeline file was read until memory ran out.
+TEST(Pipeline, ADeviceIsNotReadAsAPipeline) {
+  try {
+    mimic::read_pipeline_file("/dev/zero");
+    ADD_FAILURE() << "/dev/zero was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a"), std::string::npos) << e.what();
+  }
+}
