@@ -52,8 +52,8 @@ double metric_m2(const Eigen::MatrixXd& reproduction, const std::vector<Eigen::M
   check_inputs("M2", reproduction, demos);
   double sum = 0.0;
   for (const Eigen::MatrixXd& demo : demos) {
-    const DtwResult aligned = dtw(reproduction, demo);
-    sum += aligned.cost / static_cast<double>(aligned.path.size());
+    const DtwDistance aligned = dtw_distance(reproduction, demo);  // O(T) memory
+    sum += aligned.cost / static_cast<double>(aligned.path_length);
   }
   return sum / static_cast<double>(demos.size());
 }

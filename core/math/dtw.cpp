@@ -9,15 +9,23 @@
 
 namespace mimic {
 
-DtwResult dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const Eigen::Index na = a.cols();
-  const Eigen::Index nb = b.cols();
-  if (a.rows() != b.rows() || na < 1 || nb < 1) {
+namespace {
+
+void check_sequences(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.rows() != b.rows() || a.cols() < 1 || b.cols() < 1) {
     std::ostringstream s;
-    s << "dtw: sequences are " << a.rows() << " x " << na << " and " << b.rows() << " x " << nb
-      << " (expected the same dimension and at least one sample each)";
+    s << "dtw: sequences are " << a.rows() << " x " << a.cols() << " and " << b.rows() << " x "
+      << b.cols() << " (expected the same dimension and at least one sample each)";
     throw Error(s.str());
   }
+}
+
+}  // namespace
+
+DtwResult dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  check_sequences(a, b);
+  const Eigen::Index na = a.cols();
+  const Eigen::Index nb = b.cols();
   if (static_cast<double>(na) * static_cast<double>(nb) >
       static_cast<double>(std::numeric_limits<std::size_t>::max() / sizeof(double))) {
     throw Error("dtw: sequences too long for a full cost matrix");
@@ -71,6 +79,48 @@ DtwResult dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   }
   std::reverse(result.path.begin(), result.path.end());
   return result;
+}
+
+DtwDistance dtw_distance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  check_sequences(a, b);
+  const Eigen::Index na = a.cols();
+  const auto nb = static_cast<std::size_t>(b.cols());
+  // Row i-1 and row i of C, and of the path lengths.
+  std::vector<double> previous(nb), current(nb);
+  std::vector<Eigen::Index> previous_length(nb), current_length(nb);
+  for (Eigen::Index i = 0; i < na; ++i) {
+    for (std::size_t j = 0; j < nb; ++j) {
+      const double local = (a.col(i) - b.col(static_cast<Eigen::Index>(j))).norm();
+      double best = 0.0;
+      Eigen::Index length = 0;
+      if (i == 0 && j == 0) {
+      } else if (i == 0) {
+        best = current[j - 1];
+        length = current_length[j - 1];
+      } else if (j == 0) {
+        best = previous[0];
+        length = previous_length[0];
+      } else {
+        // The predecessor the way back in dtw() takes: diagonal, then (i-1, j), then (i, j-1).
+        const double diag = previous[j - 1], up = previous[j], left = current[j - 1];
+        if (diag <= up && diag <= left) {
+          best = diag;
+          length = previous_length[j - 1];
+        } else if (up <= left) {
+          best = up;
+          length = previous_length[j];
+        } else {
+          best = left;
+          length = current_length[j - 1];
+        }
+      }
+      current[j] = local + best;
+      current_length[j] = length + 1;
+    }
+    std::swap(previous, current);
+    std::swap(previous_length, current_length);
+  }
+  return {previous[nb - 1], previous_length[nb - 1]};
 }
 
 }  // namespace mimic

@@ -23,4 +23,14 @@ struct DtwResult {
 /// a: D x Ta, b: D x Tb (same D, Ta, Tb >= 1). Throws mimic::Error (argument) otherwise.
 DtwResult dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
+/// The cost of dtw() and the length of its path, without the path: the same recursion kept two
+/// rows at a time, each cell carrying the length of the path that reaches it through the
+/// predecessor the way back would choose (same tie order), so both equal dtw()'s exactly, in
+/// O(Ta Tb) time and O(Tb) memory (M2 on 3 x 20 000 samples needed 3.2 GB with the full matrix).
+struct DtwDistance {
+  double cost = 0.0;
+  Eigen::Index path_length = 0;
+};
+DtwDistance dtw_distance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
 }  // namespace mimic

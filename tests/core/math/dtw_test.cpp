@@ -1,8 +1,9 @@
-// Dynamic Time Warping: identity, time stretching, hand-computed cases.
+// Dynamic Time Warping: identity, time stretching, hand-computed cases, the two-row distance.
 #include "core/math/dtw.hpp"
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -78,3 +79,23 @@ TEST(Dtw, RejectsMismatchedOrEmptySequences) {
 
 }  // namespace
 }  // namespace mimic
+
+// M2's two-row DTW: the same cost and path length as the full matrix's way back, exactly, also
+// where ties decide the path (small integer sequences tie often).
+TEST(Dtw, DistanceWithoutThePathEqualsTheFullAlignment) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> value(0, 3);
+  std::uniform_int_distribution<int> length(1, 40);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int D = 1 + trial % 3;
+    Eigen::MatrixXd a(D, length(rng)), b(D, length(rng));
+    for (Eigen::Index k = 0; k < a.size(); ++k) a.data()[k] = value(rng);
+    for (Eigen::Index k = 0; k < b.size(); ++k) b.data()[k] = value(rng);
+    const mimic::DtwResult full = mimic::dtw(a, b);
+    const mimic::DtwDistance two_rows = mimic::dtw_distance(a, b);
+    ASSERT_EQ(two_rows.cost, full.cost) << "trial " << trial;
+    ASSERT_EQ(two_rows.path_length, static_cast<Eigen::Index>(full.path.size()))
+        << "trial " << trial;
+  }
+  EXPECT_THROW(mimic::dtw_distance(Eigen::MatrixXd(2, 3), Eigen::MatrixXd(3, 3)), mimic::Error);
+}
