@@ -1,6 +1,7 @@
 #include "core/runtime/reproduction.hpp"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/data/perturbation.hpp"
@@ -38,6 +40,30 @@ std::string start_name(const ReproductionStart& start) {
   return s + "]";
 }
 
+/// The attempts' records (time, x, ẋ, x̂, ẋ̂, κP, L, the weights and the joints of every
+/// step) are allocated before the loop; refused, naming the key, when they would need more than
+/// half of the machine's memory (steps = 10⁹ ended in a bare std::bad_alloc).
+void check_record_size(const ReproductionOptions& o, int num_components, std::size_t num_joints) {
+  Eigen::Index D = 0;
+  for (const auto& s : o.starts) D = std::max(D, s.position.size());
+  const double per_step =
+      8.0 * static_cast<double>(3 + 4 * D + std::max(0, std::min(o.max_weights, num_components)) +
+                                static_cast<Eigen::Index>(num_joints));
+  const double bytes =
+      per_step * static_cast<double>(o.steps) * static_cast<double>(o.starts.size());
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return;
+  const double half = 0.5 * static_cast<double>(pages) * static_cast<double>(page);
+  if (bytes > half) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "[reproduction] steps = " << o.steps << ": the records of " << o.starts.size()
+      << " attempts need " << bytes / double(1 << 30) << " GiB, more than half of this machine's "
+      << half * 2 / double(1 << 30) << " GiB; use fewer steps or starts";
+    throw Error(m.str());
+  }
+}
+
 }  // namespace
 
 std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
@@ -47,6 +73,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
   if (o.duration > 0) controller.set_time_scale(o.duration, o.sample_interval);
   std::vector<Attempt> attempts;
   const std::optional<RobotJoints> joints = robot_joints(robot);  // for the clamps' names
+  check_record_size(o, encoder.info().num_components, joints ? joints->joints.size() : 0);
   for (std::size_t a = 0; a < o.starts.size(); ++a) {
     const ReproductionStart& start = o.starts[a];
     const int D = static_cast<int>(start.position.size());

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "commands.hpp"
 #include "core/common/error.hpp"
@@ -71,6 +72,11 @@ int main(int argc, char** argv) {
       return 130;  // as a shell reports SIGINT
     }
     std::fprintf(stderr, "mimic: error: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "mimic: error: out of memory (the data, the model or the run is larger "
+                 "than this machine can hold)\n");
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mimic: error: %s\n", e.what());

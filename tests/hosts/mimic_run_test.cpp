@@ -134,6 +134,13 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   EXPECT_NE(
       host("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
       std::string::npos);
+  // Issue 14: 10⁹ steps ended in a bare std::bad_alloc; the records' size is checked first.
+  const Result huge =
+      host("run --set reproduction.steps=1000000000 --out " + (dir / "huge").string());
+  EXPECT_EQ(huge.code, 1);
+  EXPECT_NE(huge.output.find("mimic: error: [reproduction] steps = 1000000000: the records of"),
+            std::string::npos)
+      << huge.output;
   fs::remove_all(dir);
 }
 
