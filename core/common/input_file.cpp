@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "core/common/error.hpp"
 
@@ -20,12 +21,18 @@ std::string mebibytes(std::uintmax_t bytes) {
 }  // namespace
 
 std::uintmax_t input_limit(std::uintmax_t bytes) {
-  if (const char* env = std::getenv("MIMIC_MAX_INPUT_BYTES")) {
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(env, &end, 10);
-    if (end != env && *end == '\0' && v > 0) return v;
-  }
-  return bytes;
+  const char* env = std::getenv("MIMIC_MAX_INPUT_BYTES");
+  if (env == nullptr || *env == '\0') return bytes;
+  // Digits only (strtoull would take "-5" as 2^64 - 5), at most 10^18.
+  std::uintmax_t v = 0;
+  const std::string text(env);
+  const bool digits =
+      text.size() <= 18 && text.find_first_not_of("0123456789") == std::string::npos;
+  if (digits) v = std::stoull(text);
+  if (!digits || v == 0)
+    throw Error("MIMIC_MAX_INPUT_BYTES = \"" + text.substr(0, 40) +
+                "\": expected a positive number of bytes (at most 18 digits)");
+  return v;
 }
 
 void check_input_file(const std::filesystem::path& path, std::uintmax_t limit,
@@ -51,10 +58,19 @@ std::string read_input_file(const std::filesystem::path& path, std::uintmax_t li
   check_input_file(path, limit, what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open the " + what, ErrorKind::io);
-  std::ostringstream s;
-  s << in.rdbuf();
+  // Read at most the limit, also where the size said less (files under /proc report 0).
+  const std::uintmax_t max = input_limit(limit);
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max)
+      throw Error(path.string() + ": over the limit of " + mebibytes(max) + " for a " + what +
+                      " (MIMIC_MAX_INPUT_BYTES raises it)",
+                  ErrorKind::io);
+  }
   if (in.bad()) throw Error(path.string() + ": could not be read", ErrorKind::io);
-  return s.str();
+  return text;
 }
 
 }  // namespace mimic

@@ -9,21 +9,34 @@ namespace mimic {
 namespace {
 
 /// The index just past the string that starts at text[i] (a quote), or text.size() if it does
-/// not close: """...""" and '''...''' span lines, "..." honours backslash escapes, '...' none.
+/// not close. Multi-line strings (three quotes) span lines and end at the first run of three or
+/// more quotes (a run of 4 or 5 ends with 1 or 2 quotes inside the string). Basic strings, single
+/// and multi-line, honour backslash escapes (an escaped quote is no delimiter); literal strings
+/// have none.
 std::size_t skip_string(std::string_view text, std::size_t i, int& line) {
   const char q = text[i];
-  if (text.substr(i, 3) == std::string(3, q)) {  // multi-line
-    const std::size_t end = text.find(std::string(3, q), i + 3);
-    const std::size_t stop = end == std::string_view::npos ? text.size() : end + 3;
-    for (std::size_t k = i; k < stop; ++k) line += text[k] == '\n';
-    // A closing run may be 4 or 5 quotes long (quotes inside the string before the delimiter).
-    std::size_t j = stop;
-    while (j < text.size() && text[j] == q && j < stop + 2) ++j;
-    return j;
+  const bool escapes = q == '"';
+  const std::string delimiter(3, q);
+  if (text.substr(i, 3) == delimiter) {  // multi-line
+    for (std::size_t j = i + 3; j < text.size(); ++j) {
+      if (text[j] == '\n') ++line;
+      if (escapes && text[j] == '\\') {
+        if (j + 1 < text.size() && text[j + 1] == '\n') ++line;
+        ++j;
+        continue;
+      }
+      if (text.substr(j, 3) == delimiter) {
+        std::size_t k = j + 3;
+        while (k < text.size() && text[k] == q && k < j + 5) ++k;
+        return k;
+      }
+    }
+    return text.size();
   }
   for (std::size_t j = i + 1; j < text.size(); ++j) {
     if (text[j] == '\n') return j;  // unterminated on its line: toml++ will say so
-    if (q == '"' && text[j] == '\\') {
+    if (escapes && text[j] == '\\') {
+      if (j + 1 < text.size() && text[j + 1] == '\n') return j + 1;
       ++j;
       continue;
     }

@@ -63,7 +63,8 @@ toml::table parse_pipeline_text(std::string_view text, const std::string& origin
 toml::table read_pipeline_file(const fs::path& file) {
   std::error_code ec;
   if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
-    throw Error(file.string() + ": not a pipeline file (a directory or a device)", ErrorKind::io);
+    throw Error(file.string() + ": not a pipeline file (a directory, a device or a FIFO)",
+                ErrorKind::io);
   return parse_pipeline_text(read_input_file(file, kMaxPipelineBytes, "pipeline file"),
                              file.string());
 }

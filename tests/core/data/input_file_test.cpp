@@ -70,6 +70,25 @@ TEST(InputFile, AFileOverItsLimitIsRefusedBySizeAndTheLimitCanBeRaised) {
             std::string::npos);
   ::setenv("MIMIC_MAX_INPUT_BYTES", "101", 1);
   EXPECT_EQ(mimic::read_input_file(big, mimic::kMaxPipelineBytes, "pipeline file").size(), 101u);
+  // Not a positive number of bytes ("-5" was read as 2^64 - 5, lifting every limit): an error.
+  for (const char* bad : {"-5", "99999999999999999999999", "1e9", "0", "12 MB"}) {
+    ::setenv("MIMIC_MAX_INPUT_BYTES", bad, 1);
+    EXPECT_NE(input_error([&] {
+                mimic::read_input_file(big, mimic::kMaxPipelineBytes, "pipeline file");
+              }).find("MIMIC_MAX_INPUT_BYTES"),
+              std::string::npos)
+        << bad;
+  }
   ::unsetenv("MIMIC_MAX_INPUT_BYTES");
   fs::remove_all(big.parent_path());
+}
+
+// A file that reports a size of 0 (as those under /proc do) is still read only up to the limit.
+TEST(InputFile, AFileReportingSizeZeroIsReadOnlyUpToTheLimit) {
+  ::setenv("MIMIC_MAX_INPUT_BYTES", "16", 1);
+  EXPECT_NE(input_error([] {
+              mimic::read_input_file("/proc/self/maps", 1, "model file");
+            }).find("over the limit of"),
+            std::string::npos);
+  ::unsetenv("MIMIC_MAX_INPUT_BYTES");
 }

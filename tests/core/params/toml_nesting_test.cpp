@@ -74,3 +74,23 @@ TEST(TomlNesting, DotsInValuesStringsAndCommentsDoNotCount) {
                            "\" }\n\"quoted.key\" = 1\n";
   EXPECT_EQ(nesting_error(text), "");
 }
+
+// From an attack on the build: an escaped quote inside a multi-line basic string ("""a\"""b""")
+// made the scan end the string early and skip the text after it, where a deep key then crashed
+// toml++; and the same misreading refused valid TOML whose strings held deep-looking text.
+TEST(TomlNesting, EscapedQuotesInMultiLineStringsDoNotHideText) {
+  const std::string deep = repeated("a", 40000, ".");
+  for (const std::string& hiding :
+       {std::string("x = \"\"\"\\\"\"\" \"\"\"\n"), std::string("x = \"\"\"a\\\"\"\"b\"\"\"\n")}) {
+    EXPECT_NE(nesting_error(hiding + deep + " = 1\n").find("x.toml:2: TOML nests deeper"),
+              std::string::npos);
+    EXPECT_NE(nesting_error(hiding + "[" + deep + "]\n").find("x.toml:2: TOML nests deeper"),
+              std::string::npos);
+  }
+  // Valid: the deep-looking text is inside the strings.
+  EXPECT_EQ(nesting_error("doc = \"\"\"a \\\"\"\" b\n" + repeated("p", 70, ".") + "\n\"\"\"\n"),
+            "");
+  EXPECT_EQ(nesting_error("doc = \"\"\"He said \\\"\"\" and left\n" + repeated("x = {", 70, "\n") +
+                          "\n\"\"\"\nafter = 1\n"),
+            "");
+}
