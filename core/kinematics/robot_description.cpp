@@ -166,7 +166,7 @@ RobotDescription::~RobotDescription() = default;
 
 RobotDescription RobotDescription::from_file(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::exists(path, ec))
     throw Error(path.string() + ": no such robot description (a URDF file)", ErrorKind::io);
   return from_xml(read_input_file(path, kMaxRobotDescriptionBytes, "robot description (URDF)"),
                   path.string());

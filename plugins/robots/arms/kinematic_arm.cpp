@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
 #include "core/kinematics/ik_refinement.hpp"
 #include "core/kinematics/position_ik.hpp"
 #include "core/math/orientation.hpp"
@@ -22,14 +21,6 @@ std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) throw Error(path + ": could not be read");
-  return text.str();
 }
 
 void write_pose(const Eigen::Isometry3d& T, mimic_pose& out) noexcept {
@@ -146,7 +137,9 @@ KinematicArm::KinematicArm(const ArmSpec& spec, const sdk::Config& config)
     }
     for (const auto& f : frames_) frame_names.push_back(f.name);
     simulation_ = std::make_unique<MujocoSimulation>(
-        settings_.urdf.empty() ? std::string(spec.urdf) : read_text(settings_.urdf),
+        settings_.urdf.empty() ? std::string(spec.urdf)
+                               : read_input_file(settings_.urdf, kMaxRobotDescriptionBytes,
+                                                 "robot description (URDF)"),
         robot_->origin(), joint_names, frame_names, effort);
   }
 }

@@ -56,6 +56,17 @@ TEST(RobotDescription, AMissingFileNamesIt) {
   }
 }
 
+// A device (or a FIFO) is not read as a URDF, and the message says what it is, not "no such".
+TEST(RobotDescription, ADeviceIsNotReadAsAURDF) {
+  try {
+    RobotDescription::from_file("/dev/zero");
+    FAIL() << "no error";
+  } catch (const mimic::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RobotDescription, BrokenFilesGiveTheParsersReasonWithTheFileName) {
   // Not XML at all.
   EXPECT_NE(error_of("this is not xml").find("bad.urdf"), std::string::npos);
