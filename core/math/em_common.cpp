@@ -21,6 +21,10 @@ void validate_em_options(const EmOptions& o, const std::string& who) {
   if (!(o.regularization >= 0.0) || !std::isfinite(o.regularization)) {
     fail("regularization = " + std::to_string(o.regularization) + " (need finite >= 0)");
   }
+  if (!(o.state_regularization >= 0.0) || !std::isfinite(o.state_regularization)) {
+    fail("state_regularization = " + std::to_string(o.state_regularization) +
+         " (need finite >= 0)");
+  }
   if (!(o.regularization_floor >= 0.0) || !std::isfinite(o.regularization_floor)) {
     fail("regularization_floor = " + std::to_string(o.regularization_floor) +
          " (need finite >= 0)");
@@ -56,6 +60,8 @@ Gaussian weighted_gaussian(const Eigen::MatrixXd& data,
   g.covariance = regularized(weighted * centered.transpose() / weight_sum, ridge);
   return g;
 }
+
+void shrink_to_diagonal(Gaussian& g, double amount) { g.covariance.diagonal() *= 1.0 + amount; }
 
 std::vector<Gaussian> gaussians_from_labels(const Eigen::MatrixXd& data,
                                             const std::vector<int>& labels, int K,

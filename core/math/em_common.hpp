@@ -29,6 +29,14 @@ Gaussian weighted_gaussian(const Eigen::MatrixXd& data,
                            const Eigen::Ref<const Eigen::VectorXd>& weights, double weight_sum,
                            const Eigen::VectorXd& ridge);
 
+/// Σ ← Σ + amount · diag(Σ), amount >= 0 (EmOptions::state_regularization): a ridge scaled to
+/// each Gaussian's own variances, which shrinks every correlation by 1 / (1 + amount). A
+/// direction in which the Gaussian's data hardly spread (across a state's stretch of path) is
+/// damped, while one along which they do keeps its regression: on [x, ẋ] the state's
+/// A_i = Σ^ẋx (Σ^x)⁻¹ keeps its poles where the data define them. Invariant to the units of
+/// each dimension and to the state's size, unlike a ridge scaled to all the data.
+void shrink_to_diagonal(Gaussian& g, double amount);
+
 /// One Gaussian per label (labels in [0, K)): sample mean and covariance plus diag(ridge). A
 /// cluster with fewer than 2 members gets its member as mean and the pooled covariance.
 std::vector<Gaussian> gaussians_from_labels(const Eigen::MatrixXd& data,

@@ -33,6 +33,9 @@ struct EmOptions {
   double regularization = 1e-6;
   double regularization_floor = 1e-9;
   RidgeScale ridge_scale = RidgeScale::mean_variance;
+  /// Shrinkage of every state's covariance towards its own diagonal at every M-step:
+  /// Σ_i += state_regularization * diag(Σ_i), see detail::shrink_to_diagonal().
+  double state_regularization = 0.0;
   /// Seed of the k-means++ initialisation.
   uint64_t seed = 1;
   enum class Init { kmeans, kbins } init = Init::kmeans;

@@ -55,7 +55,7 @@ void check_log_likelihood(double ll, const Eigen::VectorXd& sample_ll, const std
 /// M-step from the responsibilities r = exp(log_r). Returns true if a component was re-seeded.
 bool m_step(Gmm& gmm, const Eigen::MatrixXd& data, const Eigen::MatrixXd& log_r,
             const Eigen::VectorXd& sample_ll, const Gaussian& pooled, const Eigen::VectorXd& ridge,
-            const std::string& who) {
+            double state_regularization, const std::string& who) {
   const auto K = static_cast<int>(gmm.components.size());
   const Eigen::MatrixXd r = log_r.array().exp();
   Eigen::VectorXd mass = r.rowwise().sum();
@@ -73,6 +73,7 @@ bool m_step(Gmm& gmm, const Eigen::MatrixXd& data, const Eigen::MatrixXd& log_r,
       reseeded = true;
     } else {
       gmm.components[k] = detail::weighted_gaussian(data, r.row(k).transpose(), mass[k], ridge);
+      detail::shrink_to_diagonal(gmm.components[k], state_regularization);
     }
     detail::check_finite_gaussian(gmm.components[k], who, k);
   }
@@ -138,7 +139,8 @@ std::pair<Gmm, FitReport> fit_gmm(const Eigen::MatrixXd& data, const EmOptions& 
   if (options.on_iteration) options.on_iteration(0, ll);
 
   for (int it = 1; it <= options.max_iterations; ++it) {
-    const bool reseeded = m_step(gmm, data, log_r, sample_ll, pooled, ridge, who);
+    const bool reseeded =
+        m_step(gmm, data, log_r, sample_ll, pooled, ridge, options.state_regularization, who);
     const double next =
         e_step(gmm, detail::make_densities(gmm.components, who), data, log_r, sample_ll);
     check_log_likelihood(next, sample_ll, who, it);

@@ -108,7 +108,7 @@ Statistics e_step(const Hmm& hmm, const std::vector<Eigen::MatrixXd>& sequences,
 }
 
 void m_step(Hmm& hmm, const Statistics& st, const Eigen::MatrixXd& pooled, size_t num_sequences,
-            const Eigen::VectorXd& ridge) {
+            const Eigen::VectorXd& ridge, double state_regularization) {
   const auto K = static_cast<int>(hmm.states.size());
   hmm.prior = st.gamma_first / static_cast<double>(num_sequences);
   hmm.prior /= hmm.prior.sum();
@@ -118,6 +118,7 @@ void m_step(Hmm& hmm, const Statistics& st, const Eigen::MatrixXd& pooled, size_
     const double mass = st.gamma.row(i).sum();
     if (mass >= detail::kMinStateMass) {
       hmm.states[i] = detail::weighted_gaussian(pooled, st.gamma.row(i).transpose(), mass, ridge);
+      detail::shrink_to_diagonal(hmm.states[i], state_regularization);
     }
     detail::check_finite_gaussian(hmm.states[i], kWho, i);
   }
@@ -223,7 +224,7 @@ std::pair<Hmm, FitReport> fit_hmm(const std::vector<Eigen::MatrixXd>& sequences,
   report.history.push_back(ll);
   if (options.on_iteration) options.on_iteration(0, ll);
   for (int it = 1; it <= options.max_iterations; ++it) {
-    m_step(hmm, st, pooled, sequences.size(), ridge);
+    m_step(hmm, st, pooled, sequences.size(), ridge, options.state_regularization);
     st = e_step(hmm, sequences, it);
     const double next = st.log_likelihood;
     report.history.push_back(next);

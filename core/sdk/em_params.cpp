@@ -27,6 +27,14 @@ ParamTable<math::EmOptions> em_params(const EmDefaults& d) {
           "position block it is a strong shrinkage of A_i = Σ^ẋx (Σ^x)⁻¹, which keeps "
           "the states' linear systems stable in high D), or each dimension's own variance "
           "(invariant to units)");
+  t.number("state_regularization", &EmOptions::state_regularization, d.state_regularization)
+      .min(0)
+      .doc(
+          "Ridge scaled to each state's own variances, added at every M-step: Σ_i += "
+          "state_regularization · diag(Σ_i), which shrinks the state's correlations by 1 / (1 + "
+          "state_regularization). It damps A_i = Σ^ẋx (Σ^x)⁻¹ across the state's stretch of "
+          "path, where the data hardly spread, and keeps it along the path; unlike "
+          "regularization it does not depend on how large the state is against all the data");
   return t;
 }
 

@@ -13,6 +13,7 @@ namespace mimic::sdk {
 struct EmDefaults {
   double regularization = 1e-2;
   const char* ridge_scale = "mean_variance";  ///< "mean_variance" | "per_dimension"
+  double state_regularization = 0.0;
 };
 
 /// max_iterations, tolerance, seed, regularization, ridge_scale (num_states, init and the

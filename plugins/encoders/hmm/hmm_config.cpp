@@ -128,6 +128,15 @@ const ParamTable<HmmConfig>& table() {
             "(T the demonstrations' mean duration), so an error shrinks by at least "
             "e^terminal_rate over one demonstration's duration (4: by 55x), whatever the time "
             "scale of the data");
+    t.number("max_state_expansion", &HmmConfig::max_state_expansion, 0.0)
+        .min(0)
+        .keyword("free", INFINITY)
+        .doc(
+            "Each state's linear system ẋ = μ^ẋ + A_i (x - μ^x) may push the robot away from "
+            "the state's centre at most at max_state_expansion / T (T the demonstrations' mean "
+            "duration; the eigenvalues of A_i's symmetric part above it are lowered to it), so "
+            "that a state whose data say little cannot carry the robot off; \"free\": A_i as "
+            "fitted (the paper)");
     t.number("forward_likelihood_scale", &HmmConfig::forward_likelihood_scale, 1.0)
         .min(0)
         .max(1)
@@ -152,7 +161,7 @@ const ParamTable<HmmConfig>& table() {
             "N(μ_i, σ_i²) of the time the demonstrations spent in the state (Σ_t γ_t(i) "
             "Δt over demonstrations, σ_i >= μ_i / 4), so a state that has lasted well beyond "
             "μ_i gives way (an explicit-duration HMM, Yu 2010; Calinon et al. 2011)");
-    t.include(&HmmConfig::em, sdk::em_params({1e-2, "mean_variance"}));
+    t.include(&HmmConfig::em, sdk::em_params({3e-3, "mean_variance", 1e-2}));
     t.include(&HmmConfig::box, sdk::workspace_params());
     return t;
   }();

@@ -46,6 +46,9 @@ struct HmmConfig {
   Convergence convergence{};
   /// The terminal states contract at least at terminal_rate / (mean demonstration duration).
   double terminal_rate{};
+  /// Each state's field may expand at most at max_state_expansion / (mean demonstration
+  /// duration) about its centre (core/math/state_contraction.hpp); +inf: unbounded.
+  double max_state_expansion{};
   /// β: the forward variable weighs the observations as N(x)^β against the transitions;
   /// kPerStateScale = K / (mean samples per demonstration), resolved with the model.
   double forward_likelihood_scale{};

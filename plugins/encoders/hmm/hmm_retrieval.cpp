@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/math/gaussian.hpp"
+#include "core/math/state_contraction.hpp"
 #include "core/sdk/boundary.hpp"
 #include "core/sdk/encoder_step.hpp"
 
@@ -45,11 +46,16 @@ std::vector<math::TerminalSystem> anchored_systems(const HmmModel& m, const HmmC
   return systems;
 }
 
-std::vector<math::Gaussian> effective_states(const HmmModel& m,
+std::vector<math::Gaussian> effective_states(const HmmModel& m, const HmmConfig& config,
                                              const std::vector<math::TerminalSystem>& systems) {
   std::vector<math::Gaussian> states = m.hmm.states;
-  for (std::size_t i = 0; i < states.size(); ++i)
-    if (systems[i].A.size() > 0) states[i] = systems[i].gaussian;
+  const double max_expansion = config.max_state_expansion / m.mean_duration;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (systems[i].A.size() > 0)
+      states[i] = systems[i].gaussian;
+    else if (std::isfinite(max_expansion))
+      states[i] = math::bound_state_expansion(states[i], max_expansion).gaussian;
+  }
   return states;
 }
 
@@ -61,7 +67,7 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
       config_(config),
       terminal_(terminal_states(m, config)),
       terminal_systems_(anchored_systems(m, config, terminal_)),
-      states_(effective_states(m, terminal_systems_)),
+      states_(effective_states(m, config, terminal_systems_)),
       goal_(m.goal),
       velocity_given_position_(states_, range(0, m.dim), range(m.dim, 2 * m.dim)),
       position_given_velocity_(states_, range(m.dim, 2 * m.dim), range(0, m.dim)),

@@ -138,6 +138,28 @@ TEST(FitGmm, DuplicatedSamplesReseedADeadComponentAndStayFinite) {
   for (const double ll : report.history) EXPECT_TRUE(std::isfinite(ll));
 }
 
+TEST(FitGmm, StateRegularizationScalesEachComponentsOwnVariances) {
+  // One component: its covariance is the sample covariance with the diagonal times 1 + a (the
+  // correlations shrunk by 1 / (1 + a)), whatever the data's units.
+  std::mt19937_64 rng(21);
+  Eigen::MatrixXd data = testing::random_matrix(3, 400, rng);
+  data.row(1) = 1000.0 * (data.row(1) + 0.8 * data.row(0));  // another unit, correlated
+  const Eigen::VectorXd mean = data.rowwise().mean();
+  const Eigen::MatrixXd centred = data.colwise() - mean;
+  const Eigen::MatrixXd S = centred * centred.transpose() / 400.0;
+  EmOptions options;
+  options.num_states = 1;
+  options.regularization = 0.0;
+  options.regularization_floor = 0.0;
+  options.state_regularization = 0.25;
+  const auto [gmm, report] = fit_gmm(data, options);
+  Eigen::MatrixXd expected = S;
+  expected.diagonal() *= 1.25;
+  EXPECT_LT((gmm.components[0].covariance - expected).norm(), 1e-9 * S.norm());
+  options.state_regularization = -0.1;
+  EXPECT_THROW(fit_gmm(data, options), Error);
+}
+
 TEST(FitGmm, BadInputsAreErrorsNamingTheProblem) {
   Eigen::MatrixXd data = Eigen::MatrixXd::Random(2, 50);
   EmOptions options;

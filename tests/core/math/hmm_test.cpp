@@ -41,6 +41,25 @@ TEST(FitHmm, BaumWelchLogLikelihoodHistoryIsNonDecreasing) {
   }
 }
 
+TEST(FitHmm, StateRegularizationScalesEachStatesOwnVariances) {
+  // One state over two sequences: Baum-Welch's covariance is the pooled sample covariance with
+  // the diagonal times 1 + a, so it no longer depends on the ridge relative to all the data.
+  std::mt19937_64 rng(5);
+  const auto sequences = random_walks(rng, 2);
+  Eigen::MatrixXd pooled(2, sequences[0].cols() + sequences[1].cols());
+  pooled << sequences[0], sequences[1];
+  const Eigen::MatrixXd centred = pooled.colwise() - pooled.rowwise().mean();
+  Eigen::MatrixXd expected = centred * centred.transpose() / static_cast<double>(pooled.cols());
+  expected.diagonal() *= 1.5;
+  HmmOptions options;
+  options.num_states = 1;
+  options.regularization = 0.0;
+  options.regularization_floor = 0.0;
+  options.state_regularization = 0.5;
+  const auto [hmm, report] = fit_hmm(sequences, options);
+  EXPECT_LT((hmm.states[0].covariance - expected).norm(), 1e-9 * expected.norm());
+}
+
 TEST(FitHmm, RecoversTheParametersOfAKnownHmm) {
   std::mt19937_64 rng(13);
   const Hmm truth = three_state_hmm();

@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <map>
+#include <string>
 
 #include "real_data_evaluation.hpp"
 
@@ -74,13 +75,17 @@ TEST(HmmRealData, LasaRolloutsComeToRestAtTheGoal) {
     dtwd[r.shape].second += 1;
   }
   int compared = 0, at_most_seds = 0;
+  std::string above;
   for (const auto& [shape, sc] : dtwd)
     if (const auto it = kSedsTestDtwd.find(shape); it != kSedsTestDtwd.end()) {
       ++compared;
-      at_most_seds += sc.first / sc.second <= it->second;
+      const double ratio = sc.first / sc.second / it->second;
+      at_most_seds += ratio <= 1.0;
+      if (ratio > 1.0) above += " " + shape + " (" + std::to_string(ratio).substr(0, 4) + "x)";
     }
-  std::printf("LASA: %zu of %zu rollouts at rest at the goal; DTWD <= SEDS on %d of %d shapes\n",
-              reached, rollouts.size(), at_most_seds, compared);
+  std::printf(
+      "LASA: %zu of %zu rollouts at rest at the goal; DTWD <= SEDS on %d of %d shapes; above:%s\n",
+      reached, rollouts.size(), at_most_seds, compared, above.c_str());
   EXPECT_GE(static_cast<double>(reached), 0.95 * static_cast<double>(rollouts.size()));
   EXPECT_GT(2 * at_most_seds, compared);
 }

@@ -8,9 +8,12 @@
 // - the median attempt scores at most 1.5 and no attempt above 2.5 (issue 10). An attempt that
 //   leaves the demonstrations (a state whose linear system diverges, or a forward variable that
 //   stalls in a state) scores tens to thousands.
-// Measured (seeds 1-8): D = 2 median 1.08 (M1) / 0.79 (M2), worst 2.18 / 1.46; D = 7 median 0.92
-// / 0.79, worst 1.44 / 0.96. Before issue 10 (ergodic topology, the paper's forward variable, no
-// convergence) D = 2 scored 2.2 / 2.1, worst 4.3 / 6.0, and D = 7 1.1 / 0.9, worst 3.4 / 3.4.
+// Measured (seeds 1-8): D = 2 median 0.95 (M1) / 0.75 (M2), worst 1.76 / 1.14; D = 7 median 0.79
+// / 0.69, worst 1.04 / 0.80. With the ridge of 10⁻² of the data's variance and no bound on the
+// states' expansion (the defaults until the per-state ridge): D = 2 1.08 / 0.79, worst 2.18 /
+// 1.46; D = 7 0.92 / 0.79, worst 1.44 / 0.96. Before issue 10 (ergodic topology, the paper's
+// forward variable, no convergence) D = 2 scored 2.2 / 2.1, worst 4.3 / 6.0, and D = 7 1.1 / 0.9,
+// worst 3.4 / 3.4.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -51,6 +54,26 @@ void expect_rest_at_the_end(int dims) {
 }
 
 }  // namespace
+
+// Issue 10: in 7-D (the paper's Fig. 5 setting) the median M1 is within 1.2 times DMP's, with
+// DMP as the paper pairs it (4 kernels, fixed critically damped gains). Measured: hmm 0.79,
+// dmp 0.67 (1.18 times). Not yet in 2-D: hmm 0.95 against dmp's 0.66 (README, known limits).
+TEST(HmmVite, In7DTheMedianM1IsWithin1Point2TimesDmps) {
+  if (mimic::test::kViteSeeds != 8) GTEST_SKIP() << "needs the eight datasets";
+  mimic::test::ViteCase hmm;
+  hmm.encoder = "hmm";
+  hmm.encoder_config = "num_states = 4";
+  hmm.dims = 7;
+  mimic::test::ViteCase dmp;
+  dmp.encoder = "dmp";
+  dmp.encoder_config = "num_basis = 4\nkv = 25.0";
+  dmp.controller_config = "gain = \"fixed\"\nkv = 25.0\nkp = 156.25";
+  dmp.dims = 7;
+  const double h = mimic::test::ViteScores::median(mimic::test::evaluate_on_vite(hmm, 1, 8).m1);
+  const double d = mimic::test::ViteScores::median(mimic::test::evaluate_on_vite(dmp, 1, 8).m1);
+  std::printf("D = 7: median M1 / spread hmm %.3f, dmp %.3f (%.2f times)\n", h, d, h / d);
+  EXPECT_LE(h, 1.2 * d);
+}
 
 TEST(HmmVite, ReproductionsFollowTheDemonstrationsIn2D) { expect_near_demonstrations(2); }
 
