@@ -119,11 +119,15 @@ std::string capability_names(mimic_capabilities caps) {
   return out.empty() ? "none" : out;
 }
 
-std::vector<std::shared_ptr<const Plugin>> load_library(const std::filesystem::path& path) {
+std::vector<std::shared_ptr<const Plugin>> load_library(const std::filesystem::path& path,
+                                                        const PluginLoadOptions& options) {
   const std::string where = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(where + ": no such plugin file", ErrorKind::io);
+  // Before dlopen runs any of its code: who may have written it, and is it whole.
+  if (!options.allow_unsafe_permissions) check_plugin_permissions(path);
+  check_plugin_file(path);
 
   auto library = std::make_shared<boost::dll::shared_library>();
   try {
@@ -194,8 +198,9 @@ std::vector<std::shared_ptr<const Plugin>> load_library(const std::filesystem::p
   return out;
 }
 
-std::shared_ptr<const Plugin> load_plugin(const std::filesystem::path& path) {
-  auto plugins = load_library(path);
+std::shared_ptr<const Plugin> load_plugin(const std::filesystem::path& path,
+                                          const PluginLoadOptions& options) {
+  auto plugins = load_library(path, options);
   if (plugins.size() == 1) return plugins.front();
   std::string ids;
   for (const auto& p : plugins) ids += (ids.empty() ? "" : ", ") + kind_name(p->kind) + " " + p->id;

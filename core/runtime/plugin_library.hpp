@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/runtime/plugin_file_checks.hpp"
 #include "mimic/mimic.h"
 
 namespace mimic {
@@ -35,13 +36,16 @@ mimic_kind kind_from_name(const std::string& name);
 /// "target_position, log_likelihood" for a set of MIMIC_CAP_* bits ("none" when empty).
 std::string capability_names(mimic_capabilities caps);
 
-/// Loads and validates a plugin library and returns every plugin it holds. Any problem
-/// (missing file, not a shared library, no entry symbol, another ABI major, a malformed
-/// factory, descriptor or api table, two plugins of one kind and id) is one mimic::Error
-/// naming the path.
-std::vector<std::shared_ptr<const Plugin>> load_library(const std::filesystem::path& path);
+/// Loads and validates a plugin library and returns every plugin it holds. Before it is opened:
+/// its permissions and its ELF file (plugin_file_checks.hpp). Any problem (missing file, unsafe
+/// permissions, not a whole shared library for this machine, no entry symbol, another ABI major,
+/// a malformed factory, descriptor or api table, two plugins of one kind and id) is one
+/// mimic::Error naming the path.
+std::vector<std::shared_ptr<const Plugin>> load_library(const std::filesystem::path& path,
+                                                        const PluginLoadOptions& options = {});
 
 /// The one plugin of a library file (an error naming the ids when it holds several).
-std::shared_ptr<const Plugin> load_plugin(const std::filesystem::path& path);
+std::shared_ptr<const Plugin> load_plugin(const std::filesystem::path& path,
+                                          const PluginLoadOptions& options = {});
 
 }  // namespace mimic

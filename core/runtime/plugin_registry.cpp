@@ -63,8 +63,9 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& plugin_dir
   return out;
 }
 
-PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path)
-    : search_path_(search_path) {
+PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path,
+                               const PluginLoadOptions& options)
+    : search_path_(search_path), options_(options) {
   for (const fs::path& dir : search_path_) {
     std::vector<fs::path> files;
     std::error_code ec;
@@ -76,7 +77,7 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path)
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
       try {
-        for (auto& plugin : load_library(f)) {
+        for (auto& plugin : load_library(f, options_)) {
           auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
             return p->kind == plugin->kind && p->id == plugin->id;
           });
@@ -100,7 +101,7 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
   if (wanted.size() > 3 && wanted.compare(wanted.size() - 3, 3, ".so") == 0) {
     std::shared_ptr<const Plugin> found;
     std::string kinds;
-    for (auto& plugin : load_library(wanted)) {
+    for (auto& plugin : load_library(wanted, options_)) {
       kinds += (kinds.empty() ? "" : ", ") + kind_name(plugin->kind) + " '" + plugin->id + "'";
       if (plugin->kind != kind) continue;
       if (found)

@@ -32,7 +32,8 @@ struct PluginFailure {
 class PluginRegistry {
  public:
   /// Scans the folders; never throws for a broken plugin (it is recorded in failures()).
-  explicit PluginRegistry(const std::vector<std::filesystem::path>& search_path);
+  explicit PluginRegistry(const std::vector<std::filesystem::path>& search_path,
+                          const PluginLoadOptions& options = {});
 
   /// The plugin of this kind with this id, or loaded from this path when `id_or_path`
   /// ends in ".so". Throws mimic::Error naming what is available otherwise.
@@ -45,6 +46,7 @@ class PluginRegistry {
 
  private:
   std::vector<std::filesystem::path> search_path_;
+  PluginLoadOptions options_;
   std::vector<std::shared_ptr<const Plugin>> plugins_;
   std::vector<PluginFailure> failures_;
   std::vector<std::string> warnings_;

@@ -22,10 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-PluginRegistry scan(const std::vector<fs::path>& dirs) {
-  for (const auto& d : dirs)
+PluginRegistry scan(const PluginArgs& args) {
+  for (const auto& d : args.plugin_dirs)
     if (!fs::is_directory(d)) throw Error("--plugin-dir " + d.string() + ": no such folder");
-  PluginRegistry r(plugin_search_path(dirs));
+  PluginLoadOptions options;
+  options.allow_unsafe_permissions = args.allow_unsafe_plugins;
+  PluginRegistry r(plugin_search_path(args.plugin_dirs), options);
   for (const auto& w : r.warnings()) spdlog::warn("{}", w);
   return r;
 }
@@ -33,7 +35,7 @@ PluginRegistry scan(const std::vector<fs::path>& dirs) {
 }  // namespace
 
 int run(const RunArgs& args) {
-  PluginRegistry registry = scan(args.plugin_dirs);
+  PluginRegistry registry = scan(args.plugin);
   for (const auto& f : registry.failures()) spdlog::warn("skipping {}", f.message);
 
   toml::table doc;
@@ -83,8 +85,8 @@ int analyze(const fs::path& run_dir) {
   return 0;
 }
 
-int plugins(const std::vector<fs::path>& dirs) {
-  PluginRegistry registry = scan(dirs);
+int plugins(const PluginArgs& args) {
+  PluginRegistry registry = scan(args);
   std::printf("%-11s %-14s %-9s %-5s %s\n", "KIND", "ID", "VERSION", "ABI", "PATH");
   for (const auto& p : registry.plugins())
     std::printf("%-11s %-14s %-9s %u.%-3u %s\n", kind_name(p->kind).c_str(), p->id.c_str(),
@@ -96,7 +98,7 @@ int plugins(const std::vector<fs::path>& dirs) {
   return 0;
 }
 
-int describe(const std::string& id, const std::vector<fs::path>& dirs) {
+int describe(const std::string& id, const PluginArgs& args) {
   struct HostSection {
     const char* name;
     ParamSchema schema;
@@ -110,7 +112,7 @@ int describe(const std::string& id, const std::vector<fs::path>& dirs) {
       std::printf("[%s] (pipeline section of the host)\n%s", s.name, s.schema.describe().c_str());
       return 0;
     }
-  PluginRegistry registry = scan(dirs);
+  PluginRegistry registry = scan(args);
   bool found = false;
   for (const auto& p : registry.plugins()) {
     if (p->id != id) continue;

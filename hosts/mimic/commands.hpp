@@ -8,16 +8,22 @@
 
 namespace mimic::host {
 
+/// What every command that loads plugins shares.
+struct PluginArgs {
+  std::vector<std::filesystem::path> plugin_dirs;
+  bool allow_unsafe_plugins = false;  ///< --allow-unsafe-plugins
+};
+
 struct RunArgs {
   std::string pipeline;  ///< empty = the embedded default pipeline
   std::string out;       ///< empty = [output] dir, else runs/<name>
-  std::vector<std::filesystem::path> plugin_dirs;
+  PluginArgs plugin;
   std::vector<std::string> overrides;  ///< section.key=value
 };
 
 int run(const RunArgs& args);
-int plugins(const std::vector<std::filesystem::path>& plugin_dirs);
+int plugins(const PluginArgs& args);
 int analyze(const std::filesystem::path& run_dir);
-int describe(const std::string& id, const std::vector<std::filesystem::path>& plugin_dirs);
+int describe(const std::string& id, const PluginArgs& args);
 
 }  // namespace mimic::host

@@ -26,9 +26,13 @@ int main(int argc, char** argv) {
                                         std::to_string(MIMIC_ABI_MINOR) + ")");
   app.require_subcommand(1);
   app.fallthrough();  // --plugin-dir and -q may follow the subcommand too
-  std::vector<std::filesystem::path> plugin_dirs;
+  mimic::host::PluginArgs plugin_args;
   bool quiet = false;
-  app.add_option("--plugin-dir", plugin_dirs, "Folder searched for plugins first (repeatable)");
+  app.add_option("--plugin-dir", plugin_args.plugin_dirs,
+                 "Folder searched for plugins first (repeatable)");
+  app.add_flag("--allow-unsafe-plugins", plugin_args.allow_unsafe_plugins,
+               "Load plugins from files or folders writable by group or others, or owned by "
+               "another user (refused by default: anyone who can write there can run code as you)");
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors on stderr");
 
   mimic::host::RunArgs run_args;
@@ -59,13 +63,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (quiet) spdlog::set_level(spdlog::level::warn);
-  run_args.plugin_dirs = plugin_dirs;
+  run_args.plugin = plugin_args;
   mimic::install_interrupt_handler();  // Ctrl-C: plugins stop their long work cleanly
   try {
     if (*run) return mimic::host::run(run_args);
-    if (*plugins) return mimic::host::plugins(plugin_dirs);
+    if (*plugins) return mimic::host::plugins(plugin_args);
     if (*analyze) return mimic::host::analyze(analyze_dir);
-    if (*describe) return mimic::host::describe(describe_id, plugin_dirs);
+    if (*describe) return mimic::host::describe(describe_id, plugin_args);
   } catch (const mimic::Error& e) {
     if (e.kind() == mimic::ErrorKind::cancelled) {
       std::fprintf(stderr, "mimic: stopped: %s\n", e.what());

@@ -6,6 +6,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+
+#include <unistd.h>
 
 #include "core/common/error.hpp"
 #include "core/data/vite.hpp"
@@ -119,6 +123,96 @@ TEST(Loader, RejectsALibraryWithoutTheEntrySymbol) {
   EXPECT_NE(message.find("no exported symbol 'mimic_plugin_entry'"), std::string::npos) << message;
 }
 
+// Issue 14: a plugin file is checked before dlopen runs any of its code. A copy of a real plugin
+// cut short, or with its ELF header damaged, is refused naming the file, never opened.
+TEST(Loader, RefusesATruncatedOrDamagedLibraryBeforeOpeningIt) {
+  const fs::path original =
+      mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path;
+  const fs::path dir = fs::temp_directory_path() / "mimic_loader_damaged";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(original, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 4096u);
+  struct Case {
+    const char* name;
+    std::string contents;
+    const char* expected;
+  };
+  std::string wrong_machine = bytes, wrong_type = bytes, wrong_class = bytes;
+  wrong_machine[18] = static_cast<char>(wrong_machine[18] ^ 0x55);  // e_machine
+  wrong_type[16] = 2;                                               // ET_EXEC
+  wrong_class[4] = 1;                                               // ELFCLASS32
+  const Case cases[] = {
+      {"half", bytes.substr(0, bytes.size() / 2), "truncated or corrupt"},
+      {"last_byte", bytes.substr(0, bytes.size() - 1), "truncated or corrupt"},
+      {"header", bytes.substr(0, 40), "truncated ELF header"},
+      {"machine", wrong_machine, "built for another machine"},
+      {"type", wrong_type, "not a shared library"},
+      {"class", wrong_class, "not a 64-bit ELF file"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path path = dir / (std::string("mimic_controller_") + c.name + ".so");
+    std::ofstream(path, std::ios::binary) << c.contents;
+    const std::string message = load_error(path);
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+  }
+  const mimic::PluginRegistry registry({dir});
+  EXPECT_EQ(registry.failures().size(), std::size(cases));
+  EXPECT_TRUE(registry.plugins().empty());
+  fs::remove_all(dir);
+}
+
+// Issue 14: as ssh does for keys, a plugin whose file or folder others may write is refused
+// with the reason and the fix, unless the host is told to allow it (--allow-unsafe-plugins).
+TEST(Loader, RefusesAPluginOthersCouldHaveWrittenUnlessAllowed) {
+  const fs::path original =
+      mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path;
+  const fs::path dir = fs::temp_directory_path() / "mimic_loader_permissions";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path copy = dir / "mimic_controller_velocity.so";
+  fs::copy_file(original, copy);
+  using fs::perms;
+  fs::permissions(dir, perms::owner_all | perms::group_read | perms::group_exec |
+                           perms::others_read | perms::others_exec);
+  fs::permissions(copy,
+                  perms::owner_read | perms::owner_write | perms::group_read | perms::others_read);
+  ASSERT_NO_THROW(mimic::load_plugin(copy));
+
+  fs::permissions(copy, perms::others_write, fs::perm_options::add);
+  std::string message = load_error(copy);
+  EXPECT_NE(message.find("refusing to load the plugin: its file"), std::string::npos) << message;
+  EXPECT_NE(message.find("writable by others (mode 0646)"), std::string::npos) << message;
+  EXPECT_NE(message.find("chmod go-w"), std::string::npos) << message;
+  EXPECT_NE(message.find("--allow-unsafe-plugins"), std::string::npos) << message;
+  fs::permissions(copy, perms::others_write, fs::perm_options::remove);
+
+  fs::permissions(dir, perms::group_write, fs::perm_options::add);
+  message = load_error(copy);
+  EXPECT_NE(
+      message.find("its folder " + fs::weakly_canonical(dir).string() + " is writable by group"),
+      std::string::npos)
+      << message;
+  mimic::PluginLoadOptions allow;
+  allow.allow_unsafe_permissions = true;
+  EXPECT_NO_THROW(mimic::load_plugin(copy, allow));
+  // The registry records the refusal and does not load the plugin.
+  EXPECT_TRUE(mimic::PluginRegistry({dir}).plugins().empty());
+  EXPECT_EQ(mimic::PluginRegistry({dir}, allow).plugins().size(), 1u);
+  fs::permissions(dir, perms::group_write, fs::perm_options::remove);
+
+  if (::geteuid() == 0) {  // only root can give a file away
+    ASSERT_EQ(::chown(copy.c_str(), 4242, 4242), 0);
+    message = load_error(copy);
+    EXPECT_NE(message.find("belongs to user 4242, neither you nor root"), std::string::npos)
+        << message;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Loader, RejectsAnApiTableMissingARequiredFunction) {
   const std::string message = load_error(kFixtures / "mimic_controller_missing_function.so");
   EXPECT_NE(message.find("api table lacks"), std::string::npos) << message;
@@ -131,7 +225,7 @@ TEST(Loader, RejectsAFileThatIsNotASharedLibrary) {
   std::ofstream(path) << "this is not an ELF file";
   const std::string message = load_error(path);
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-  EXPECT_NE(message.find("cannot load the library"), std::string::npos) << message;
+  EXPECT_NE(message.find("not an ELF file"), std::string::npos) << message;
   // A registry over that folder records the failure instead of throwing.
   const mimic::PluginRegistry registry({dir});
   ASSERT_EQ(registry.failures().size(), 1u);
