@@ -13,6 +13,7 @@
 //   can run code as the user. `--allow-unsafe-plugins` (PluginLoadOptions) overrides it.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 
 namespace mimic {
@@ -20,6 +21,9 @@ namespace mimic {
 struct PluginLoadOptions {
   /// Skip check_plugin_permissions (the host's --allow-unsafe-plugins).
   bool allow_unsafe_permissions = false;
+  /// A library whose opening in the probe's child process (plugin_probe.hpp) takes longer than
+  /// this is reported as hanging and not loaded.
+  std::chrono::milliseconds probe_timeout = std::chrono::seconds(30);
 };
 
 /// Throws mimic::Error (io) naming the file and what is wrong with it.

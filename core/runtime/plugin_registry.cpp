@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/common/error.hpp"
+#include "core/runtime/plugin_probe.hpp"
 
 #ifndef MIMIC_BUILD_PLUGIN_DIR
 #define MIMIC_BUILD_PLUGIN_DIR ""
@@ -75,7 +76,15 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path,
         files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
+    // Each library is opened in a child process first: one that crashes, hangs or exits while
+    // being opened is reported and never opened here.
+    const std::vector<std::string> probed = probe_libraries(files, options_);
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const fs::path& f = files[k];
+      if (!probed[k].empty()) {
+        failures_.push_back({f, probed[k]});
+        continue;
+      }
       try {
         for (auto& plugin : load_library(f, options_)) {
           auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
@@ -101,6 +110,9 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
   if (wanted.size() > 3 && wanted.compare(wanted.size() - 3, 3, ".so") == 0) {
     std::shared_ptr<const Plugin> found;
     std::string kinds;
+    if (const std::string probed = probe_libraries({fs::path(wanted)}, options_).front();
+        !probed.empty())
+      throw Error(probed, ErrorKind::io);
     for (auto& plugin : load_library(wanted, options_)) {
       kinds += (kinds.empty() ? "" : ", ") + kind_name(plugin->kind) + " '" + plugin->id + "'";
       if (plugin->kind != kind) continue;

@@ -5,7 +5,8 @@
 //   2. MIMIC_PLUGIN_PATH, a ':'-separated list of folders;
 //   3. the build tree's plugin folder (only for a program running from that build tree);
 //   4. the install prefix's plugin folder (<prefix>/lib/mimic/plugins).
-// Inside one folder, files named mimic_*.so are read in name order. A later
+// Inside one folder, files named mimic_*.so are read in name order, each opened in a child
+// process first (plugin_probe.hpp) and checked before that (plugin_file_checks.hpp). A later
 // plugin with the same kind and id as an earlier one is shadowed, with a warning.
 #pragma once
 

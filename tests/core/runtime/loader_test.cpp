@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "core/params/param_schema.hpp"
 #include "core/runtime/cancellation.hpp"
 #include "core/runtime/handles.hpp"
+#include "core/runtime/plugin_probe.hpp"
 #include "core/runtime/plugin_registry.hpp"
 #include "core/runtime/reproduction.hpp"
 #include "log_capture.hpp"
@@ -213,6 +215,38 @@ TEST(Loader, RefusesAPluginOthersCouldHaveWrittenUnlessAllowed) {
   fs::remove_all(dir);
 }
 
+// Issue 14: a library that crashes, ends the process or hangs while being opened is opened in a
+// child process first (plugin_probe.hpp), reported with what happened, and never loaded here;
+// the plugins after it are still found.
+TEST(Loader, ALibraryThatCrashesExitsOrHangsWhenOpenedIsReportedAndTheScanGoesOn) {
+  const fs::path dir = kFixtures / "misbehaving";
+  const fs::path velocity =
+      mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path;
+  const std::vector<fs::path> files = {dir / "mimic_encoder_crash_on_open.so",
+                                       dir / "mimic_encoder_exit_on_open.so",
+                                       dir / "mimic_encoder_hang_on_open.so", velocity};
+  mimic::PluginLoadOptions options;
+  options.probe_timeout = std::chrono::milliseconds(1500);
+  const std::vector<std::string> r = mimic::probe_libraries(files, options);
+  ASSERT_EQ(r.size(), 4u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NE(r[k].find(files[k].string()), std::string::npos) << r[k];
+    EXPECT_NE(r[k].find("(tried in a separate process; not loaded)"), std::string::npos) << r[k];
+  }
+  // Under AddressSanitizer its own SEGV handler ends the child with status 1 instead.
+  EXPECT_TRUE(r[0].find("crashed (signal 11") != std::string::npos ||
+              r[0].find("ended the process") != std::string::npos)
+      << r[0];
+  EXPECT_NE(r[1].find("ended the process (exit status 0) while being opened"), std::string::npos)
+      << r[1];
+  EXPECT_NE(r[2].find("did not finish opening within 1.5"), std::string::npos) << r[2];
+  EXPECT_EQ(r[3], "");
+  // The registry over that folder: three failures, nothing loaded, and this process goes on.
+  const mimic::PluginRegistry registry({dir}, options);
+  EXPECT_EQ(registry.failures().size(), 3u);
+  EXPECT_TRUE(registry.plugins().empty());
+}
+
 TEST(Loader, RejectsAnApiTableMissingARequiredFunction) {
   const std::string message = load_error(kFixtures / "mimic_controller_missing_function.so");
   EXPECT_NE(message.find("api table lacks"), std::string::npos) << message;
@@ -283,6 +317,13 @@ TEST(Loader, FindByPathChecksTheKind) {
   EXPECT_EQ(mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, path.string())->id,
             "velocity");
   EXPECT_THROW(mimic::test::build_registry().find(MIMIC_KIND_ROBOT, path.string()), Error);
+  // A library named by path is probed in a child process too.
+  const std::string message = error_of([] {
+    mimic::test::build_registry().find(
+        MIMIC_KIND_ENCODER, (kFixtures / "misbehaving" / "mimic_encoder_exit_on_open.so").string());
+  });
+  EXPECT_NE(message.find("ended the process (exit status 0) while being opened"), std::string::npos)
+      << message;
 }
 
 TEST(Loader, DuplicateIdsResolveToTheFirstFolderWithAWarning) {

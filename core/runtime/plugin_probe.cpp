@@ -1,0 +1,151 @@
+#include "core/runtime/plugin_probe.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/runtime/plugin_library.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_all(int fd, const std::string& s) {
+  std::size_t done = 0;
+  while (done < s.size()) {
+    const ssize_t n = ::write(fd, s.data() + done, s.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+/// The child: opens files[from..] in order, reporting "B k" before and "O k" or "E k message"
+/// after each, then leaves without running the parent's exit handlers.
+[[noreturn]] void child(const std::vector<fs::path>& files, std::size_t from,
+                        const PluginLoadOptions& options, int fd) {
+  for (std::size_t k = from; k < files.size(); ++k) {
+    write_all(fd, "B " + std::to_string(k) + "\n");
+    std::string line;
+    try {
+      load_library(files[k], options);
+      line = "O " + std::to_string(k) + "\n";
+    } catch (const std::exception& e) {
+      std::string message = e.what();
+      for (char& c : message)
+        if (c == '\n' || c == '\r') c = ' ';
+      line = "E " + std::to_string(k) + " " + message + "\n";
+    } catch (...) {
+      line = "E " + std::to_string(k) + " unknown exception while loading\n";
+    }
+    write_all(fd, line);
+  }
+  ::_exit(0);
+}
+
+std::string what_happened(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    const char* name = ::strsignal(sig);
+    return "crashed (signal " + std::to_string(sig) + ", " + (name ? name : "?") +
+           ") while being opened";
+  }
+  if (WIFEXITED(status))
+    return "ended the process (exit status " + std::to_string(WEXITSTATUS(status)) +
+           ") while being opened";
+  return "stopped the process while being opened";
+}
+
+}  // namespace
+
+std::vector<std::string> probe_libraries(const std::vector<fs::path>& files,
+                                         const PluginLoadOptions& options) {
+  const auto quiet = options.probe_timeout;
+  std::vector<std::string> result(files.size());
+  std::vector<bool> done(files.size(), false);
+  std::size_t next = 0;
+  while (next < files.size()) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw Error("plugin probe: cannot create a pipe", ErrorKind::io);
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw Error("plugin probe: cannot fork", ErrorKind::io);
+    }
+    if (pid == 0) {
+      ::close(fds[0]);
+      child(files, next, options, fds[1]);
+    }
+    ::close(fds[1]);
+    std::string buffer;
+    long current = -1;  // the library the child is opening
+    bool timed_out = false;
+    for (;;) {
+      pollfd p{fds[0], POLLIN, 0};
+      const int ready = ::poll(&p, 1, static_cast<int>(quiet.count()));
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready == 0) {
+        timed_out = true;
+        ::kill(pid, SIGKILL);
+        break;
+      }
+      char chunk[4096];
+      const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;  // the child closed its end: done or dead
+      buffer.append(chunk, static_cast<std::size_t>(n));
+      std::size_t eol;
+      while ((eol = buffer.find('\n')) != std::string::npos) {
+        const std::string line = buffer.substr(0, eol);
+        buffer.erase(0, eol + 1);
+        if (line.size() < 3) continue;
+        const std::size_t space = line.find(' ', 2);
+        const std::size_t k = std::stoul(line.substr(2, space - 2));
+        if (k >= files.size()) continue;
+        if (line[0] == 'B') {
+          current = static_cast<long>(k);
+        } else {
+          done[k] = true;
+          result[k] = line[0] == 'O' ? "" : line.substr(space + 1);
+          current = -1;
+        }
+      }
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (current >= 0 && !done[static_cast<std::size_t>(current)]) {
+      const auto k = static_cast<std::size_t>(current);
+      done[k] = true;
+      result[k] = files[k].string() + ": " +
+                  (timed_out ? "did not finish opening within " +
+                                   std::to_string(quiet.count() / 1000.0).substr(0, 4) + " s"
+                             : what_happened(status)) +
+                  " (tried in a separate process; not loaded)";
+    }
+    // Go on after the last library the child finished (or failed on).
+    std::size_t resume = next;
+    while (resume < files.size() && done[resume]) ++resume;
+    if (resume == next) {  // the child died before starting: report the first and move on
+      result[next] = files[next].string() + ": " + what_happened(status) +
+                     " (tried in a separate process; not loaded)";
+      done[next] = true;
+      ++resume;
+    }
+    next = resume;
+  }
+  return result;
+}
+
+}  // namespace mimic
