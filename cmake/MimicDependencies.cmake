@@ -8,6 +8,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)  # DMP centres and LWR bandwidth (least squares)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+# zlib (libmatio's own dependency): the MAT-file structure check inflates compressed variables.
+find_package(ZLIB REQUIRED)
 # Robot kinematics: Orocos KDL (chains, forward kinematics, Jacobians) and urdfdom (URDF).
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 find_package(urdfdom REQUIRED)

@@ -29,7 +29,7 @@ mimic_core_library(mimic_math DIR math LIBRARIES mimic_common Eigen3::Eigen)
 # Robot kinematics from URDF (KDL, urdfdom): chains, damped least squares, IK refined by Ceres.
 mimic_core_library(mimic_kinematics DIR kinematics
   LIBRARIES mimic_common Eigen3::Eigen PkgConfig::KDL urdfdom::urdfdom_model Ceres::ceres)
-mimic_core_library(mimic_data DIR data LIBRARIES mimic_signal mimic_math PkgConfig::MATIO)
+mimic_core_library(mimic_data DIR data LIBRARIES mimic_signal mimic_math PkgConfig::MATIO ZLIB::ZLIB)
 mimic_core_library(mimic_eval DIR eval LIBRARIES mimic_data mimic_math)
 # The plugin SDK (installed): the C ABI, errors, demonstrations and the math its headers name;
 # nothing of data loading.

@@ -2,11 +2,12 @@
 // rename it into place, so a reader never sees a half-written model, CSV or metrics file
 // (architecture notes: "written to a temporary file and renamed into place").
 //
-// The temporary file is "<name>.tmp.<pid>" in the target's folder (same file system, so
-// std::filesystem::rename is atomic on POSIX). On any failure the temporary file is removed
-// and mimic::Error (kind io) is thrown naming the target path; the target is then untouched.
-// No fsync is done: the guarantee is atomicity for concurrent readers, not durability
-// across a power loss.
+// The temporary file is "<name>.tmp.XXXXXX" in the target's folder (same file system, so
+// std::filesystem::rename is atomic on POSIX), created by mkstemp (O_CREAT | O_EXCL: a name no
+// one can have planted, nor a symbolic link followed). Every write is checked (a full disk is
+// an error naming the file, not a short file) and the data are fsynced before the rename. On
+// any failure the temporary file is removed and mimic::Error (kind io) is thrown naming the
+// target path; the target is then untouched.
 #pragma once
 
 #include <filesystem>

@@ -37,7 +37,7 @@ NamedDemoSet load_named_csv(const std::filesystem::path& path);
 
 /// Writes `set` (validated first) in the format above, with velocities and demo ids 1..N,
 /// every number in the shortest form that reads back bit-exactly. Atomic: written to
-/// "<name>.tmp.<pid>" then renamed (core/common/atomic_file.hpp).
+/// "<name>.tmp.XXXXXX" then renamed (core/common/atomic_file.hpp).
 void write_csv(const std::filesystem::path& path, const DemoSet& set);
 
 }  // namespace mimic

@@ -16,6 +16,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/input_file.hpp"
+#include "core/data/mat_structure.hpp"
 #include "core/data/validate.hpp"
 #include "core/signal/differentiation.hpp"
 
@@ -146,6 +147,7 @@ class MatReader {
       fail("is a directory (expected a MAT-file)", ErrorKind::io);
     }
     check_input_file(path_, kMaxDataBytes, "MAT-file");  // before opening: a FIFO would block
+    check_mat_structure(path_);  // every size against the file's, before libmatio trusts them
     if (!std::ifstream(path_, std::ios::binary)) {
       fail("cannot open the file for reading", ErrorKind::io);
     }

@@ -155,14 +155,24 @@ void PluginInstance::rethrow_progress_error() {
   }
 }
 
+std::string PluginInstance::error_text(mimic_status status, const mimic_error& err,
+                                       const char* operation) const {
+  std::string message(err.message, strnlen(err.message, sizeof err.message));
+  if (message.empty()) return "failed with status " + std::to_string(status) + " and no message";
+  // A plugin's message names itself and the operation ("hmm: fit: ..."), so that it reads alone
+  // in any host; this host says both already.
+  const std::string own = plugin_->id + ": " + operation + ": ";
+  if (message.rfind(own, 0) == 0 && message.size() > own.size()) message.erase(0, own.size());
+  return message;
+}
+
 void PluginInstance::check(mimic_status status, const mimic_error& err,
                            const char* operation) const {
   if (status == MIMIC_OK) return;
-  std::string message(err.message, strnlen(err.message, sizeof err.message));
-  if (message.empty()) message = "failed with status " + std::to_string(status) + " and no message";
   const ErrorKind kind =
       (status >= 1 && status <= 7) ? static_cast<ErrorKind>(status) : ErrorKind::internal;
-  throw Error(plugin_->describe() + ": " + operation + ": " + message, kind);
+  throw Error(plugin_->describe() + ": " + operation + ": " + error_text(status, err, operation),
+              kind);
 }
 
 mimic_capability_set PluginInstance::capabilities() const {

@@ -36,6 +36,9 @@ class PluginInstance {
   const std::string& id() const { return plugin_->id; }
   /// Throws mimic::Error "<describe>: <operation>: <message>" when status != OK.
   void check(mimic_status status, const mimic_error& err, const char* operation) const;
+  /// The plugin's message of a failed call, without the "<id>: <operation>: " it starts with
+  /// (the host names both), or "status N" when it gave none.
+  std::string error_text(mimic_status status, const mimic_error& err, const char* operation) const;
   /// The instance's capabilities with its configuration.
   mimic_capability_set capabilities() const;
   /// The extension `id`, or nullptr.

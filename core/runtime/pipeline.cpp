@@ -214,6 +214,17 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
       host_section(output_table(), section_of(doc, "output", origin), "output");
   p.output = std::move(out_settings);
   p.resolved_host.insert_or_assign("output", std::move(out_resolved));
+  // A pipeline file chooses where its run goes only under the working directory: a relative path
+  // without "..". Anywhere else is the user's choice on the command line (--out).
+  if (!p.output.dir.empty()) {
+    const fs::path dir(p.output.dir);
+    bool outside = dir.is_absolute();
+    for (const auto& part : dir) outside = outside || part == "..";
+    if (outside)
+      throw Error(origin + ": [output] dir = \"" + p.output.dir +
+                  "\": expected a relative path without '..' (a run folder under the working "
+                  "directory); give --out for a folder elsewhere");
+  }
 
   const toml::table* enc = section_of(doc, "encoder", origin);
   const toml::table* ctl = section_of(doc, "controller", origin);

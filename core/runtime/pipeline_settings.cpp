@@ -229,7 +229,10 @@ const ParamTable<OutputSettings>& output_table() {
   static const ParamTable<OutputSettings> t = [] {
     using S = OutputSettings;
     ParamTable<S> t;
-    t.text("dir", &S::dir, "").doc("Run folder (default runs/<name>); --out overrides it");
+    t.text("dir", &S::dir, "")
+        .doc(
+            "Run folder (default runs/<name>): a relative path without '..', under the working "
+            "directory; --out overrides it and may be anywhere");
     t.flag("plots", &S::plots, true)
         .doc("Write PNG plots with gnuplot (skipped with a warning when gnuplot is absent)");
     t.flag("save_model", &S::save_model, true).doc("Write model.json");

@@ -24,6 +24,12 @@ struct PluginLoadOptions {
   /// A library whose opening in the probe's child process (plugin_probe.hpp) takes longer than
   /// this is reported as hanging and not loaded.
   std::chrono::milliseconds probe_timeout = std::chrono::seconds(30);
+  /// Where the probe remembers the libraries it opened (plugin_probe.hpp); empty: no cache,
+  /// every library probed on every scan. The host passes default_probe_cache().
+  std::filesystem::path probe_cache;
+  /// Two different files on the search path with a plugin of the same kind and id: take the one
+  /// found first (the host's --first-plugin-wins) instead of refusing to choose.
+  bool first_plugin_wins = false;
 };
 
 /// Throws mimic::Error (io) naming the file and what is wrong with it.

@@ -5,11 +5,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <string>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/runtime/plugin_library.hpp"
 
@@ -65,10 +71,100 @@ std::string what_happened(int status) {
   return "stopped the process while being opened";
 }
 
+std::vector<std::string> probe_in_children(const std::vector<fs::path>& files,
+                                           const PluginLoadOptions& options);
+
+/// The probe's memory (see plugin_probe.hpp): the libraries a child opened and validated, by
+/// canonical path, device, inode, size and modification and change times. One line each.
+class ProbeCache {
+ public:
+  explicit ProbeCache(fs::path path) : path_(std::move(path)) {
+    if (path_.empty()) return;
+    struct stat st {};
+    // Trusted only as far as the plugins are: the user's or root's, writable by no one else.
+    if (::stat(path_.c_str(), &st) != 0 || (st.st_mode & (S_IWGRP | S_IWOTH)) != 0 ||
+        (st.st_uid != ::geteuid() && st.st_uid != 0))
+      return;
+    std::ifstream in(path_);
+    for (std::string line; std::getline(in, line) && entries_.size() < 4096;)
+      entries_.push_back(line);
+  }
+  bool holds(const fs::path& file) const {
+    const std::string key = key_of(file);
+    return !key.empty() && std::find(entries_.begin(), entries_.end(), key) != entries_.end();
+  }
+  void remember(const fs::path& file) {
+    const std::string key = key_of(file);
+    if (key.empty() || holds(file)) return;
+    entries_.push_back(key);
+    changed_ = true;
+  }
+  void save() const noexcept {
+    if (!changed_ || path_.empty()) return;
+    try {
+      std::error_code ec;
+      fs::create_directories(path_.parent_path(), ec);
+      std::string text;
+      // The newest entries last; an old one for a file that changed simply never matches again.
+      const std::size_t from = entries_.size() > 1024 ? entries_.size() - 1024 : 0;
+      for (std::size_t k = from; k < entries_.size(); ++k) text += entries_[k] + "\n";
+      write_file_atomically(path_, text);
+    } catch (...) {  // a cache that cannot be written costs a probe next time, nothing else
+    }
+  }
+
+ private:
+  static std::string key_of(const fs::path& file) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(file, ec);
+    struct stat st {};
+    if (ec || ::stat(canonical.c_str(), &st) != 0) return "";
+    return std::to_string(st.st_dev) + " " + std::to_string(st.st_ino) + " " +
+           std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+           std::to_string(st.st_mtim.tv_nsec) + " " + std::to_string(st.st_ctim.tv_sec) + "." +
+           std::to_string(st.st_ctim.tv_nsec) + " " + canonical.string();
+  }
+  fs::path path_;
+  std::vector<std::string> entries_;
+  bool changed_ = false;
+};
+
 }  // namespace
 
-std::vector<std::string> probe_libraries(const std::vector<fs::path>& files,
+fs::path default_probe_cache() {
+  if (const char* env = std::getenv("MIMIC_PLUGIN_PROBE_CACHE"))
+    return std::string_view(env) == "off" ? fs::path() : fs::path(env);
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return fs::path(xdg) / "mimic" / "probed-plugins";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return fs::path(home) / ".cache" / "mimic" / "probed-plugins";
+  return {};
+}
+
+std::vector<std::string> probe_libraries(const std::vector<fs::path>& all_files,
                                          const PluginLoadOptions& options) {
+  std::vector<std::string> all_results(all_files.size());
+  ProbeCache cache(options.probe_cache);
+  std::vector<fs::path> files;
+  std::vector<std::size_t> index;  // of each file to probe in all_files
+  for (std::size_t k = 0; k < all_files.size(); ++k)
+    if (!cache.holds(all_files[k])) {
+      files.push_back(all_files[k]);
+      index.push_back(k);
+    }
+  const std::vector<std::string> probed = probe_in_children(files, options);
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    all_results[index[k]] = probed[k];
+    if (probed[k].empty()) cache.remember(files[k]);
+  }
+  cache.save();
+  return all_results;
+}
+
+namespace {
+
+std::vector<std::string> probe_in_children(const std::vector<fs::path>& files,
+                                           const PluginLoadOptions& options) {
   const auto quiet = options.probe_timeout;
   std::vector<std::string> result(files.size());
   std::vector<bool> done(files.size(), false);
@@ -147,5 +243,7 @@ std::vector<std::string> probe_libraries(const std::vector<fs::path>& files,
   }
   return result;
 }
+
+}  // namespace
 
 }  // namespace mimic

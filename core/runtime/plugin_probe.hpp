@@ -6,7 +6,12 @@
 // child opened and validated. A child that dies, exits or stops answering names the library it
 // was opening; the probe goes on with the rest in a new child.
 //
-// This costs one fork and a second dlopen per library on each scan; it does not protect against
+// A library the child opened is remembered (PluginLoadOptions::probe_cache, by default
+// ~/.cache/mimic/probed-plugins; MIMIC_PLUGIN_PROBE_CACHE names another file, or "off") by its
+// path, device, inode, size and modification and change times, and not probed again until one
+// of them changes: rewriting, replacing or touching the file changes its change time, which no
+// user can set. The cache is read only if it belongs to the user (or root) and no one else may
+// write it. A probe costs one fork and a second dlopen per library; it does not protect against
 // a library that behaves differently the second time.
 #pragma once
 
@@ -24,5 +29,9 @@ namespace mimic {
 /// options.probe_timeout over one library is killed.
 std::vector<std::string> probe_libraries(const std::vector<std::filesystem::path>& files,
                                          const PluginLoadOptions& options);
+
+/// $MIMIC_PLUGIN_PROBE_CACHE ("off": none), else $XDG_CACHE_HOME/mimic/probed-plugins, else
+/// $HOME/.cache/mimic/probed-plugins (none without a home).
+std::filesystem::path default_probe_cache();
 
 }  // namespace mimic

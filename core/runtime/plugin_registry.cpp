@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 
 #include "core/common/error.hpp"
 #include "core/runtime/plugin_probe.hpp"
@@ -30,6 +32,22 @@ bool inside(const fs::path& file, const fs::path& dir) {
   const auto rel = f.lexically_relative(d);
   return !rel.empty() && *rel.begin() != "..";
 }
+/// Do the two files hold the same bytes?
+bool same_contents(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec)) return true;
+  if (fs::file_size(a, ec) != fs::file_size(b, ec) || ec) return false;
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  char ba[65536], bb[65536];
+  while (fa && fb) {
+    fa.read(ba, sizeof ba);
+    fb.read(bb, sizeof bb);
+    if (fa.gcount() != fb.gcount() || std::memcmp(ba, bb, static_cast<size_t>(fa.gcount())) != 0)
+      return false;
+  }
+  return fa.eof() && fb.eof();
+}
+
 }  // namespace
 
 std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& plugin_dirs) {
@@ -91,8 +109,23 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path,
             return p->kind == plugin->kind && p->id == plugin->id;
           });
           if (same != plugins_.end()) {
-            warnings_.push_back(plugin->describe() + " is shadowed by " + (*same)->path.string() +
-                                ", found earlier on the search path");
+            const std::string earlier = (*same)->path.string();
+            if (same_contents(plugin->path, (*same)->path)) continue;  // an identical copy
+            if (options_.first_plugin_wins) {
+              warnings_.push_back(plugin->describe() + " is shadowed by " + earlier +
+                                  ", found earlier on the search path (--first-plugin-wins)");
+              continue;
+            }
+            const std::pair<mimic_kind, std::string> key{plugin->kind, plugin->id};
+            if (std::find(conflicting_.begin(), conflicting_.end(), key) == conflicting_.end()) {
+              conflicting_.push_back(key);
+              conflict_messages_.push_back(
+                  kind_name(plugin->kind) + " '" + plugin->id +
+                  "' is provided by two different files: " + earlier + " and " +
+                  plugin->path.string() +
+                  "; remove one, or pass --first-plugin-wins to take the one found first on the "
+                  "search path");
+            }
             continue;
           }
           plugins_.push_back(std::move(plugin));
@@ -125,6 +158,9 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
       throw Error(wanted + ": holds " + kinds + ", expected a " + kind_name(kind) + " plugin");
     return found;
   }
+  for (std::size_t c = 0; c < conflicting_.size(); ++c)
+    if (conflicting_[c].first == kind && conflicting_[c].second == wanted)
+      throw Error(conflict_messages_[c]);
   for (const auto& p : plugins_)
     if (p->kind == kind && p->id == wanted) return p;
 

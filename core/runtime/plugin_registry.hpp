@@ -6,14 +6,18 @@
 //   3. the build tree's plugin folder (only for a program running from that build tree);
 //   4. the install prefix's plugin folder (<prefix>/lib/mimic/plugins).
 // Inside one folder, files named mimic_*.so are read in name order, each opened in a child
-// process first (plugin_probe.hpp) and checked before that (plugin_file_checks.hpp). A later
-// plugin with the same kind and id as an earlier one is shadowed, with a warning.
+// process first (plugin_probe.hpp) and checked before that (plugin_file_checks.hpp).
+// A plugin with the kind and id of one found earlier: from an identical file (an installed copy
+// of the build tree's), it is ignored; from a different file, the id is a conflict that find()
+// refuses to resolve, naming both files, unless PluginLoadOptions::first_plugin_wins (then the
+// earlier one wins, with a warning).
 #pragma once
 
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/runtime/plugin_library.hpp"
@@ -43,6 +47,8 @@ class PluginRegistry {
   const std::vector<std::shared_ptr<const Plugin>>& plugins() const { return plugins_; }
   const std::vector<PluginFailure>& failures() const { return failures_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// "encoder 'hmm' is provided by two different files: A and B; ..." for each conflicting id.
+  const std::vector<std::string>& conflicts() const { return conflict_messages_; }
   const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
 
  private:
@@ -51,6 +57,9 @@ class PluginRegistry {
   std::vector<std::shared_ptr<const Plugin>> plugins_;
   std::vector<PluginFailure> failures_;
   std::vector<std::string> warnings_;
+  /// (kind, id) of each conflict, and its message (conflicts()).
+  std::vector<std::pair<mimic_kind, std::string>> conflicting_;
+  std::vector<std::string> conflict_messages_;
 };
 
 }  // namespace mimic

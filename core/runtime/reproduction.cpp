@@ -23,13 +23,29 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void fail_step(const PluginInstance& who, const char* what, const mimic_error& err,
-               std::size_t attempt, int64_t step, mimic_status status) {
-  std::string message(err.message, strnlen(err.message, sizeof err.message));
-  if (message.empty()) message = "status " + std::to_string(status);
-  throw Error(who.plugin().describe() + ": " + what + " failed at attempt " +
-                  std::to_string(attempt + 1) + ", step " + std::to_string(step) + ": " + message,
-              status >= 1 && status <= 7 ? static_cast<ErrorKind>(status) : ErrorKind::internal);
+/// Why an attempt stopped at a plugin's failed call.
+std::string step_failure(const PluginInstance& who, const char* what, const mimic_error& err,
+                         std::size_t attempt, int64_t step, mimic_status status) {
+  return who.plugin().describe() + ": " + what + " failed at attempt " +
+         std::to_string(attempt + 1) + ", step " + std::to_string(step) + ": " +
+         who.error_text(status, err, what);
+}
+
+/// Why an attempt stopped at a value that is not finite.
+std::string not_finite(const PluginInstance& who, const char* what, std::size_t attempt,
+                       int64_t step) {
+  return who.plugin().describe() + ": " + what + " at attempt " + std::to_string(attempt + 1) +
+         ", step " + std::to_string(step) + " is not finite (NaN or inf)";
+}
+
+/// Keeps the first `n` steps of an attempt's records.
+void keep_steps(Attempt& a, Eigen::Index n) {
+  a.t.conservativeResize(n);
+  for (Eigen::MatrixXd* m :
+       {&a.position, &a.velocity, &a.target_position, &a.target_velocity, &a.weights, &a.joints})
+    if (m->rows() > 0) m->conservativeResize(m->rows(), n);
+  a.kp.conservativeResize(n);
+  a.log_likelihood.conservativeResize(n);
 }
 
 std::string start_name(const ReproductionStart& start) {
@@ -126,17 +142,28 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     Eigen::VectorXd q(std::max(dof, 1));
     if (dof > 0) out.joints.setConstant(dof, T, kNaN);
 
-    for (int64_t k = 0; k < T; ++k) {
+    // A plugin's failed call or a value that is not finite stops this attempt only: what it
+    // did so far is kept, the reason recorded, and the next attempt runs (issue 14, item 5).
+    int64_t k = 0;
+    for (; k < T; ++k) {
       // Ctrl-C stops a long reproduction too (checked between steps, off the plugins' calls).
       if ((k & 1023) == 0 && cancel_requested())
         throw Error("stopped during reproduction " + std::to_string(a + 1), ErrorKind::cancelled);
       mimic_status s = robot.read_state(buffer, err);
-      if (s != MIMIC_OK) fail_step(robot, "read_state", err, a, k, s);
+      if (s != MIMIC_OK) {
+        out.failure = step_failure(robot, "read_state", err, a, k, s);
+        break;
+      }
       if (buffer.dim != D) {
         mimic_error e{};
         std::snprintf(e.message, sizeof e.message, "robot state has dimension %d, expected %d",
                       buffer.dim, D);
-        fail_step(robot, "read_state", e, a, k, MIMIC_E_ARGUMENT);
+        out.failure = step_failure(robot, "read_state", e, a, k, MIMIC_E_ARGUMENT);
+        break;
+      }
+      if (!x.allFinite() || !v.allFinite()) {
+        out.failure = not_finite(robot, "the state", a, k);
+        break;
       }
       const mimic_state now{sizeof(mimic_state), D, x.data(), v.data(), buffer.t};
       out.t(k) = static_cast<double>(k) * o.dt;
@@ -149,10 +176,25 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
       target.num_weights = 0;
       const auto t0 = std::chrono::steady_clock::now();
       s = encoder.step(now, o.dt, target, err);
-      if (s != MIMIC_OK) fail_step(encoder, "step", err, a, k, s);
+      if (s != MIMIC_OK) {
+        out.failure = step_failure(encoder, "step", err, a, k, s);
+        break;
+      }
+      if (((target.valid & MIMIC_TARGET_VELOCITY) && !v_hat.allFinite()) ||
+          ((target.valid & MIMIC_TARGET_POSITION) && !x_hat.allFinite())) {
+        out.failure = not_finite(encoder, "the target", a, k);
+        break;
+      }
       s = controller.step(now, target, o.dt, command, err);
       const auto t1 = std::chrono::steady_clock::now();
-      if (s != MIMIC_OK) fail_step(controller, "step", err, a, k, s);
+      if (s != MIMIC_OK) {
+        out.failure = step_failure(controller, "step", err, a, k, s);
+        break;
+      }
+      if (!acc.allFinite()) {
+        out.failure = not_finite(controller, "the command", a, k);
+        break;
+      }
       retrieval += t1 - t0;
 
       if (target.valid & MIMIC_TARGET_POSITION) out.target_position.col(k) = x_hat;
@@ -167,10 +209,17 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
       if (force)
         acc += Eigen::Map<const Eigen::VectorXd>(force->at(k), D);  // Sec. III-C: added to ẍ
       s = robot.apply(acc.data(), D, o.dt, err);
-      if (s != MIMIC_OK) fail_step(robot, "apply", err, a, k, s);
+      if (s != MIMIC_OK) {
+        out.failure = step_failure(robot, "apply", err, a, k, s);
+        break;
+      }
+    }
+    if (!out.failure.empty()) {
+      keep_steps(out, k);
+      spdlog::warn("attempt {} stopped after {} of {} steps: {}", a + 1, k, T, out.failure);
     }
     out.retrieval_seconds =
-        std::chrono::duration<double>(retrieval).count() / static_cast<double>(T);
+        k > 0 ? std::chrono::duration<double>(retrieval).count() / static_cast<double>(k) : 0.0;
     // The robot's clamps in this attempt, named (robots that count them).
     out.clamps = robot_clamps(robot);
     if (out.clamps && out.clamps->any() && joints)

@@ -59,10 +59,15 @@ struct Attempt {
   Eigen::MatrixXd joints;
   std::optional<JointClamps> clamps;  ///< where the robot counts them
   double retrieval_seconds = 0.0;     ///< M5: mean time of encoder + controller step
+  /// Why the attempt stopped before its last step ("" = it ran them all): a plugin's failed
+  /// call, or a state, target or command that is not finite, naming the plugin and the step.
+  /// The records then hold the steps done before it.
+  std::string failure;
 };
 
-/// Runs every start. Throws mimic::Error naming the plugin, the attempt and the
-/// step when a plugin's step fails.
+/// Runs every start. A plugin call that fails or a value that is not finite stops that attempt
+/// (Attempt::failure) and the next one runs. Throws mimic::Error for a start a plugin refuses
+/// in reset, and when the user stops the run (Ctrl-C).
 std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
                                RobotHandle& robot, const ReproductionOptions& options);
 

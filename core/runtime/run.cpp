@@ -22,6 +22,7 @@
 #include "core/runtime/plots.hpp"
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/robot_terms.hpp"
+#include "core/runtime/run_folder.hpp"
 #include "core/runtime/task_record.hpp"
 
 namespace mimic {
@@ -119,14 +120,11 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   return o;
 }
 
-RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
+namespace {
+
+RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   RunResult result;
   result.dir = out_dir;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec)
-    throw Error(out_dir.string() + ": cannot create the run folder: " + ec.message(),
-                ErrorKind::io);
 
   // The plugins first: their configurations and capabilities are checked before any data is
   // read or model fitted.
@@ -223,10 +221,22 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   const std::optional<RobotJoints> joints = robot_joints(robot);
   nlohmann::json attempts = nlohmann::json::array();
   double s1 = 0, s2 = 0, s3 = 0, s5 = 0;
+  int completed = 0;
   for (const Attempt& a : result.attempts) {
     nlohmann::json j;
     j["start"] = vector_json(a.start.position);
     j["demo"] = a.start.demo >= 0 ? nlohmann::json(a.start.demo + 1) : nlohmann::json();
+    j["status"] = a.failure.empty() ? "completed" : "stopped";
+    j["steps"] = a.position.cols();
+    if (!a.failure.empty()) {  // stopped early: why, and no metrics of a partial motion
+      j["error"] = a.failure;
+      j["M1"] = j["M2"] = j["M3"] = nullptr;
+      j["M5"] = a.retrieval_seconds;
+      attempts.push_back(j);
+      ++result.stopped_attempts;
+      continue;
+    }
+    ++completed;
     const double m1 = metric_m1(a.position, demo_positions);
     const double m2 = metric_m2(a.position, demo_positions);
     // M3 needs 4 samples for a third difference; shorter runs report it as null.
@@ -257,11 +267,13 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
     attempts.push_back(j);
   }
   m["attempts"] = attempts;
-  const double n = static_cast<double>(std::max<std::size_t>(1, result.attempts.size()));
+  m["stopped_attempts"] = result.stopped_attempts;
+  // Over the attempts that ran every step (none: null).
+  const double n = completed > 0 ? static_cast<double>(completed) : std::nan("");
   m["mean"] = {{"M1", number_or_null(s1 / n)},
                {"M2", number_or_null(s2 / n)},
                {"M3", number_or_null(s3 / n)},
-               {"M5", s5 / n}};
+               {"M5", number_or_null(s5 / n)}};
   result.metrics_json = m.dump(2) + "\n";
 
   // The run folder.
@@ -334,6 +346,24 @@ RunResult run_pipeline(const Pipeline& p, const fs::path& out_dir) {
   spdlog::info("mean M1 = {:.4g}, M2 = {:.4g}, M3 = {:.4g}, M5 = {:.3g} s", s1 / n, s2 / n, s3 / n,
                s5 / n);
   return result;
+}
+
+}  // namespace
+
+RunResult run_pipeline(const Pipeline& p, const fs::path& target) {
+  // Written whole into a private folder, put in place at the end (run_folder.hpp).
+  RunFolder folder(target);
+  try {
+    RunResult result = write_run(p, folder.path());
+    folder.commit();
+    result.dir = folder.target();
+    return result;
+  } catch (...) {
+    if (folder.abandon())
+      spdlog::warn("the run stopped; what it had written is in {} (incomplete)",
+                   folder.path().string());
+    throw;
+  }
 }
 
 }  // namespace mimic

@@ -16,14 +16,16 @@ struct RunResult {
   std::vector<Attempt> attempts;
   double learning_seconds = 0.0;  ///< M4 (0 when the model was loaded)
   std::string metrics_json;
+  int stopped_attempts = 0;  ///< attempts stopped early (Attempt::failure)
 };
 
 /// The reproduction settings of a pipeline, given its demonstrations.
 ReproductionOptions reproduction_options(const Pipeline& pipeline, const DemoSet& demos);
 
-/// Runs the pipeline and writes the run folder `out_dir`:
+/// Runs the pipeline and writes the run folder `target`:
 ///   pipeline.toml, demos.csv, reproductions.csv, metrics.json, model.json, plots/.
-/// Every file is written to a temporary name and renamed.
-RunResult run_pipeline(const Pipeline& pipeline, const std::filesystem::path& out_dir);
+/// The folder is written whole into a private folder beside it and put in place at the end
+/// (run_folder.hpp); a run that fails leaves that folder, named as incomplete, and says where.
+RunResult run_pipeline(const Pipeline& pipeline, const std::filesystem::path& target);
 
 }  // namespace mimic

@@ -10,6 +10,7 @@
 #include "core/runtime/analyze.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/pipeline_settings.hpp"
+#include "core/runtime/plugin_probe.hpp"
 #include "core/runtime/plugin_registry.hpp"
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/run.hpp"
@@ -27,8 +28,11 @@ PluginRegistry scan(const PluginArgs& args) {
     if (!fs::is_directory(d)) throw Error("--plugin-dir " + d.string() + ": no such folder");
   PluginLoadOptions options;
   options.allow_unsafe_permissions = args.allow_unsafe_plugins;
+  options.first_plugin_wins = args.first_plugin_wins;
+  options.probe_cache = default_probe_cache();
   PluginRegistry r(plugin_search_path(args.plugin_dirs), options);
   for (const auto& w : r.warnings()) spdlog::warn("{}", w);
+  for (const auto& c : r.conflicts()) spdlog::warn("{}", c);
   return r;
 }
 
@@ -66,6 +70,18 @@ int run(const RunArgs& args) {
                pipeline.encoder_lib->id, pipeline.controller_lib->id, pipeline.robot_lib->id);
   const RunResult result = run_pipeline(pipeline, out);
   std::printf("wrote %s\n", fs::absolute(result.dir).string().c_str());
+  if (result.stopped_attempts > 0) {
+    // The run folder is whole; some attempts in it are not (metrics.json says which and why).
+    std::string first;
+    for (const auto& a : result.attempts)
+      if (!a.failure.empty()) {
+        first = a.failure;
+        break;
+      }
+    std::fprintf(stderr, "mimic: %d of %zu attempts stopped early (see metrics.json): %s\n",
+                 result.stopped_attempts, result.attempts.size(), first.c_str());
+    return 3;
+  }
   return 0;
 }
 

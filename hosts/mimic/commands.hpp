@@ -12,6 +12,7 @@ namespace mimic::host {
 struct PluginArgs {
   std::vector<std::filesystem::path> plugin_dirs;
   bool allow_unsafe_plugins = false;  ///< --allow-unsafe-plugins
+  bool first_plugin_wins = false;     ///< --first-plugin-wins
 };
 
 struct RunArgs {

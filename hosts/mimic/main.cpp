@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-unsafe-plugins", plugin_args.allow_unsafe_plugins,
                "Load plugins from files or folders writable by group or others, or owned by "
                "another user (refused by default: anyone who can write there can run code as you)");
+  app.add_flag("--first-plugin-wins", plugin_args.first_plugin_wins,
+               "Where two different files on the search path hold a plugin of the same kind and "
+               "id, take the one found first (refused by default)");
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors on stderr");
 
   mimic::host::RunArgs run_args;

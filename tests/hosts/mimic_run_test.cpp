@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -141,35 +143,88 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   EXPECT_NE(huge.output.find("mimic: error: [reproduction] steps = 1000000000: the records of"),
             std::string::npos)
       << huge.output;
+  // A plugin's error names the plugin and the operation once ("hmm: fit: " is the plugin's own
+  // prefix, which the host's "encoder 'hmm' (...): fit: " replaces).
+  const Result fit = host("run --set encoder.num_states=700 --out " + (dir / "fit").string());
+  EXPECT_EQ(fit.code, 1);
+  EXPECT_NE(fit.output.find("_hmm.so): fit: fit_hmm: 603 samples in total for num_states = 700"),
+            std::string::npos)
+      << fit.output;
+  EXPECT_EQ(fit.output.find("hmm: fit:"), std::string::npos) << fit.output;
+  EXPECT_FALSE(fs::exists(dir / "fit"));  // nothing was written: no run folder, no leftovers
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".fit.incomplete-"), std::string::npos);
   fs::remove_all(dir);
 }
 
 TEST(MimicRun, SurvivesAPluginThatThrowsInCreateOrFailsInStep) {
-  const fs::path out = scratch("broken");
+  const fs::path dir = scratch("broken");
+  const fs::path out = dir / "run";
   const std::string fixtures(MIMIC_FIXTURE_DIR);
-  fs::create_directories(out);
-  std::ofstream(out / "throws.toml")
+  fs::create_directories(dir);
+  std::ofstream(dir / "throws.toml")
       << "[encoder]\nplugin = \"" << fixtures << "/mimic_encoder_throws_in_create.so\"\n";
-  Result r = host("run -q --out " + out.string() + " " + (out / "throws.toml").string());
+  Result r = host("run -q --out " + out.string() + " " + (dir / "throws.toml").string());
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("throws_in_create: create: deliberate failure in create"),
+  EXPECT_NE(r.output.find("_throws_in_create.so): create: deliberate failure in create"),
             std::string::npos)
       << r.output;
-  r = host("run -q --out " + out.string() + " --set controller.plugin=" + fixtures +
-           "/mimic_controller_step_error.so");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find(
-                "step failed at attempt 1, step 0: step_error: step: deliberate numeric failure"),
-            std::string::npos)
-      << r.output;
-  std::ofstream(out / "major.toml")
+  std::ofstream(dir / "major.toml")
       << "[encoder]\nplugin = \"" << fixtures << "/mimic_encoder_wrong_major.so\"\n";
-  r = host("run -q --out " + out.string() + " " + (out / "major.toml").string());
+  r = host("run -q --out " + out.string() + " " + (dir / "major.toml").string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("ABI 99.3"), std::string::npos) << r.output;
   // Each error is one line.
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-  fs::remove_all(out);
+  fs::remove_all(dir);
+}
+
+// Issue 14, item 5: a step that fails, or a command that turns NaN, stops that attempt only. The
+// host says why (the plugin, the attempt, the step), records it in metrics.json with the steps
+// done, keeps what the attempt did, runs the next attempts, writes the whole run folder, and
+// exits with 3 ("some attempts stopped early").
+TEST(MimicRun, AFailingOrNonFiniteStepStopsThatAttemptAndTheRunGoesOn) {
+  const fs::path dir = scratch("faults");
+  const std::string fixtures(MIMIC_FIXTURE_DIR);
+  struct Case {
+    const char* controller;
+    const char* message;
+    int steps;
+  };
+  for (const Case& c :
+       {Case{"step_error", "step failed at attempt 1, step 0: deliberate numeric failure", 0},
+        Case{"nan_command", ": the command at attempt 1, step 10 is not finite (NaN or inf)",
+             10}}) {
+    SCOPED_TRACE(c.controller);
+    const fs::path out = dir / c.controller;
+    const Result r = host("run -q --out " + out.string() + " --set controller.plugin=" + fixtures +
+                          "/mimic_controller_" + c.controller + ".so");
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_NE(r.output.find("mimic: 4 of 4 attempts stopped early (see metrics.json): "),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+    for (const char* f : {"pipeline.toml", "metrics.json", "reproductions.csv", "model.json"})
+      EXPECT_TRUE(fs::exists(out / f)) << f;
+    const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+    EXPECT_EQ(m.at("stopped_attempts").get<int>(), 4);
+    ASSERT_EQ(m.at("attempts").size(), 4u);
+    for (std::size_t a = 0; a < 4; ++a) {
+      const auto& at = m["attempts"][a];
+      EXPECT_EQ(at.at("status"), "stopped");
+      EXPECT_EQ(at.at("steps").get<int>(), c.steps);
+      EXPECT_NE(at.at("error").get<std::string>().find(", step " + std::to_string(c.steps)),
+                std::string::npos);
+      EXPECT_TRUE(at.at("M1").is_null());
+    }
+    EXPECT_TRUE(m["mean"]["M1"].is_null());
+    // What the attempts did before they stopped is kept: ten steps each.
+    std::ifstream csv(out / "reproductions.csv");
+    int rows = -1;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_EQ(rows, 4 * c.steps);
+  }
+  fs::remove_all(dir);
 }
 
 TEST(MimicPlugins, ListsTheSpinePluginsAndSurvivesBrokenOnes) {
@@ -356,6 +411,77 @@ TEST(MimicRun, SetPluginSwapsTheEncoderAndDropsTheOldKeys) {
   EXPECT_NE(r.output.find("[data] dims is ignored with source = \"csv\""), std::string::npos)
       << r.output;
   fs::remove_all(out);
+}
+
+// Issue 14: SIGKILL at random moments of `mimic run --out X`, many times: X always holds one
+// whole run (its files present and all from the same run, named by --set name), never a mix of
+// two or a half-written one; a killed run leaves at most a folder named as incomplete beside it.
+TEST(MimicRun, AKilledRunNeverLeavesAHalfOrMixedRunFolder) {
+  const fs::path root = scratch("kill");
+  const fs::path out = root / "run";
+  fs::create_directories(root);
+  auto spawn = [&](int k) {
+    const std::vector<std::string> args = {MIMIC_HOST_BINARY,
+                                           "-q",
+                                           "run",
+                                           "--out",
+                                           out.string(),
+                                           "--set",
+                                           "name=run_" + std::to_string(k)};
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&io, 1, 2);
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, argv[0], &io, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&io);
+    return pid;
+  };
+  // One whole run first, timed.
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  waitpid(spawn(0), &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> when(0.0, 1.2 * seconds);
+  int finished = 0, killed = 0;
+#ifdef MIMIC_SANITIZE_BUILD
+  const int kRuns = 6;  // each run is 10-20 times slower there
+#else
+  const int kRuns = 16;
+#endif
+  for (int k = 1; k <= kRuns; ++k) {
+    const pid_t pid = spawn(k);
+    usleep(static_cast<useconds_t>(when(rng) * 1e6));
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    (WIFSIGNALED(status) ? killed : finished) += 1;
+    SCOPED_TRACE("run " + std::to_string(k));
+    for (const char* f : {"pipeline.toml", "demos.csv", "reproductions.csv", "metrics.json",
+                          "model.json", "inspect.json", "plots/trajectories.png"})
+      ASSERT_TRUE(fs::exists(out / f)) << f;
+    const std::string toml = slurp(out / "pipeline.toml");
+    const auto at = toml.find("name = '");
+    ASSERT_NE(at, std::string::npos) << toml;
+    const std::string name = toml.substr(at + 8, toml.find('\'', at + 8) - at - 8);
+    const auto metrics = nlohmann::json::parse(slurp(out / "metrics.json"));
+    EXPECT_EQ(metrics.at("pipeline").get<std::string>(), name);  // not a mix of two runs
+    EXPECT_LE(std::stoi(name.substr(4)), k);
+  }
+  // Anything else beside it is a killed run's folder, named as such.
+  for (const auto& e : fs::directory_iterator(root)) {
+    const std::string n = e.path().filename().string();
+    EXPECT_TRUE(n == "run" || n.rfind(".run.incomplete-", 0) == 0) << n;
+  }
+  std::printf("%d runs killed at random moments, %d finished first; the run folder stayed whole\n",
+              killed, finished);
+  EXPECT_GE(killed, kRuns / 2);
+  fs::remove_all(root);
 }
 
 // Ctrl-C during a long fit: the host asks the plugin to stop through the host table, the fit

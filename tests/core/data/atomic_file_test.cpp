@@ -8,6 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "tests/core/data/test_support.hpp"
 
 namespace mimic {
@@ -84,6 +90,56 @@ TEST(AtomicFile, RenameOntoADirectoryFailsCleanly) {
   EXPECT_THROW(write_file_atomically(dir / "occupied", std::string_view("x")), Error);
   EXPECT_TRUE(std::filesystem::is_directory(dir / "occupied"));
   EXPECT_EQ(count_files(dir.path()), 1);  // the temporary file was removed
+}
+
+// Issue 14: a write that fails part-way (here a file size limit; on a full disk ENOSPC) is an
+// error naming the file, never a short file under its name. Run in a child process, which alone
+// gets the limit.
+TEST(AtomicFile, AWriteThatFailsPartWayIsAnErrorNotAShortFile) {
+  ScratchDir dir;
+  std::filesystem::path target = dir / "big.csv";
+  std::ofstream(target) << "old";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing us
+    const rlimit limit{100000, 100000};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 1;
+    try {
+      write_file_atomically(target, std::string(1000000, 'x'));
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      code = e.kind() == ErrorKind::io && m.find(target.string()) != std::string::npos &&
+                     m.find("failed") != std::string::npos
+                 ? 0
+                 : 2;
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no error, 2: an error not naming the file";
+  EXPECT_EQ(read_all(target), "old");     // untouched
+  EXPECT_EQ(count_files(dir.path()), 1);  // no temporary file left
+}
+
+// The temporary name is fresh (mkstemp): a symbolic link planted at the old predictable name
+// "<file>.tmp.<pid>" is neither followed nor removed, and the file gets the usual permissions.
+TEST(AtomicFile, APlantedLinkIsNotFollowedAndTheFileHasTheUsualMode) {
+  ScratchDir dir;
+  const std::filesystem::path victim = dir.write("victim", "precious");
+  const std::filesystem::path target = dir / "model.json";
+  std::filesystem::create_symlink(victim, target.string() + ".tmp." + std::to_string(::getpid()));
+  write_file_atomically(target, std::string_view("{}"));
+  EXPECT_EQ(read_all(victim), "precious");
+  EXPECT_EQ(read_all(target), "{}");
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  struct stat st {};
+  ASSERT_EQ(::stat(target.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
 }
 
 }  // namespace

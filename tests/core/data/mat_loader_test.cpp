@@ -5,9 +5,17 @@
 #include <gtest/gtest.h>
 #include <matio.h>
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -236,6 +244,91 @@ TEST(LoadMat, ATruncatedFileIsAnErrorNotACrash) {
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   const auto path = dir.write("cut.mat", head);
   expect_error([&] { load_lasa(path); }, {"cut.mat"});
+}
+
+/// The file's bytes, and a copy with the 32-bit word at `offset` set to `value`.
+std::string bytes_of(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Loads `bytes` as a LASA file: true if it loaded, false if it was a mimic::Error. A crash
+/// or another exception fails the test.
+bool loads(const ScratchDir& dir, const std::string& bytes, int* refused_by_structure) {
+  const auto path = dir.write("mutated.mat", bytes);
+  try {
+    load_lasa(path);
+    return true;
+  } catch (const Error& e) {
+    if (std::string(e.what()).find("not a valid MAT-file") != std::string::npos)
+      ++*refused_by_structure;
+    return false;
+  }
+}
+
+// Issue 14: libmatio trusts the sizes in the file (one size field made it allocate over 4 GB,
+// one changed byte crashed its struct-field lookup). Every 32-bit word of an uncompressed file
+// set to a huge value, and every byte flipped, loads or is an error; never a crash, never a
+// huge allocation. The structure check (mat_structure.hpp) refuses most before libmatio runs.
+TEST(LoadMat, EverySizeOrByteChangedInAnUncompressedFileIsAnErrorNotACrash) {
+  ScratchDir dir;
+  write_mat(dir / "good.mat", {lasa_like(40), lasa_like(30)});
+  const std::string good = bytes_of(dir / "good.mat");
+  ASSERT_GT(good.size(), 1000u);
+  int refused = 0, loaded = 0, trials = 0;
+  for (std::size_t at = 128; at + 4 <= good.size(); at += 4) {
+    for (const std::uint32_t value : {0x7fffffffu, 0x00100000u}) {
+      std::string b = good;
+      std::memcpy(b.data() + at, &value, 4);
+      loaded += loads(dir, b, &refused);
+      ++trials;
+    }
+  }
+  for (std::size_t at = 128; at < good.size(); ++at) {
+    std::string b = good;
+    b[at] = static_cast<char>(b[at] ^ 0x41);
+    loaded += loads(dir, b, &refused);
+    ++trials;
+  }
+  std::printf("%d mutated files: %d loaded, %d refused by the structure check, %d by the reader\n",
+              trials, loaded, refused, trials - loaded - refused);
+  EXPECT_GT(refused, 0);  // and no crash: the test process is still here
+}
+
+// The same on a real LASA file stored uncompressed (its compressed variable inflated in place).
+TEST(LoadMat, AnUncompressedLasaFileWithBytesChangedIsAnErrorNotACrash) {
+  REQUIRE_SHARED_DATA();
+  ScratchDir dir;
+  const std::string file = bytes_of(lasa_file("GShape.mat"));
+  std::string plain = file.substr(0, 128);
+  for (std::size_t at = 128; at + 8 <= file.size();) {  // each variable, inflated
+    std::uint32_t type = 0, size = 0;
+    std::memcpy(&type, file.data() + at, 4);
+    std::memcpy(&size, file.data() + at + 4, 4);
+    ASSERT_EQ(type, 15u);  // miCOMPRESSED
+    std::string inflated(64u << 20, '\0');
+    uLongf length = inflated.size();
+    ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(inflated.data()), &length,
+                         reinterpret_cast<const Bytef*>(file.data() + at + 8), size),
+              Z_OK);
+    plain += inflated.substr(0, length);
+    at += 8 + size;
+  }
+  int refused = 0;
+  ASSERT_TRUE(loads(dir, plain, &refused));  // the uncompressed copy is a valid file
+  std::mt19937_64 rng(14);
+  std::uniform_int_distribution<std::size_t> where(128, plain.size() - 1);
+  for (int k = 0; k < 300; ++k) {
+    std::string b = plain;
+    for (int flips = 0; flips < 1 + k % 3; ++flips)
+      b[where(rng)] ^= static_cast<char>(1 << (k % 8));
+    loads(dir, b, &refused);
+  }
+  // One size field set beyond the file: refused before libmatio allocates for it.
+  std::string huge = plain;
+  const std::uint32_t big = 0x7ffffff0u;
+  std::memcpy(huge.data() + 132, &big, 4);
+  EXPECT_FALSE(loads(dir, huge, &refused));
 }
 
 TEST(LoadMat, ReadsAFileWrittenWithMatio) {

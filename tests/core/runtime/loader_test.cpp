@@ -10,6 +10,7 @@
 #include <iterator>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "core/common/error.hpp"
@@ -29,6 +30,11 @@ using mimic::Error;
 namespace {
 
 const fs::path kFixtures(MIMIC_FIXTURE_DIR);
+
+std::string slurp_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 
 std::string load_error(const fs::path& path) {
   try {
@@ -233,8 +239,8 @@ TEST(Loader, ALibraryThatCrashesExitsOrHangsWhenOpenedIsReportedAndTheScanGoesOn
     EXPECT_NE(r[k].find(files[k].string()), std::string::npos) << r[k];
     EXPECT_NE(r[k].find("(tried in a separate process; not loaded)"), std::string::npos) << r[k];
   }
-  // Under AddressSanitizer its own SEGV handler ends the child with status 1 instead.
-  EXPECT_TRUE(r[0].find("crashed (signal 11") != std::string::npos ||
+  // SIGSEGV; under AddressSanitizer its own handler reports and aborts (SIGABRT) or exits.
+  EXPECT_TRUE(r[0].find("crashed (signal ") != std::string::npos ||
               r[0].find("ended the process") != std::string::npos)
       << r[0];
   EXPECT_NE(r[1].find("ended the process (exit status 0) while being opened"), std::string::npos)
@@ -245,6 +251,42 @@ TEST(Loader, ALibraryThatCrashesExitsOrHangsWhenOpenedIsReportedAndTheScanGoesOn
   const mimic::PluginRegistry registry({dir}, options);
   EXPECT_EQ(registry.failures().size(), 3u);
   EXPECT_TRUE(registry.plugins().empty());
+}
+
+// The probe remembers the libraries it opened until they change (plugin_probe.hpp): a file
+// rewritten after it was probed is probed again, and the memory is trusted only when no one else
+// may write it.
+TEST(Loader, TheProbeRemembersOpenedLibrariesUntilTheyChangeAndTrustsOnlyAPrivateCache) {
+  const fs::path dir = fs::temp_directory_path() / "mimic_probe_cache";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path plugin = dir / "mimic_controller_probed.so";
+  fs::copy_file(mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path,
+                plugin);
+  mimic::PluginLoadOptions options;
+  options.probe_cache = dir / "cache" / "probed-plugins";
+  EXPECT_EQ(mimic::probe_libraries({plugin}, options).front(), "");
+  const std::string cached = slurp_file(options.probe_cache);
+  EXPECT_NE(cached.find(fs::canonical(plugin).string()), std::string::npos) << cached;
+  // Rewritten with a library that ends the process when opened: probed again, and caught.
+  const fs::path exits = kFixtures / "misbehaving" / "mimic_encoder_exit_on_open.so";
+  fs::copy_file(exits, plugin, fs::copy_options::overwrite_existing);
+  EXPECT_NE(mimic::probe_libraries({plugin}, options).front().find("ended the process"),
+            std::string::npos);
+  // A cache line for that file, as if a probe had passed it: believed from a private cache...
+  struct stat st {};
+  ASSERT_EQ(::stat(plugin.c_str(), &st), 0);
+  std::ofstream(options.probe_cache)
+      << st.st_dev << " " << st.st_ino << " " << st.st_size << " " << st.st_mtim.tv_sec << "."
+      << st.st_mtim.tv_nsec << " " << st.st_ctim.tv_sec << "." << st.st_ctim.tv_nsec << " "
+      << fs::canonical(plugin).string() << "\n";
+  fs::permissions(options.probe_cache, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(mimic::probe_libraries({plugin}, options).front(), "");
+  // ...and ignored from one that others may write.
+  fs::permissions(options.probe_cache, fs::perms::others_write, fs::perm_options::add);
+  EXPECT_NE(mimic::probe_libraries({plugin}, options).front().find("ended the process"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(Loader, RejectsAnApiTableMissingARequiredFunction) {
@@ -280,7 +322,8 @@ TEST(Loader, AnExceptionInCreateBecomesAnErrorWithItsMessage) {
     FAIL() << "create should have failed";
   } catch (const Error& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("throws_in_create: create: deliberate failure in create"), std::string::npos)
+    EXPECT_NE(m.find("_throws_in_create.so): create: deliberate failure in create"),
+              std::string::npos)
         << m;
     EXPECT_EQ(e.kind(), mimic::ErrorKind::internal);
   }
@@ -326,20 +369,43 @@ TEST(Loader, FindByPathChecksTheKind) {
       << message;
 }
 
-TEST(Loader, DuplicateIdsResolveToTheFirstFolderWithAWarning) {
+// Issue 14: the same plugin id in two different files is an error naming both, unless the host
+// is told that the first on the search path wins; identical copies (an installed mimic and its
+// build tree) are one plugin.
+TEST(Loader, DuplicateIdsInDifferentFilesAreAConflictUnlessTheFirstIsToWin) {
   const fs::path a = fs::temp_directory_path() / "mimic_dup_a";
   const fs::path b = fs::temp_directory_path() / "mimic_dup_b";
   for (const auto& d : {a, b}) {
+    fs::remove_all(d);
     fs::create_directories(d);
     fs::copy_file(fs::path(MIMIC_BUILD_PLUGIN_DIR) / "mimic_controller_velocity.so",
-                  d / "mimic_controller_velocity.so", fs::copy_options::overwrite_existing);
+                  d / "mimic_controller_velocity.so");
   }
+  // Identical files: one plugin, the first, and nothing to warn of.
   for (const auto& order : {std::vector<fs::path>{a, b}, std::vector<fs::path>{b, a}}) {
     const mimic::PluginRegistry registry(order);
     ASSERT_EQ(registry.plugins().size(), 1u);
     EXPECT_EQ(registry.plugins().front()->path.parent_path(), order.front());
-    ASSERT_EQ(registry.warnings().size(), 1u);
-    EXPECT_NE(registry.warnings().front().find("shadowed"), std::string::npos);
+    EXPECT_TRUE(registry.warnings().empty());
+    EXPECT_TRUE(registry.conflicts().empty());
+  }
+  // b's copy differs (bytes appended after its last section: it still loads).
+  std::ofstream(b / "mimic_controller_velocity.so", std::ios::binary | std::ios::app) << "x";
+  const mimic::PluginRegistry registry({a, b});
+  ASSERT_EQ(registry.conflicts().size(), 1u);
+  const std::string message = error_of([&] { registry.find(MIMIC_KIND_CONTROLLER, "velocity"); });
+  EXPECT_EQ(message, registry.conflicts().front());
+  for (const auto& d : {a, b})
+    EXPECT_NE(message.find((d / "mimic_controller_velocity.so").string()), std::string::npos)
+        << message;
+  EXPECT_NE(message.find("--first-plugin-wins"), std::string::npos) << message;
+  mimic::PluginLoadOptions first;
+  first.first_plugin_wins = true;
+  for (const auto& order : {std::vector<fs::path>{a, b}, std::vector<fs::path>{b, a}}) {
+    const mimic::PluginRegistry r(order, first);
+    EXPECT_EQ(r.find(MIMIC_KIND_CONTROLLER, "velocity")->path.parent_path(), order.front());
+    ASSERT_EQ(r.warnings().size(), 1u);
+    EXPECT_NE(r.warnings().front().find("shadowed"), std::string::npos);
   }
   fs::remove_all(a);
   fs::remove_all(b);

@@ -158,6 +158,21 @@ TEST(Pipeline, ANameWithAPathAndAPipelineThatIsNotAFileAreRefused) {
   }
 }
 
+// Issue 14: a pipeline file puts its run folder under the working directory only; elsewhere is
+// for --out on the command line.
+TEST(Pipeline, AnOutputDirOutsideTheWorkingDirectoryIsRefused) {
+  for (const char* dir : {"../../x", "/tmp/x", "runs/../../x"}) {
+    const std::string m = pipeline_error(std::string("[output]\ndir = \"") + dir + "\"\n");
+    EXPECT_NE(m.find("[output] dir = \"" + std::string(dir) +
+                     "\": expected a relative path "
+                     "without '..'"),
+              std::string::npos)
+        << dir << ": " << m;
+    EXPECT_NE(m.find("--out"), std::string::npos) << m;
+  }
+  EXPECT_EQ(pipeline_error("[output]\ndir = \"runs/mine/today\"\n"), "");
+}
+
 // Integers beyond what a double holds exactly (2^63 - 1) are compared as integers: above a
 // maximum, never "below the minimum".
 TEST(Pipeline, HugeIntegersAreComparedExactly) {

@@ -1,0 +1,111 @@
+#include "core/runtime/run_folder.hpp"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "core/common/error.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kPipelineHeader = "# Fully resolved pipeline written by mimic";
+
+/// A fresh, private (0700) folder "<parent>/.<name>.<what>-XXXXXX".
+fs::path fresh_folder(const fs::path& target, const char* what) {
+  std::string templ =
+      (target.parent_path() / ("." + target.filename().string() + "." + what + "-XXXXXX")).string();
+  if (!::mkdtemp(templ.data()))
+    throw Error(
+        target.string() + ": cannot create a folder beside it for the run: " + std::strerror(errno),
+        ErrorKind::io);
+  return templ;
+}
+
+void sync_folder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+bool is_run_folder(const fs::path& dir) {
+  std::ifstream in(dir / "pipeline.toml");
+  std::string first;
+  return in && std::getline(in, first) && first.rfind(kPipelineHeader, 0) == 0;
+}
+
+RunFolder::RunFolder(const fs::path& target) {
+  if (target.empty()) throw Error("the run folder's path is empty", ErrorKind::io);
+  std::error_code ec;
+  target_ = fs::absolute(target, ec).lexically_normal();
+  if (target_.filename().empty()) target_ = target_.parent_path();  // "runs/x/"
+  const auto status = fs::symlink_status(target_, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status))
+      throw Error(target.string() + ": exists and is not a folder; choose another run folder",
+                  ErrorKind::io);
+    if (!fs::is_empty(target_, ec) && !is_run_folder(target_))
+      throw Error(target.string() +
+                      ": exists and is not a mimic run folder (no pipeline.toml written by "
+                      "mimic), so it is not replaced; choose another run folder or empty it",
+                  ErrorKind::io);
+  }
+  fs::create_directories(target_.parent_path(), ec);
+  if (ec)
+    throw Error(target_.parent_path().string() + ": cannot create the folder: " + ec.message(),
+                ErrorKind::io);
+  path_ = fresh_folder(target_, "incomplete");
+}
+
+void RunFolder::commit() {
+  // mkdtemp made it 0700; a run folder is as readable as any other folder the user creates.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::chmod(path_.c_str(), 0777 & ~mask);
+  sync_folder(path_);
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(target_, ec))) {
+    if (::rename(path_.c_str(), target_.c_str()) != 0)
+      throw Error(target_.string() + ": cannot put the run in place (" + std::strerror(errno) +
+                      "); it is in " + path_.string(),
+                  ErrorKind::io);
+  } else if (::renameat2(AT_FDCWD, path_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) ==
+             0) {
+    fs::remove_all(path_, ec);  // now the previous run
+  } else {
+    // No atomic exchange here: the previous run goes aside first, whole, then the new one in.
+    const fs::path aside = fresh_folder(target_, "replaced");
+    if (::rename(target_.c_str(), aside.c_str()) != 0 ||
+        ::rename(path_.c_str(), target_.c_str()) != 0)
+      throw Error(target_.string() + ": cannot put the run in place (" + std::strerror(errno) +
+                      "); it is in " + path_.string(),
+                  ErrorKind::io);
+    fs::remove_all(aside, ec);
+  }
+  sync_folder(target_.parent_path());
+  path_ = target_;
+}
+
+bool RunFolder::abandon() noexcept {
+  std::error_code ec;
+  if (path_ == target_) return true;
+  if (fs::is_empty(path_, ec) && !ec) {
+    fs::remove(path_, ec);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace mimic
