@@ -69,14 +69,17 @@ class FdBuffer : public std::streambuf {
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
-  write_file_atomically(path, [contents](std::ostream& out) {
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-  });
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents, int mode) {
+  write_file_atomically(
+      path,
+      [contents](std::ostream& out) {
+        out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+      },
+      mode);
 }
 
 void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& writer) {
+                           const std::function<void(std::ostream&)>& writer, int mode) {
   if (path.empty()) throw Error("cannot write a file with an empty path", ErrorKind::io);
   // A fresh name that no one can have planted: mkstemp opens it O_CREAT | O_EXCL (which also
   // refuses a symbolic link in its place), mode 0600.
@@ -107,9 +110,13 @@ void write_file_atomically(const std::filesystem::path& path,
   }
   // The permissions a new file gets (0666 less the umask), and the data on disk before the
   // name points at it.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
+  if (mode >= 0) {
+    ::fchmod(fd, static_cast<mode_t>(mode));
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+  }
   if (::fsync(fd) != 0)
     give_up("writing '" + tmp.string() + "' to disk failed: " + std::strerror(errno));
   if (::close(fd) != 0) {

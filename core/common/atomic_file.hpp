@@ -17,13 +17,15 @@
 
 namespace mimic {
 
-/// Replaces `path` with `contents` atomically. Throws mimic::Error (io) on failure.
-void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+/// Replaces `path` with `contents` atomically. Throws mimic::Error (io) on failure. The file
+/// gets 0666 less the umask, or `mode` when given (0600: for the user alone).
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents,
+                           int mode = -1);
 
 /// Streaming variant: `writer` writes the contents to the stream it is given (opened in
 /// binary mode). If `writer` throws, the temporary file is removed and the exception
 /// propagates unchanged; if the stream ends up in a failed state, mimic::Error (io) is thrown.
 void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& writer);
+                           const std::function<void(std::ostream&)>& writer, int mode = -1);
 
 }  // namespace mimic

@@ -137,6 +137,10 @@ class Walker {
     if (e.size > end - e.offset)
       fail(at, "an element of " + std::to_string(e.size) + " bytes where " +
                    std::to_string(end - e.offset) + " remain");
+    // libmatio steps from a matrix to the next element by its byte count alone, which every
+    // writer pads to 8 bytes: another count would make it read an element this check skipped.
+    if (e.type == miMATRIX && e.size % 8 != 0)
+      fail(at, "a matrix of " + std::to_string(e.size) + " bytes (not a multiple of 8)");
     // Data are padded to 8 bytes, except a compressed element's.
     const std::uint64_t padded = e.type == miCOMPRESSED ? e.size : (e.size + 7) / 8 * 8;
     e.next = std::min<std::uint64_t>(e.offset + padded, end);
@@ -213,8 +217,10 @@ class Walker {
         children(count);
         break;
       case mxSTRUCT: {
+        // Always the packed 8-byte form, which is how libmatio reads it.
         const Element length = element(b, at, end, false);
-        if (length.type != miINT32 || length.size != 4) fail(at, where + "bad field-name length");
+        if (length.type != miINT32 || length.size != 4 || length.next != at + 8)
+          fail(at, where + "bad field-name length");
         const std::uint32_t len = u32(b, length.offset);
         const Element names = element(b, length.next, end, false);
         if (names.type != miINT8 || (len == 0 && names.size != 0) ||

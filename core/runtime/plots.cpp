@@ -87,7 +87,9 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
     auto attempts_block = [&](bool from_demo) {
       bool any = false;
       for (const auto& a : attempts) {
-        if ((a.start.demo >= 0) != from_demo) continue;
+        // An attempt stopped before its first step has nothing to draw (and a lone blank line
+        // would end gnuplot's data set early).
+        if ((a.start.demo >= 0) != from_demo || a.t.size() == 0) continue;
         any = true;
         for (Eigen::Index k = 0; k < a.t.size(); ++k)
           out << a.t(k) << ' ' << a.position(0, k) << ' ' << (planar ? a.position(1, k) : 0.0)

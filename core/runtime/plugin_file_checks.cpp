@@ -1,6 +1,8 @@
 #include "core/runtime/plugin_file_checks.hpp"
 
 #include <elf.h>
+#include <grp.h>
+#include <pwd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -53,10 +55,22 @@ std::string octal(unsigned mode) {
   return buffer;
 }
 
+/// Is `gid` the user's own private group (named as the user, with no other member), as Debian
+/// and Ubuntu create for every user? Then group-write is the user's alone, as ssh accepts.
+bool private_group(gid_t gid) {
+  const passwd* pw = ::getpwuid(::geteuid());
+  const group* gr = ::getgrgid(gid);
+  if (!pw || !gr || pw->pw_gid != gid || std::strcmp(pw->pw_name, gr->gr_name) != 0) return false;
+  for (char** m = gr->gr_mem; m && *m; ++m)
+    if (std::strcmp(*m, pw->pw_name) != 0) return false;
+  return true;
+}
+
 void check_one(const fs::path& p, const char* what, const fs::path& file) {
   struct stat st {};
   if (::stat(p.c_str(), &st) != 0) return;  // reported by the loader as missing
-  const bool group = (st.st_mode & S_IWGRP) != 0, others = (st.st_mode & S_IWOTH) != 0;
+  const bool group = (st.st_mode & S_IWGRP) != 0 && !private_group(st.st_gid),
+             others = (st.st_mode & S_IWOTH) != 0;
   const std::string fix =
       "; fix it (chmod go-w " + p.string() + ") or pass --allow-unsafe-plugins to load it anyway";
   if (group || others)
@@ -82,9 +96,14 @@ void check_one(const fs::path& p, const char* what, const fs::path& file) {
 
 void check_plugin_permissions(const fs::path& file) {
   std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  const fs::path given = fs::absolute(file, ec);
+  const fs::path canonical = fs::weakly_canonical(given, ec);
   check_one(canonical, "file", file);
   check_one(canonical.parent_path(), "folder", file);
+  // dlopen opens the path as given: where it is a link, whoever may write the link's folder may
+  // point it elsewhere, so that folder must be as safe as the file's.
+  if (given.lexically_normal().parent_path() != canonical.parent_path())
+    check_one(given.lexically_normal().parent_path(), "folder", file);
 }
 
 void check_plugin_file(const fs::path& file) {

@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -108,7 +111,7 @@ class ProbeCache {
       // The newest entries last; an old one for a file that changed simply never matches again.
       const std::size_t from = entries_.size() > 1024 ? entries_.size() - 1024 : 0;
       for (std::size_t k = from; k < entries_.size(); ++k) text += entries_[k] + "\n";
-      write_file_atomically(path_, text);
+      write_file_atomically(path_, text, 0600);  // trusted only if no one else may write it
     } catch (...) {  // a cache that cannot be written costs a probe next time, nothing else
     }
   }
@@ -172,6 +175,7 @@ std::vector<std::string> probe_in_children(const std::vector<fs::path>& files,
   while (next < files.size()) {
     int fds[2];
     if (::pipe(fds) != 0) throw Error("plugin probe: cannot create a pipe", ErrorKind::io);
+    std::fflush(nullptr);  // a library that exits in the child must not flush our buffers again
     const pid_t pid = ::fork();
     if (pid < 0) {
       ::close(fds[0]);
@@ -186,9 +190,12 @@ std::vector<std::string> probe_in_children(const std::vector<fs::path>& files,
     std::string buffer;
     long current = -1;  // the library the child is opening
     bool timed_out = false;
+    auto deadline = std::chrono::steady_clock::now() + quiet;
     for (;;) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
       pollfd p{fds[0], POLLIN, 0};
-      const int ready = ::poll(&p, 1, static_cast<int>(quiet.count()));
+      const int ready = left.count() <= 0 ? 0 : ::poll(&p, 1, static_cast<int>(left.count()));
       if (ready < 0 && errno == EINTR) continue;
       if (ready == 0) {
         timed_out = true;
@@ -204,15 +211,21 @@ std::vector<std::string> probe_in_children(const std::vector<fs::path>& files,
       while ((eol = buffer.find('\n')) != std::string::npos) {
         const std::string line = buffer.substr(0, eol);
         buffer.erase(0, eol + 1);
-        if (line.size() < 3) continue;
-        const std::size_t space = line.find(' ', 2);
-        const std::size_t k = std::stoul(line.substr(2, space - 2));
-        if (k >= files.size()) continue;
+        // A library may write into the pipe it inherited: a line that is not the child's own
+        // is skipped.
+        std::size_t k = files.size();
+        if (line.size() < 3 || (line[0] != 'B' && line[0] != 'O' && line[0] != 'E') ||
+            line[1] != ' ')
+          continue;
+        const auto parsed = std::from_chars(line.data() + 2, line.data() + line.size(), k);
+        if (parsed.ec != std::errc() || k >= files.size()) continue;
+        const std::size_t space = static_cast<std::size_t>(parsed.ptr - line.data());
         if (line[0] == 'B') {
           current = static_cast<long>(k);
+          deadline = std::chrono::steady_clock::now() + quiet;  // each library its own time
         } else {
           done[k] = true;
-          result[k] = line[0] == 'O' ? "" : line.substr(space + 1);
+          result[k] = line[0] == 'O' ? "" : space < line.size() ? line.substr(space + 1) : "";
           current = -1;
         }
       }

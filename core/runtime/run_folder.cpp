@@ -22,8 +22,9 @@ constexpr const char* kPipelineHeader = "# Fully resolved pipeline written by mi
 
 /// A fresh, private (0700) folder "<parent>/.<name>.<what>-XXXXXX".
 fs::path fresh_folder(const fs::path& target, const char* what) {
-  std::string templ =
-      (target.parent_path() / ("." + target.filename().string() + "." + what + "-XXXXXX")).string();
+  std::string name(".");  // appended piece by piece (GCC 12 warns, wrongly, on "." + string)
+  name.append(target.filename().string()).append(".").append(what).append("-XXXXXX");
+  std::string templ = (target.parent_path() / name).string();
   if (!::mkdtemp(templ.data()))
     throw Error(
         target.string() + ": cannot create a folder beside it for the run: " + std::strerror(errno),
@@ -51,17 +52,17 @@ RunFolder::RunFolder(const fs::path& target) {
   std::error_code ec;
   target_ = fs::absolute(target, ec).lexically_normal();
   if (target_.filename().empty()) target_ = target_.parent_path();  // "runs/x/"
-  const auto status = fs::symlink_status(target_, ec);
-  if (fs::exists(status)) {
-    if (!fs::is_directory(status))
-      throw Error(target.string() + ": exists and is not a folder; choose another run folder",
-                  ErrorKind::io);
-    if (!fs::is_empty(target_, ec) && !is_run_folder(target_))
-      throw Error(target.string() +
-                      ": exists and is not a mimic run folder (no pipeline.toml written by "
-                      "mimic), so it is not replaced; choose another run folder or empty it",
-                  ErrorKind::io);
+  // Never the working directory or a folder holding it: swapping it out would remove what the
+  // user is working in.
+  const fs::path cwd = fs::current_path(ec).lexically_normal();
+  if (!ec) {
+    const auto rel = cwd.lexically_relative(target_);
+    if (!rel.empty() && *rel.begin() != "..")
+      throw Error(
+          target.string() + ": is the working directory or holds it; choose a run folder inside it",
+          ErrorKind::io);
   }
+  check_replaceable(target);
   fs::create_directories(target_.parent_path(), ec);
   if (ec)
     throw Error(target_.parent_path().string() + ": cannot create the folder: " + ec.message(),
@@ -69,7 +70,28 @@ RunFolder::RunFolder(const fs::path& target) {
   path_ = fresh_folder(target_, "incomplete");
 }
 
+void RunFolder::check_replaceable(const fs::path& shown) const {
+  std::error_code ec;
+  const auto status = fs::symlink_status(target_, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status))
+      throw Error(shown.string() + ": exists and is not a folder; choose another run folder",
+                  ErrorKind::io);
+    if (!fs::is_empty(target_, ec) && !is_run_folder(target_))
+      throw Error(shown.string() +
+                      ": exists and is not a mimic run folder (no pipeline.toml written by "
+                      "mimic), so it is not replaced; choose another run folder or empty it",
+                  ErrorKind::io);
+  }
+}
+
 void RunFolder::commit() {
+  // Again at the end: something else may have appeared under the name during the run.
+  try {
+    check_replaceable(target_);
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + "; the run is in " + path_.string(), ErrorKind::io);
+  }
   // mkdtemp made it 0700; a run folder is as readable as any other folder the user creates.
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -90,7 +112,8 @@ void RunFolder::commit() {
     if (::rename(target_.c_str(), aside.c_str()) != 0 ||
         ::rename(path_.c_str(), target_.c_str()) != 0)
       throw Error(target_.string() + ": cannot put the run in place (" + std::strerror(errno) +
-                      "); it is in " + path_.string(),
+                      "); it is in " + path_.string() + ", and the previous run in " +
+                      aside.string() + " if it is not under the name",
                   ErrorKind::io);
     fs::remove_all(aside, ec);
   }

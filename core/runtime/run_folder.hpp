@@ -8,7 +8,8 @@
 // a mix of two; where the file system cannot exchange, the old folder is renamed aside first.
 //
 // An existing target is replaced only if it is empty or a mimic run folder (its pipeline.toml
-// written by mimic): `--out ~` must not delete a home folder.
+// written by mimic), checked when the run starts and again before the swap, and never if it is
+// the working directory or holds it: `--out ~` must not delete a home folder.
 #pragma once
 
 #include <filesystem>
@@ -37,6 +38,8 @@ class RunFolder {
   bool abandon() noexcept;
 
  private:
+  /// Throws unless the target is absent, an empty folder or a run folder (`shown` in messages).
+  void check_replaceable(const std::filesystem::path& shown) const;
   std::filesystem::path target_, path_;
 };
 

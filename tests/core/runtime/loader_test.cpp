@@ -198,11 +198,18 @@ TEST(Loader, RefusesAPluginOthersCouldHaveWrittenUnlessAllowed) {
   EXPECT_NE(message.find("--allow-unsafe-plugins"), std::string::npos) << message;
   fs::permissions(copy, perms::others_write, fs::perm_options::remove);
 
-  fs::permissions(dir, perms::group_write, fs::perm_options::add);
+  // Group-write by the user's own private group (as Debian and Ubuntu make for each user) is
+  // the user's alone, as ssh accepts it; by another group it is refused. Only root can give the
+  // folder to another group; others test the same refusal with write by others.
+  const bool root = ::geteuid() == 0;
+  if (root) {
+    ASSERT_EQ(::chown(dir.c_str(), static_cast<uid_t>(-1), 4242), 0);
+  }
+  fs::permissions(dir, root ? perms::group_write : perms::others_write, fs::perm_options::add);
   message = load_error(copy);
-  EXPECT_NE(
-      message.find("its folder " + fs::weakly_canonical(dir).string() + " is writable by group"),
-      std::string::npos)
+  EXPECT_NE(message.find("its folder " + fs::weakly_canonical(dir).string() +
+                         (root ? " is writable by group" : " is writable by others")),
+            std::string::npos)
       << message;
   mimic::PluginLoadOptions allow;
   allow.allow_unsafe_permissions = true;
@@ -210,9 +217,9 @@ TEST(Loader, RefusesAPluginOthersCouldHaveWrittenUnlessAllowed) {
   // The registry records the refusal and does not load the plugin.
   EXPECT_TRUE(mimic::PluginRegistry({dir}).plugins().empty());
   EXPECT_EQ(mimic::PluginRegistry({dir}, allow).plugins().size(), 1u);
-  fs::permissions(dir, perms::group_write, fs::perm_options::remove);
+  fs::permissions(dir, perms::group_write | perms::others_write, fs::perm_options::remove);
 
-  if (::geteuid() == 0) {  // only root can give a file away
+  if (root) {  // only root can give a file away
     ASSERT_EQ(::chown(copy.c_str(), 4242, 4242), 0);
     message = load_error(copy);
     EXPECT_NE(message.find("belongs to user 4242, neither you nor root"), std::string::npos)

@@ -106,6 +106,21 @@ TEST(RunFolder, RefusesToReplaceAFolderThatIsNotARunFolder) {
   EXPECT_EQ(names(root), std::vector<std::string>{"home"});  // nothing created beside it
   std::ofstream(root / "file") << "x";
   EXPECT_THROW(mimic::RunFolder(root / "file"), mimic::Error);
+  // Nor the working directory, or a folder holding it, even when it looks like a run.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(home);
+  write_run(home, "copied");
+  for (const fs::path& t : {home, root, fs::path(".")}) {
+    try {
+      mimic::RunFolder folder(t);
+      FAIL() << t;
+    } catch (const mimic::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("is the working directory or holds it"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  fs::current_path(cwd);
   // An empty folder is fine.
   fs::create_directories(root / "empty");
   mimic::RunFolder folder(root / "empty");
