@@ -19,6 +19,9 @@ endif()
 option(MIMIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIMIC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(MIMIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (tests/fuzz; clang only): every library and plugin compiled with coverage
+# for the fuzzer. cmake -C cmake/presets/fuzz.cmake sets this with the rest of a fuzz build.
+option(MIMIC_FUZZ "Build the libFuzzer targets (clang)" OFF)
 # CMake's unity build: each library and plugin compiles its sources in batches, each test binary
 # as one translation unit, so that they share the instantiations of Eigen, gtest and
 # nlohmann-json, most of a file's compile time (measured: the Release build's compile time falls
@@ -51,4 +54,7 @@ include(MimicInstall)
 if(MIMIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MIMIC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

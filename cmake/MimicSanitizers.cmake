@@ -5,3 +5,12 @@ if(MIMIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Coverage for libFuzzer in every library and plugin (MIMIC_FUZZ=ON); the targets themselves
+# link -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt). libFuzzer ships with clang only.
+if(MIMIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MIMIC_FUZZ needs clang (libFuzzer): configure with "
+                        "-C cmake/presets/fuzz.cmake, or CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

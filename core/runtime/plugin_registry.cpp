@@ -94,47 +94,94 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path,
         files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
-    // Each library is opened in a child process first: one that crashes, hangs or exits while
-    // being opened is reported and never opened here.
-    const std::vector<std::string> probed = probe_libraries(files, options_);
-    for (std::size_t k = 0; k < files.size(); ++k) {
-      const fs::path& f = files[k];
-      if (!probed[k].empty()) {
-        failures_.push_back({f, probed[k]});
-        continue;
-      }
-      try {
-        for (auto& plugin : load_library(f, options_)) {
-          auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
-            return p->kind == plugin->kind && p->id == plugin->id;
-          });
-          if (same != plugins_.end()) {
-            const std::string earlier = (*same)->path.string();
-            if (same_contents(plugin->path, (*same)->path)) continue;  // an identical copy
-            if (options_.first_plugin_wins) {
-              warnings_.push_back(plugin->describe() + " is shadowed by " + earlier +
-                                  ", found earlier on the search path (--first-plugin-wins)");
-              continue;
-            }
-            const std::pair<mimic_kind, std::string> key{plugin->kind, plugin->id};
-            if (std::find(conflicting_.begin(), conflicting_.end(), key) == conflicting_.end()) {
-              conflicting_.push_back(key);
-              conflict_messages_.push_back(
-                  kind_name(plugin->kind) + " '" + plugin->id +
-                  "' is provided by two different files: " + earlier + " and " +
-                  plugin->path.string() +
-                  "; remove one, or pass --first-plugin-wins to take the one found first on the "
-                  "search path");
-            }
-            continue;
-          }
-          plugins_.push_back(std::move(plugin));
-        }
-      } catch (const std::exception& e) {
-        failures_.push_back({f, e.what()});
-      }
+    files_.insert(files_.end(), files.begin(), files.end());
+  }
+  is_open_.assign(files_.size(), false);
+}
+
+template <class Wanted>
+void PluginRegistry::open_files(Wanted wanted) const {
+  std::vector<std::size_t> picked;
+  std::vector<fs::path> files;
+  for (std::size_t k = 0; k < files_.size(); ++k)
+    if (!is_open_[k] && wanted(files_[k].filename().string())) {
+      picked.push_back(k);
+      files.push_back(files_[k]);
+    }
+  if (files.empty()) return;
+  // Each library is opened in a child process first: one that crashes, hangs or exits while
+  // being opened is reported and never opened here.
+  const std::vector<std::string> probed = probe_libraries(files, options_);
+  for (std::size_t j = 0; j < files.size(); ++j) {
+    is_open_[picked[j]] = true;
+    opened_.push_back(files[j]);
+    if (!probed[j].empty()) {
+      failures_.push_back({files[j], probed[j]});
+      continue;
+    }
+    try {
+      for (auto& plugin : load_library(files[j], options_)) add(std::move(plugin), picked[j]);
+    } catch (const std::exception& e) {
+      failures_.push_back({files[j], e.what()});
     }
   }
+  // plugins() in search order, whatever order the files were opened in.
+  std::stable_sort(found_.begin(), found_.end(),
+                   [](const Found& a, const Found& b) { return a.file < b.file; });
+  plugins_.clear();
+  for (const Found& f : found_) plugins_.push_back(f.plugin);
+}
+
+void PluginRegistry::open_all() const {
+  open_files([](const std::string&) { return true; });
+}
+
+void PluginRegistry::add(std::shared_ptr<const Plugin> plugin, std::size_t file) const {
+  auto same = std::find_if(found_.begin(), found_.end(), [&](const Found& f) {
+    return f.plugin->kind == plugin->kind && f.plugin->id == plugin->id;
+  });
+  if (same == found_.end()) {
+    found_.push_back({std::move(plugin), file});
+    return;
+  }
+  // The one found earlier on the search path comes first, whichever was opened first.
+  const bool new_is_earlier = file < same->file;
+  const Plugin& earlier = new_is_earlier ? *plugin : *same->plugin;
+  const Plugin& later = new_is_earlier ? *same->plugin : *plugin;
+  const auto keep_earlier = [&] {
+    if (new_is_earlier) *same = {std::move(plugin), file};
+  };
+  if (same_contents(later.path, earlier.path)) {  // an identical copy
+    keep_earlier();
+    return;
+  }
+  if (options_.first_plugin_wins) {
+    warnings_.push_back(later.describe() + " is shadowed by " + earlier.path.string() +
+                        ", found earlier on the search path (--first-plugin-wins)");
+    keep_earlier();
+    return;
+  }
+  const std::pair<mimic_kind, std::string> key{later.kind, later.id};
+  if (std::find(conflicting_.begin(), conflicting_.end(), key) == conflicting_.end()) {
+    conflicting_.push_back(key);
+    conflict_messages_.push_back(kind_name(later.kind) + " '" + later.id +
+                                 "' is provided by two different files: " + earlier.path.string() +
+                                 " and " + later.path.string() +
+                                 "; remove one, or pass --first-plugin-wins to take the one found "
+                                 "first on the search path");
+  }
+  keep_earlier();
+}
+
+const PluginRegistry::Found* PluginRegistry::lookup(mimic_kind kind, const std::string& id) const {
+  for (const Found& f : found_)
+    if (f.plugin->kind == kind && f.plugin->id == id) return &f;
+  return nullptr;
+}
+
+const std::vector<std::shared_ptr<const Plugin>>& PluginRegistry::plugins() const {
+  open_all();
+  return plugins_;
 }
 
 std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
@@ -158,11 +205,17 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
       throw Error(wanted + ": holds " + kinds + ", expected a " + kind_name(kind) + " plugin");
     return found;
   }
+  // Its own file first, then the files of its kind, then the rest (plugin_registry.hpp).
+  const std::string kind_prefix = "mimic_" + kind_name(kind) + "_";
+  const std::string own_file = kind_prefix + wanted + ".so";
+  open_files([&](const std::string& name) { return name == own_file; });
+  if (!lookup(kind, wanted))
+    open_files([&](const std::string& name) { return name.rfind(kind_prefix, 0) == 0; });
+  if (!lookup(kind, wanted)) open_all();
   for (std::size_t c = 0; c < conflicting_.size(); ++c)
     if (conflicting_[c].first == kind && conflicting_[c].second == wanted)
       throw Error(conflict_messages_[c]);
-  for (const auto& p : plugins_)
-    if (p->kind == kind && p->id == wanted) return p;
+  if (const Found* f = lookup(kind, wanted)) return f->plugin;
 
   std::string available;
   for (const auto& p : plugins_)

@@ -23,11 +23,13 @@ std::string fnv1a64(std::string_view s) {
 
 }  // namespace
 
+std::string model_checksum(const nlohmann::json& model) { return fnv1a64(model.dump()); }
+
 std::string write_model_file(const std::string& format, int version, const nlohmann::json& model) {
   nlohmann::json file;
   file["format"] = format;
   file["version"] = version;
-  file["checksum"] = fnv1a64(model.dump());
+  file["checksum"] = model_checksum(model);
   file["model"] = model;
   return file.dump(1) + "\n";
 }
@@ -51,7 +53,7 @@ nlohmann::json read_model_file(std::string_view bytes, const std::string& format
   if (!file.contains("model") || !file["model"].is_object())
     throw Error("model file has no \"model\"", ErrorKind::io);
   if (!file.contains("checksum") || !file["checksum"].is_string() ||
-      file["checksum"] != fnv1a64(file["model"].dump()))
+      file["checksum"] != model_checksum(file["model"]))
     throw Error("model file checksum mismatch: the file was modified or damaged", ErrorKind::io);
   return file["model"];
 }

@@ -14,6 +14,9 @@
 
 namespace mimic::sdk {
 
+/// The checksum a model file carries for `model`: FNV-1a 64 of its canonical JSON, in hex.
+std::string model_checksum(const nlohmann::json& model);
+
 /// The file text for `model` (doubles written so they read back bit for bit).
 std::string write_model_file(const std::string& format, int version, const nlohmann::json& model);
 

@@ -30,17 +30,20 @@ PluginRegistry scan(const PluginArgs& args) {
   options.allow_unsafe_permissions = args.allow_unsafe_plugins;
   options.first_plugin_wins = args.first_plugin_wins;
   options.probe_cache = default_probe_cache();
-  PluginRegistry r(plugin_search_path(args.plugin_dirs), options);
+  return PluginRegistry(plugin_search_path(args.plugin_dirs), options);
+}
+
+/// What opening the libraries so far found wrong (the registry opens them as they are needed).
+void report(const PluginRegistry& r) {
   for (const auto& w : r.warnings()) spdlog::warn("{}", w);
   for (const auto& c : r.conflicts()) spdlog::warn("{}", c);
-  return r;
+  for (const auto& f : r.failures()) spdlog::warn("skipping {}", f.message);
 }
 
 }  // namespace
 
 int run(const RunArgs& args) {
   PluginRegistry registry = scan(args.plugin);
-  for (const auto& f : registry.failures()) spdlog::warn("skipping {}", f.message);
 
   toml::table doc;
   std::string origin;
@@ -61,6 +64,7 @@ int run(const RunArgs& args) {
   }
   for (const auto& notice : apply_overrides(doc, args.overrides)) spdlog::info("{}", notice);
   const Pipeline pipeline = resolve_pipeline(doc, origin, base_dir, default_name, registry);
+  report(registry);
   for (const auto& w : pipeline.warnings) spdlog::warn("{}", w);
 
   fs::path out = args.out;
@@ -108,13 +112,15 @@ int plugins(const PluginArgs& args) {
     std::printf("%-11s %-14s %-9s %u.%-3u %s\n", kind_name(p->kind).c_str(), p->id.c_str(),
                 p->version.c_str(), p->abi_major, p->abi_minor, p->path.string().c_str());
   for (const auto& f : registry.failures()) std::printf("broken: %s\n", f.message.c_str());
+  for (const auto& w : registry.warnings()) spdlog::warn("{}", w);
+  for (const auto& c : registry.conflicts()) spdlog::warn("{}", c);
   std::printf("searched:");
   for (const auto& d : registry.search_path()) std::printf(" %s", d.string().c_str());
   std::printf("\n");
   return 0;
 }
 
-int describe(const std::string& id, const PluginArgs& args) {
+int describe(const std::string& id, bool as_schema, const PluginArgs& args) {
   struct HostSection {
     const char* name;
     ParamSchema schema;
@@ -125,7 +131,10 @@ int describe(const std::string& id, const PluginArgs& args) {
                                        {"output", output_table().schema()}};
   for (const auto& s : host_sections)
     if (id == s.name) {
-      std::printf("[%s] (pipeline section of the host)\n%s", s.name, s.schema.describe().c_str());
+      if (as_schema)
+        std::printf("%s", s.schema.to_toml().c_str());
+      else
+        std::printf("[%s] (pipeline section of the host)\n%s", s.name, s.schema.describe().c_str());
       return 0;
     }
   PluginRegistry registry = scan(args);
@@ -134,6 +143,10 @@ int describe(const std::string& id, const PluginArgs& args) {
     if (p->id != id) continue;
     found = true;
     const ParamSchema schema = ParamSchema::parse(p->params_toml, p->describe());
+    if (as_schema) {  // the schema document (mimic_plugin.params_toml), as the host reads it
+      std::printf("%s", schema.to_toml().c_str());
+      continue;
+    }
     std::printf(
         "%s '%s' %s (ABI %u.%u)\n  %s\n  %s\n  provides: %s\n  needs: %s\n\n"
         "[%s] parameters (plugin = \"%s\"):\n%s\n",
@@ -149,6 +162,7 @@ int describe(const std::string& id, const PluginArgs& args) {
         std::printf("%s\n", describe_robot_joints(*joints).c_str());
     }
   }
+  report(registry);
   if (!found)
     throw Error("no plugin or pipeline section '" + id +
                 "' (try `mimic plugins`, or one of: data, reproduction, perturbation, output)");

@@ -25,6 +25,6 @@ struct RunArgs {
 int run(const RunArgs& args);
 int plugins(const PluginArgs& args);
 int analyze(const std::filesystem::path& run_dir);
-int describe(const std::string& id, const PluginArgs& args);
+int describe(const std::string& id, bool as_schema, const PluginArgs& args);
 
 }  // namespace mimic::host

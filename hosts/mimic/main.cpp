@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   describe
       ->add_option("id", describe_id, "Plugin id, or data / reproduction / perturbation / output")
       ->required();
+  bool describe_schema = false;
+  describe->add_flag("--schema", describe_schema,
+                     "Print the parameter schema as the TOML document a plugin declares");
 
   std::string analyze_dir;
   CLI::App* analyze = app.add_subcommand(
@@ -72,7 +75,7 @@ int main(int argc, char** argv) {
     if (*run) return mimic::host::run(run_args);
     if (*plugins) return mimic::host::plugins(plugin_args);
     if (*analyze) return mimic::host::analyze(analyze_dir);
-    if (*describe) return mimic::host::describe(describe_id, plugin_args);
+    if (*describe) return mimic::host::describe(describe_id, describe_schema, plugin_args);
   } catch (const mimic::Error& e) {
     if (e.kind() == mimic::ErrorKind::cancelled) {
       std::fprintf(stderr, "mimic: stopped: %s\n", e.what());

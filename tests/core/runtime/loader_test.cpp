@@ -21,44 +21,20 @@
 #include "core/runtime/plugin_probe.hpp"
 #include "core/runtime/plugin_registry.hpp"
 #include "core/runtime/reproduction.hpp"
+#include "loader_support.hpp"
 #include "log_capture.hpp"
 #include "plugins.hpp"
 
 namespace fs = std::filesystem;
 using mimic::Error;
 
-namespace {
-
-const fs::path kFixtures(MIMIC_FIXTURE_DIR);
-
-std::string slurp_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string load_error(const fs::path& path) {
-  try {
-    mimic::load_plugin(path);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+using mimic::test::error_of;
+using mimic::test::kFixtures;
+using mimic::test::load_error;
 
 TEST(Loader, LoadsEveryRealPluginOfTheBuildTree) {
   const auto& registry = mimic::test::build_registry();
+  EXPECT_GE(registry.plugins().size(), 11u);  // opens every file
   EXPECT_TRUE(registry.failures().empty()) << registry.failures().front().message;
   for (const char* id : {"velocity", "adaptive_pd"})
     EXPECT_EQ(registry.find(MIMIC_KIND_CONTROLLER, id)->id, id);
@@ -75,7 +51,10 @@ TEST(Loader, EveryShippedPluginChecksItsOwnConfigurationAgainstItsSchema) {
       {MIMIC_KIND_ENCODER, "dmp"},     {MIMIC_KIND_ENCODER, "lwr"},
       {MIMIC_KIND_ENCODER, "lwpr"},    {MIMIC_KIND_CONTROLLER, "adaptive_pd"},
       {MIMIC_KIND_ROBOT, "point_mass"}};
-  for (const auto& [kind, id] : plugins) {
+  for (const auto& entry : plugins) {
+    // Named copies: a lambda may not capture a structured binding before clang 16.
+    const mimic_kind kind = entry.first;
+    const char* const id = entry.second;
     const auto plugin = registry.find(kind, id);
     auto create = [&](const std::string& config) {
       if (kind == MIMIC_KIND_ENCODER) mimic::EncoderHandle h(plugin, config);
@@ -101,225 +80,6 @@ TEST(Loader, EveryShippedPluginChecksItsOwnConfigurationAgainstItsSchema) {
       break;
     }
   }
-}
-
-// The version this host speaks, as its messages spell it.
-const std::string kHostAbi =
-    "ABI " + std::to_string(MIMIC_ABI_MAJOR) + "." + std::to_string(MIMIC_ABI_MINOR);
-
-TEST(Loader, RejectsAnotherAbiMajorNamingBothVersionsAndTheFile) {
-  const fs::path path = kFixtures / "mimic_encoder_wrong_major.so";
-  const std::string message = load_error(path);
-  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-  EXPECT_NE(message.find("ABI 99.3"), std::string::npos) << message;
-  EXPECT_NE(message.find(kHostAbi), std::string::npos) << message;
-}
-
-// A plugin built against ABI 1.0 returned its descriptor from the same entry symbol, with
-// abi_major and abi_minor first: refused with both versions and the file named.
-TEST(Loader, RefusesAnAbi1PluginNamingBothVersions) {
-  const fs::path path = kFixtures / "mimic_controller_abi1_plugin.so";
-  const std::string message = load_error(path);
-  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-  EXPECT_NE(message.find("built for mimic ABI 1.0"), std::string::npos) << message;
-  EXPECT_NE(message.find(std::string("this host speaks ") + kHostAbi), std::string::npos)
-      << message;
-}
-
-TEST(Loader, RejectsALibraryWithoutTheEntrySymbol) {
-  const std::string message = load_error(kFixtures / "mimic_robot_no_entry.so");
-  EXPECT_NE(message.find("no exported symbol 'mimic_plugin_entry'"), std::string::npos) << message;
-}
-
-// Issue 14: a plugin file is checked before dlopen runs any of its code. A copy of a real plugin
-// cut short, or with its ELF header damaged, is refused naming the file, never opened.
-TEST(Loader, RefusesATruncatedOrDamagedLibraryBeforeOpeningIt) {
-  const fs::path original =
-      mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path;
-  const fs::path dir = fs::temp_directory_path() / "mimic_loader_damaged";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ifstream in(original, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 4096u);
-  struct Case {
-    const char* name;
-    std::string contents;
-    const char* expected;
-  };
-  std::string wrong_machine = bytes, wrong_type = bytes, wrong_class = bytes;
-  wrong_machine[18] = static_cast<char>(wrong_machine[18] ^ 0x55);  // e_machine
-  wrong_type[16] = 2;                                               // ET_EXEC
-  wrong_class[4] = 1;                                               // ELFCLASS32
-  const Case cases[] = {
-      {"half", bytes.substr(0, bytes.size() / 2), "truncated or corrupt"},
-      {"last_byte", bytes.substr(0, bytes.size() - 1), "truncated or corrupt"},
-      {"header", bytes.substr(0, 40), "truncated ELF header"},
-      {"machine", wrong_machine, "built for another machine"},
-      {"type", wrong_type, "not a shared library"},
-      {"class", wrong_class, "not a 64-bit ELF file"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.name);
-    const fs::path path = dir / (std::string("mimic_controller_") + c.name + ".so");
-    std::ofstream(path, std::ios::binary) << c.contents;
-    const std::string message = load_error(path);
-    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-  }
-  const mimic::PluginRegistry registry({dir});
-  EXPECT_EQ(registry.failures().size(), std::size(cases));
-  EXPECT_TRUE(registry.plugins().empty());
-  fs::remove_all(dir);
-}
-
-// Issue 14: as ssh does for keys, a plugin whose file or folder others may write is refused
-// with the reason and the fix, unless the host is told to allow it (--allow-unsafe-plugins).
-TEST(Loader, RefusesAPluginOthersCouldHaveWrittenUnlessAllowed) {
-  const fs::path original =
-      mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path;
-  const fs::path dir = fs::temp_directory_path() / "mimic_loader_permissions";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path copy = dir / "mimic_controller_velocity.so";
-  fs::copy_file(original, copy);
-  using fs::perms;
-  fs::permissions(dir, perms::owner_all | perms::group_read | perms::group_exec |
-                           perms::others_read | perms::others_exec);
-  fs::permissions(copy,
-                  perms::owner_read | perms::owner_write | perms::group_read | perms::others_read);
-  ASSERT_NO_THROW(mimic::load_plugin(copy));
-
-  fs::permissions(copy, perms::others_write, fs::perm_options::add);
-  std::string message = load_error(copy);
-  EXPECT_NE(message.find("refusing to load the plugin: its file"), std::string::npos) << message;
-  EXPECT_NE(message.find("writable by others (mode 0646)"), std::string::npos) << message;
-  EXPECT_NE(message.find("chmod go-w"), std::string::npos) << message;
-  EXPECT_NE(message.find("--allow-unsafe-plugins"), std::string::npos) << message;
-  fs::permissions(copy, perms::others_write, fs::perm_options::remove);
-
-  // Group-write by the user's own private group (as Debian and Ubuntu make for each user) is
-  // the user's alone, as ssh accepts it; by another group it is refused. Only root can give the
-  // folder to another group; others test the same refusal with write by others.
-  const bool root = ::geteuid() == 0;
-  if (root) {
-    ASSERT_EQ(::chown(dir.c_str(), static_cast<uid_t>(-1), 4242), 0);
-  }
-  fs::permissions(dir, root ? perms::group_write : perms::others_write, fs::perm_options::add);
-  message = load_error(copy);
-  EXPECT_NE(message.find("its folder " + fs::weakly_canonical(dir).string() +
-                         (root ? " is writable by group" : " is writable by others")),
-            std::string::npos)
-      << message;
-  mimic::PluginLoadOptions allow;
-  allow.allow_unsafe_permissions = true;
-  EXPECT_NO_THROW(mimic::load_plugin(copy, allow));
-  // The registry records the refusal and does not load the plugin.
-  EXPECT_TRUE(mimic::PluginRegistry({dir}).plugins().empty());
-  EXPECT_EQ(mimic::PluginRegistry({dir}, allow).plugins().size(), 1u);
-  fs::permissions(dir, perms::group_write | perms::others_write, fs::perm_options::remove);
-
-  if (root) {  // only root can give a file away
-    ASSERT_EQ(::chown(copy.c_str(), 4242, 4242), 0);
-    message = load_error(copy);
-    EXPECT_NE(message.find("belongs to user 4242, neither you nor root"), std::string::npos)
-        << message;
-  }
-  fs::remove_all(dir);
-}
-
-// Issue 14: a library that crashes, ends the process or hangs while being opened is opened in a
-// child process first (plugin_probe.hpp), reported with what happened, and never loaded here;
-// the plugins after it are still found.
-TEST(Loader, ALibraryThatCrashesExitsOrHangsWhenOpenedIsReportedAndTheScanGoesOn) {
-  const fs::path dir = kFixtures / "misbehaving";
-  const fs::path velocity =
-      mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path;
-  const std::vector<fs::path> files = {dir / "mimic_encoder_crash_on_open.so",
-                                       dir / "mimic_encoder_exit_on_open.so",
-                                       dir / "mimic_encoder_hang_on_open.so", velocity};
-  mimic::PluginLoadOptions options;
-  options.probe_timeout = std::chrono::milliseconds(1500);
-  const std::vector<std::string> r = mimic::probe_libraries(files, options);
-  ASSERT_EQ(r.size(), 4u);
-  for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_NE(r[k].find(files[k].string()), std::string::npos) << r[k];
-    EXPECT_NE(r[k].find("(tried in a separate process; not loaded)"), std::string::npos) << r[k];
-  }
-  // SIGSEGV; under AddressSanitizer its own handler reports and aborts (SIGABRT) or exits.
-  EXPECT_TRUE(r[0].find("crashed (signal ") != std::string::npos ||
-              r[0].find("ended the process") != std::string::npos)
-      << r[0];
-  EXPECT_NE(r[1].find("ended the process (exit status 0) while being opened"), std::string::npos)
-      << r[1];
-  EXPECT_NE(r[2].find("did not finish opening within 1.5"), std::string::npos) << r[2];
-  EXPECT_EQ(r[3], "");
-  // The registry over that folder: three failures, nothing loaded, and this process goes on.
-  const mimic::PluginRegistry registry({dir}, options);
-  EXPECT_EQ(registry.failures().size(), 3u);
-  EXPECT_TRUE(registry.plugins().empty());
-}
-
-// The probe remembers the libraries it opened until they change (plugin_probe.hpp): a file
-// rewritten after it was probed is probed again, and the memory is trusted only when no one else
-// may write it.
-TEST(Loader, TheProbeRemembersOpenedLibrariesUntilTheyChangeAndTrustsOnlyAPrivateCache) {
-  const fs::path dir = fs::temp_directory_path() / "mimic_probe_cache";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path plugin = dir / "mimic_controller_probed.so";
-  fs::copy_file(mimic::test::build_registry().find(MIMIC_KIND_CONTROLLER, "velocity")->path,
-                plugin);
-  mimic::PluginLoadOptions options;
-  options.probe_cache = dir / "cache" / "probed-plugins";
-  EXPECT_EQ(mimic::probe_libraries({plugin}, options).front(), "");
-  const std::string cached = slurp_file(options.probe_cache);
-  EXPECT_NE(cached.find(fs::canonical(plugin).string()), std::string::npos) << cached;
-  // Rewritten with a library that ends the process when opened: probed again, and caught.
-  const fs::path exits = kFixtures / "misbehaving" / "mimic_encoder_exit_on_open.so";
-  fs::copy_file(exits, plugin, fs::copy_options::overwrite_existing);
-  EXPECT_NE(mimic::probe_libraries({plugin}, options).front().find("ended the process"),
-            std::string::npos);
-  // A cache line for that file, as if a probe had passed it: believed from a private cache...
-  struct stat st {};
-  ASSERT_EQ(::stat(plugin.c_str(), &st), 0);
-  std::ofstream(options.probe_cache)
-      << st.st_dev << " " << st.st_ino << " " << st.st_size << " " << st.st_mtim.tv_sec << "."
-      << st.st_mtim.tv_nsec << " " << st.st_ctim.tv_sec << "." << st.st_ctim.tv_nsec << " "
-      << fs::canonical(plugin).string() << "\n";
-  fs::permissions(options.probe_cache, fs::perms::owner_read | fs::perms::owner_write);
-  EXPECT_EQ(mimic::probe_libraries({plugin}, options).front(), "");
-  // ...and ignored from one that others may write.
-  fs::permissions(options.probe_cache, fs::perms::others_write, fs::perm_options::add);
-  EXPECT_NE(mimic::probe_libraries({plugin}, options).front().find("ended the process"),
-            std::string::npos);
-  fs::remove_all(dir);
-}
-
-TEST(Loader, RejectsAnApiTableMissingARequiredFunction) {
-  const std::string message = load_error(kFixtures / "mimic_controller_missing_function.so");
-  EXPECT_NE(message.find("api table lacks"), std::string::npos) << message;
-}
-
-TEST(Loader, RejectsAFileThatIsNotASharedLibrary) {
-  const fs::path dir = fs::temp_directory_path() / "mimic_loader_garbage";
-  fs::create_directories(dir);
-  const fs::path path = dir / "mimic_encoder_garbage.so";
-  std::ofstream(path) << "this is not an ELF file";
-  const std::string message = load_error(path);
-  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-  EXPECT_NE(message.find("not an ELF file"), std::string::npos) << message;
-  // A registry over that folder records the failure instead of throwing.
-  const mimic::PluginRegistry registry({dir});
-  ASSERT_EQ(registry.failures().size(), 1u);
-  EXPECT_TRUE(registry.plugins().empty());
-  fs::remove_all(dir);
-}
-
-TEST(Loader, MissingFileIsOneErrorNamingThePath) {
-  const std::string message = load_error("/nonexistent/mimic_encoder_x.so");
-  EXPECT_NE(message.find("/nonexistent/mimic_encoder_x.so: no such plugin file"), std::string::npos)
-      << message;
 }
 
 TEST(Loader, AnExceptionInCreateBecomesAnErrorWithItsMessage) {
@@ -399,8 +159,9 @@ TEST(Loader, DuplicateIdsInDifferentFilesAreAConflictUnlessTheFirstIsToWin) {
   // b's copy differs (bytes appended after its last section: it still loads).
   std::ofstream(b / "mimic_controller_velocity.so", std::ios::binary | std::ios::app) << "x";
   const mimic::PluginRegistry registry({a, b});
-  ASSERT_EQ(registry.conflicts().size(), 1u);
+  // find() opens the files named for the plugin on the whole path: the conflict is seen.
   const std::string message = error_of([&] { registry.find(MIMIC_KIND_CONTROLLER, "velocity"); });
+  ASSERT_EQ(registry.conflicts().size(), 1u);
   EXPECT_EQ(message, registry.conflicts().front());
   for (const auto& d : {a, b})
     EXPECT_NE(message.find((d / "mimic_controller_velocity.so").string()), std::string::npos)
@@ -752,4 +513,37 @@ TEST(Cancellation, AReproductionStopsBetweenStepsWhenTheUserAsksForAStop) {
     EXPECT_NE(std::string(e.what()).find("stopped during reproduction 1"), std::string::npos);
   }
   mimic::clear_cancel();
+}
+
+// Issue 14: only the libraries a pipeline needs are opened. A library whose constructor runs
+// code (here: leaves a mark) beside the plugin a pipeline names is not opened by finding that
+// plugin, in this process or in the probe's child; listing every plugin opens it.
+TEST(Loader, FindingAPluginOpensOnlyTheLibrariesItNeeds) {
+  const fs::path dir = mimic::test::fresh_folder("mimic_lazy_loading");
+  const fs::path mark = dir / "mark";
+  fs::copy_file(fs::path(MIMIC_BUILD_PLUGIN_DIR) / "mimic_controller_velocity.so",
+                dir / "mimic_controller_velocity.so");
+  fs::copy_file(kFixtures / "marking" / "mimic_encoder_mark_on_open.so",
+                dir / "mimic_encoder_mark_on_open.so");
+  // A robot library holding a plugin not named by its file: found among the robots' files.
+  fs::copy_file(fs::path(MIMIC_BUILD_PLUGIN_DIR) / "mimic_robot_arms.so",
+                dir / "mimic_robot_arms.so");
+  ::setenv("MIMIC_FIXTURE_MARK", mark.c_str(), 1);
+  mimic::PluginLoadOptions options;
+  options.probe_cache = "";  // probe every time: the child would leave the mark too
+  const mimic::PluginRegistry registry({dir}, options);
+  EXPECT_EQ(registry.find(MIMIC_KIND_CONTROLLER, "velocity")->id, "velocity");
+  EXPECT_EQ(registry.find(MIMIC_KIND_ROBOT, "wam")->id, "wam");
+  EXPECT_EQ(registry.opened(), (std::vector<fs::path>{dir / "mimic_controller_velocity.so",
+                                                      dir / "mimic_robot_arms.so"}));
+  EXPECT_FALSE(fs::exists(mark));
+  EXPECT_TRUE(registry.failures().empty());
+  // `mimic plugins`: every file, the marking one included (it holds no plugin: a failure).
+  EXPECT_EQ(registry.plugins().size(), 4u);  // velocity, icub, wam, hoap3
+  EXPECT_TRUE(fs::exists(mark));
+  ASSERT_EQ(registry.failures().size(), 1u);
+  EXPECT_NE(registry.failures().front().message.find("mimic_encoder_mark_on_open.so"),
+            std::string::npos);
+  ::unsetenv("MIMIC_FIXTURE_MARK");
+  fs::remove_all(dir);
 }

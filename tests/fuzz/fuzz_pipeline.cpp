@@ -1,0 +1,21 @@
+// Fuzz target: a pipeline's text through the host's parser and validator (TOML syntax, nesting
+// depth, every host section against its table, the plugins' sections against their schemas),
+// and one `--set` assignment applied to it.
+#include "core/runtime/pipeline.hpp"
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  // The input is the pipeline, then, after a NUL if there is one, an assignment.
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  const std::size_t nul = input.find('\0');
+  const std::string_view text = input.substr(0, nul);
+  mimic::fuzz::expect_only_mimic_errors([&] {
+    toml::table doc = mimic::parse_pipeline_text(text, "fuzz.toml");
+    if (nul != std::string_view::npos)
+      (void)mimic::apply_overrides(doc, {std::string(input.substr(nul + 1))});
+    const mimic::Pipeline p = mimic::resolve_pipeline(doc, "fuzz.toml", "/nonexistent", "fuzz",
+                                                      mimic::fuzz::build_registry());
+    (void)p.to_toml();
+  });
+  return 0;
+}
