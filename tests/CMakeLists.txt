@@ -90,8 +90,9 @@ foreach(dir ${plugin_test_dirs})
   get_filename_component(name ${dir} NAME)
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
   if(sources)
+    # mimic_sdk for its model-file helpers (a test writes a file with a valid checksum).
     mimic_add_gtest(mimic_${name}_tests SOURCES ${sources} $<TARGET_OBJECTS:mimic_test_alloc>
-      LIBRARIES mimic_runtime)
+      LIBRARIES mimic_runtime mimic_sdk)
     set_target_properties(mimic_${name}_tests PROPERTIES ENABLE_EXPORTS ON)
     add_dependencies(mimic_${name}_tests mimic)
   endif()

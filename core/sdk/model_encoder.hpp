@@ -32,7 +32,10 @@ class ModelEncoder : public Encoder {
   }
 
   void load(std::string_view bytes) override {
-    use(from_json(read_model_file(bytes, format_, version_)));
+    const nlohmann::json j = read_model_file(bytes, format_, version_);
+    Model m = from_json(j);
+    check_no_unknown_members(j, to_json(m));
+    use(std::move(m));
   }
 
   mimic_encoder_info info() const override {

@@ -58,6 +58,30 @@ nlohmann::json read_model_file(std::string_view bytes, const std::string& format
   return file["model"];
 }
 
+namespace {
+
+void check_members(const nlohmann::json& given, const nlohmann::json& written,
+                   const std::string& path) {
+  if (given.is_object() && written.is_object()) {
+    for (const auto& [key, value] : given.items()) {
+      const std::string at = path.empty() ? key : path + "." + key;
+      if (!written.contains(key))
+        throw Error("model: unknown member \"" + at + "\" (this build neither reads nor writes it)",
+                    ErrorKind::io);
+      check_members(value, written[key], at);
+    }
+  } else if (given.is_array() && written.is_array()) {
+    for (std::size_t i = 0; i < given.size() && i < written.size(); ++i)
+      check_members(given[i], written[i], path + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace
+
+void check_no_unknown_members(const nlohmann::json& given, const nlohmann::json& written) {
+  check_members(given, written, "");
+}
+
 Eigen::VectorXd json_vector(const nlohmann::json& j, const char* name, Eigen::Index size) {
   if (!j.contains(name) || !j[name].is_array())
     throw Error(std::string("model: \"") + name + "\" must be an array");

@@ -26,6 +26,12 @@ std::string write_model_file(const std::string& format, int version, const nlohm
 /// "checksum mismatch: the file was modified").
 nlohmann::json read_model_file(std::string_view bytes, const std::string& format, int version);
 
+/// Throws mimic::Error (io) naming the first member of `given` (a model file's "model") that
+/// `written` (the same model read and written again by this build) lacks: a member this build
+/// neither reads nor writes, from a hand edit or a newer writer, is refused rather than
+/// silently dropped. Objects are compared member by member, arrays element by element.
+void check_no_unknown_members(const nlohmann::json& given, const nlohmann::json& written);
+
 /// Reading helpers that throw mimic::Error naming the member.
 Eigen::VectorXd json_vector(const nlohmann::json& j, const char* name, Eigen::Index size = -1);
 Eigen::MatrixXd json_matrix(const nlohmann::json& j, const char* name, Eigen::Index rows = -1,

@@ -8,11 +8,45 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <string_view>
 
 #include "commands.hpp"
 #include "core/common/error.hpp"
 #include "core/runtime/cancellation.hpp"
 #include "mimic/abi.h"
+
+namespace {
+
+// An error as one line of printable text (issue 14: a CR-only CSV was echoed whole with its raw
+// bytes): line ends and other control bytes are written as escapes (\r, \n, \x01), and a
+// message longer than 2000 bytes keeps its first and last 1000.
+std::string one_line(std::string_view message) {
+  constexpr std::size_t kKeep = 1000;
+  std::string out;
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += ' ';
+    } else if (u < 0x20 || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  if (out.size() > 2 * kKeep)
+    out = out.substr(0, kKeep) + " [... " + std::to_string(out.size() - 2 * kKeep) +
+          " bytes ...] " + out.substr(out.size() - kKeep);
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("mimic");
@@ -78,10 +112,10 @@ int main(int argc, char** argv) {
     if (*describe) return mimic::host::describe(describe_id, describe_schema, plugin_args);
   } catch (const mimic::Error& e) {
     if (e.kind() == mimic::ErrorKind::cancelled) {
-      std::fprintf(stderr, "mimic: stopped: %s\n", e.what());
+      std::fprintf(stderr, "mimic: stopped: %s\n", one_line(e.what()).c_str());
       return 130;  // as a shell reports SIGINT
     }
-    std::fprintf(stderr, "mimic: error: %s\n", e.what());
+    std::fprintf(stderr, "mimic: error: %s\n", one_line(e.what()).c_str());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr,
@@ -89,7 +123,7 @@ int main(int argc, char** argv) {
                  "than this machine can hold)\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mimic: error: %s\n", e.what());
+    std::fprintf(stderr, "mimic: error: %s\n", one_line(e.what()).c_str());
     return 1;
   }
   return 2;

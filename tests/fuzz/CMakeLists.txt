@@ -19,7 +19,7 @@ function(mimic_add_fuzzer name)
 endfunction()
 
 mimic_add_fuzzer(fuzz_pipeline SOURCES fuzz_pipeline.cpp LIBRARIES mimic_runtime)
-mimic_add_fuzzer(fuzz_param_schema SOURCES fuzz_param_schema.cpp LIBRARIES mimic_params)
+mimic_add_fuzzer(fuzz_param_schema SOURCES fuzz_param_schema.cpp LIBRARIES mimic_runtime)
 mimic_add_fuzzer(fuzz_csv SOURCES fuzz_csv.cpp LIBRARIES mimic_runtime)
 mimic_add_fuzzer(fuzz_mat SOURCES fuzz_mat.cpp LIBRARIES mimic_runtime)
 mimic_add_fuzzer(fuzz_plugin_file SOURCES fuzz_plugin_file.cpp LIBRARIES mimic_runtime)

@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     mimic::check_toml_nesting(section_text, "fuzz section");
     toml::table section;
     try {
-      section = toml::parse(section_text, "fuzz section");
+      section = toml::parse(section_text, std::string("fuzz section"));
     } catch (const toml::parse_error&) {
       return;  // the section's own syntax: toml++'s, not what this target is after
     }

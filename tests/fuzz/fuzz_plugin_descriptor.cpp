@@ -74,15 +74,16 @@ const char* fuzzed_string(FuzzedDataProvider& in, Fake& fake) {
   }
 }
 
-template <class T>
-const T* fuzzed_pointer(FuzzedDataProvider& in, const T* valid, Fake& fake) {
+// Mostly the valid pointer, else null, a wild address, or heap memory.
+template <class Pointer>
+Pointer fuzzed_pointer(FuzzedDataProvider& in, Pointer valid, Fake& fake) {
   switch (in.ConsumeIntegralInRange<int>(0, 7)) {
     case 0:
       return nullptr;
     case 1:
-      return static_cast<const T*>(kWild);
+      return reinterpret_cast<Pointer>(const_cast<void*>(kWild));
     case 2:
-      return reinterpret_cast<const T*>(fake.heap.data());
+      return reinterpret_cast<Pointer>(fake.heap.data());
     default:
       return valid;
   }
@@ -94,8 +95,8 @@ const void* fuzzed_api(FuzzedDataProvider& in, Fake& fake) {
   const auto size = in.ConsumeIntegralInRange<uint32_t>(0, 13 * sizeof(void*));
   table.push_back(reinterpret_cast<const void*>(std::uintptr_t{size}));
   for (int k = 0; k < 12; ++k)
-    table.push_back(fuzzed_pointer<void>(in, reinterpret_cast<const void*>(&api_function), fake));
-  return fuzzed_pointer<void>(in, table.data(), fake);
+    table.push_back(fuzzed_pointer(in, reinterpret_cast<const void*>(&api_function), fake));
+  return fuzzed_pointer(in, static_cast<const void*>(table.data()), fake);
 }
 
 }  // namespace
@@ -108,11 +109,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   library.abi_major = in.ConsumeBool() ? MIMIC_ABI_MAJOR : in.ConsumeIntegral<uint32_t>();
   library.abi_minor = in.ConsumeIntegralInRange<uint32_t>(0, 9);
   library.struct_size = in.ConsumeBool() ? sizeof(mimic_library) : in.ConsumeIntegral<uint32_t>();
-  library.count = fuzzed_pointer<std::remove_pointer_t<decltype(library.count)>>(in, &count, fake);
-  library.descriptor =
-      fuzzed_pointer<std::remove_pointer_t<decltype(library.descriptor)>>(in, &descriptor, fake);
-  library.create =
-      fuzzed_pointer<std::remove_pointer_t<decltype(library.create)>>(in, &create, fake);
+  library.count = fuzzed_pointer(in, &count, fake);
+  library.descriptor = fuzzed_pointer(in, &descriptor, fake);
+  library.create = fuzzed_pointer(in, &create, fake);
   fake.count =
       in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 4) : in.ConsumeIntegral<uint32_t>();
   for (uint32_t i = 0; i < fake.count && i < 4; ++i) {
@@ -126,9 +125,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     p.provides = in.ConsumeIntegral<uint64_t>();
     p.needs = in.ConsumeIntegral<uint64_t>();
     p.api = fuzzed_api(in, fake);
-    fake.descriptors.push_back(fuzzed_pointer(in, &p, fake));
+    fake.descriptors.push_back(fuzzed_pointer(in, static_cast<const mimic_plugin*>(&p), fake));
   }
-  const mimic_library* factory = fuzzed_pointer(in, &library, fake);
+  const mimic_library* factory =
+      fuzzed_pointer(in, static_cast<const mimic_library*>(&library), fake);
   mimic::fuzz::expect_only_mimic_errors(
       [&] { (void)mimic::checked_plugins(factory, "fuzz.so", nullptr); });
   current = nullptr;

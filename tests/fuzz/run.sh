@@ -8,7 +8,7 @@
 # HOST_BUILD: any build of the host (bin/mimic, its plugins, tests/fixtures), used to make the
 #   seeds: the pipelines and robot descriptions of configs/, every plugin's parameter schema
 #   (`mimic describe --schema`), the CSV files and a model of each encoder from `mimic run` on
-#   the default pipeline, the smallest MAT-files of ../shared/data, a small fixture library.
+#   the paper's Fig. 3 pipelines (configs/pipelines/fig3_<encoder>.toml), the smallest MAT-files of ../shared/data, a small fixture library.
 # WORK (default build-fuzz-work): WORK/<target>/corpus grows across runs (kept: a longer run
 #   starts where the last one stopped); findings land in WORK/<target>/ as crash-*, leak-*,
 #   timeout-* or oom-* and fail the script. WORK/summary.tsv: target, seconds, executions,
@@ -40,8 +40,8 @@ rm -rf "$runs"
 mkdir -p "$runs"
 for encoder in hmm tgmr dmp lwr lwpr; do
   mkdir -p "$seeds/model_$encoder"
-  (cd "$runs" && "$mimic" -q run --out "$encoder" --set encoder.plugin="$encoder" \
-     --set output.save_model=true > /dev/null)
+  (cd "$runs" && "$mimic" -q run "$source_dir/configs/pipelines/fig3_$encoder.toml" \
+     --out "$encoder" --set output.save_model=true > /dev/null)
   cp "$runs/$encoder/model.json" "$seeds/model_$encoder/"
 done
 # The CSV files cut to their first rows: small seeds keep the fuzzer fast.
@@ -60,6 +60,8 @@ run_one() {
   local dir="$work/$target"
   mkdir -p "$dir/corpus"
   local start=$SECONDS
+  # A leak inside urdfdom on a failed parse is upstream's (lsan.supp says which).
+  export LSAN_OPTIONS="suppressions=$source_dir/tests/fuzz/lsan.supp:print_suppressions=0"
   # -timeout: one input; -rss_limit_mb: the whole process; stdout closed (loggers), stderr kept.
   if ! (cd "$dir" && "$fuzz_build/fuzz/$target" "$dir/corpus" "$seeds/$name" \
           -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -close_fd_mask=1 \

@@ -136,6 +136,16 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   EXPECT_NE(
       host("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
       std::string::npos);
+  // Issue 14: a CSV with CR-only line ends was echoed whole, raw bytes included: the error is
+  // one printable line, the line ends written as escapes.
+  std::ofstream(dir / "cr.csv", std::ios::binary) << "demo,t,x1\r1,0,0\r1,0.1,1\r1,0.2,2\r";
+  std::ofstream(dir / "cr.toml") << "[data]\nsource = \"csv\"\npath = \"cr.csv\"\n";
+  const Result cr = host("-q run " + (dir / "cr.toml").string());
+  EXPECT_EQ(cr.code, 1);
+  EXPECT_EQ(cr.output.find('\r'), std::string::npos) << cr.output;
+  EXPECT_NE(cr.output.find("mimic: error: "), std::string::npos) << cr.output;
+  EXPECT_NE(cr.output.find("cr.csv:1: bad header: column 3 is 'x1\\r1'"), std::string::npos)
+      << cr.output;
   // Issue 14: 10⁹ steps ended in a bare std::bad_alloc; the records' size is checked first.
   const Result huge =
       host("run --set reproduction.steps=1000000000 --out " + (dir / "huge").string());

@@ -12,6 +12,7 @@
 #include "core/common/error.hpp"
 #include "core/data/vite.hpp"
 #include "core/runtime/handles.hpp"
+#include "core/sdk/model_file.hpp"
 #include "plugins.hpp"
 
 namespace mimic::test {
@@ -135,6 +136,12 @@ inline void expect_bad_model_files_rejected(const std::string& id, const std::st
   j["format"] = "mimic.other";
   EXPECT_NE(error_of(j.dump()).find("format is 'mimic.other'"), std::string::npos);
   EXPECT_NE(error_of("").find("not valid JSON"), std::string::npos);
+  // A member this build does not know, in a file whose checksum is right: refused, named.
+  j = nlohmann::json::parse(model);
+  j["model"]["no_such_member"] = 1;
+  j["checksum"] = sdk::model_checksum(j["model"]);
+  EXPECT_NE(error_of(j.dump()).find("unknown member \"no_such_member\""), std::string::npos)
+      << error_of(j.dump());
 }
 
 /// The message of the error creating `id` with `config` throws (empty if it does not throw).

@@ -1,5 +1,7 @@
 #include "lwpr_model.hpp"
 
+#include <Eigen/Cholesky>
+
 #include "core/common/error.hpp"
 #include "core/sdk/model_file.hpp"
 
@@ -54,6 +56,13 @@ math::LwprReceptiveField field_from_json(const nlohmann::json& j, int n) {
                          {"meta_b", &f.meta_b},
                          {"meta_h", &f.meta_h}})
     *m = json_matrix(j, name, n, n);
+  // The distance metric D = MᵀM (Vijayakumar et al. 2005, Sec. 3): one that is not symmetric
+  // positive definite weighs points far from the centre above 1, without bound (issue 14).
+  const double scale = f.D.cwiseAbs().maxCoeff();
+  if (!((f.D - f.D.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale) ||
+      Eigen::LLT<Eigen::MatrixXd>(f.D).info() != Eigen::Success)
+    throw Error("model: a receptive field's distance metric D is not symmetric positive definite",
+                ErrorKind::io);
   f.beta0 = number(j, "beta0");
   f.mean_x = json_vector(j, "mean_x", n);
   f.var_x = json_vector(j, "var_x", n);

@@ -92,6 +92,28 @@ TEST(LwprPlugin, BadModelFilesAreClearErrors) {
   mimic::test::expect_bad_model_files_rejected("lwpr", "");
 }
 
+// Issue 14: a receptive field whose distance metric is not positive definite loaded without
+// complaint (its weights then grow without bound away from the centre). Refused, in a file whose
+// checksum is right.
+TEST(LwprPlugin, AModelWhoseMetricIsNotPositiveDefiniteIsRefused) {
+  auto fitted = mimic::test::make_encoder("lwpr", "");
+  fitted.fit(mimic::test::vite(2));
+  auto file = nlohmann::json::parse(fitted.save());
+  auto& D = file["model"]["lwpr"]["outputs"][0]["fields"][0]["D"];
+  ASSERT_TRUE(D.is_array()) << file["model"]["lwpr"].dump().substr(0, 300);
+  D[0][0] = -D[0][0].get<double>();
+  file["checksum"] = mimic::sdk::model_checksum(file["model"]);
+  auto loaded = mimic::test::make_encoder("lwpr", "");
+  try {
+    loaded.load(file.dump());
+    FAIL() << "a metric that is not positive definite was loaded";
+  } catch (const mimic::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("distance metric D is not symmetric positive definite"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(LwprPlugin, BadConfigurationsAreClearErrors) {
   using mimic::test::creation_error;
   EXPECT_NE(creation_error("lwpr", "w_gen = 1.5").find("w_gen"), std::string::npos);

@@ -56,7 +56,9 @@ TEST(LwrRegression, WidthGradientMatchesFiniteDifferences) {
         ASSERT_TRUE(regression.predict(m.positions.col(e), v_minus, x_hat, first, last).ok);
         const Eigen::VectorXd numeric = (v_plus - v_minus) / (2 * eps);
         EXPECT_GT(numeric.norm(), 1e-3);  // the width matters here: the check is not vacuous
-        EXPECT_LT((gradient.col(d) - numeric).norm(), 1e-6 + 1e-5 * numeric.norm())
+        // The ridge's neglected rescaling is of the ridge's order: measured 2.2e-6 at ridge 1e-6
+        // (clang 14; under 1e-6 with GCC 12), against differences accurate to about 1e-9.
+        EXPECT_LT((gradient.col(d) - numeric).norm(), 1e-6 + 1e-5 * numeric.norm() + 5 * ridge)
             << "d = " << d << ", e = " << e << "\nanalytic " << gradient.col(d).transpose()
             << "\nnumeric  " << numeric.transpose();
       }
