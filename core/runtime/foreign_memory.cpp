@@ -20,8 +20,10 @@ Copy copy_own_memory(const void* p, void* out, std::size_t n) {
   iovec remote{const_cast<void*>(p), n};
   const ssize_t got = ::process_vm_readv(::getpid(), &local, 1, &remote, 1, 0);
   if (got == static_cast<ssize_t>(n)) return Copy::done;
-  if (got >= 0 || errno == EFAULT) return Copy::fault;  // short: the range ends in a hole
-  return Copy::unsupported;                             // ENOSYS, EPERM: seccomp
+  // The kernel or a seccomp filter refusing the call itself; anything else (EFAULT, a short
+  // read where the range runs into a hole) is memory that cannot be read.
+  if (got < 0 && (errno == ENOSYS || errno == EPERM)) return Copy::unsupported;
+  return Copy::fault;
 }
 
 std::size_t page_size() {

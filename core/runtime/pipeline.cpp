@@ -89,7 +89,14 @@ void apply_override(toml::table& doc, std::string_view assignment) {
   } catch (const toml::parse_error&) {
     std::ostringstream quoted;
     quoted << toml::value<std::string>(value);
-    parsed = toml::parse("v = " + quoted.str(), "--set " + path);
+    try {
+      parsed = toml::parse("v = " + quoted.str(), "--set " + path);
+    } catch (const toml::parse_error& e) {
+      // Found by fuzz_pipeline: toml++ writes a value with a line end as a multi-line literal
+      // string, which three quotes in it end early.
+      throw Error("--set " + shown + ": the value is neither TOML nor a string toml++ can quote (" +
+                  std::string(e.description()) + ")");
+    }
   }
   // Walk/create the tables of "a.b.c".
   toml::table* t = &doc;

@@ -201,6 +201,12 @@ const ParamTable<ReproductionSettings>& reproduction_table() {
         .doc(
             "Start velocity for demonstration starts: the demonstration's own, or zero "
             "(explicit starts are at rest)");
+    t.choice("at_robot_limit", &S::stop_at_robot_limit, "clamp", {{"clamp", false}, {"stop", true}})
+        .doc(
+            "A command beyond a joint's position, velocity or effort limit: \"clamp\" = the robot "
+            "holds the joint at the limit and the steps are counted (metrics.json), as a real "
+            "arm's controller does; \"stop\" = the attempt stops at the first such step, named "
+            "(robots that count their clamps)");
     return t;
   }();
   return t;

@@ -61,6 +61,7 @@ struct ReproductionSettings {
   std::string starts_where;
   std::vector<StartPoint> extra_starts;
   bool start_velocity_from_demos{};  ///< start_velocity = "demos"
+  bool stop_at_robot_limit{};        ///< at_robot_limit = "stop"
 };
 
 struct PerturbationSettings {

@@ -18,6 +18,12 @@ constexpr uint32_t kEncoderApiSize20 = offsetof(mimic_encoder_api, info) + sizeo
 constexpr uint32_t kControllerApiSize20 = offsetof(mimic_controller_api, step) + sizeof(void*);
 constexpr uint32_t kRobotApiSize20 = offsetof(mimic_robot_api, apply) + sizeof(void*);
 
+// The handles (handles.cpp) bind a whole api table of this host's size: a table of a later
+// minor that grew would need them to honour its struct_size first.
+static_assert(sizeof(mimic_encoder_api) == kEncoderApiSize20);
+static_assert(sizeof(mimic_controller_api) == kControllerApiSize20);
+static_assert(sizeof(mimic_robot_api) == kRobotApiSize20);
+
 // The longest strings a descriptor may hold (bytes, without the NUL).
 constexpr std::size_t kMaxIdLength = 64;
 constexpr std::size_t kMaxVersionLength = 64;

@@ -95,6 +95,7 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& search_path,
     }
     std::sort(files.begin(), files.end());
     files_.insert(files_.end(), files.begin(), files.end());
+    folder_.resize(files_.size(), static_cast<std::size_t>(&dir - search_path_.data()));
   }
   is_open_.assign(files_.size(), false);
 }
@@ -104,7 +105,7 @@ void PluginRegistry::open_files(Wanted wanted) const {
   std::vector<std::size_t> picked;
   std::vector<fs::path> files;
   for (std::size_t k = 0; k < files_.size(); ++k)
-    if (!is_open_[k] && wanted(files_[k].filename().string())) {
+    if (!is_open_[k] && wanted(k)) {
       picked.push_back(k);
       files.push_back(files_[k]);
     }
@@ -133,7 +134,7 @@ void PluginRegistry::open_files(Wanted wanted) const {
 }
 
 void PluginRegistry::open_all() const {
-  open_files([](const std::string&) { return true; });
+  open_files([](std::size_t) { return true; });
 }
 
 void PluginRegistry::add(std::shared_ptr<const Plugin> plugin, std::size_t file) const {
@@ -144,8 +145,9 @@ void PluginRegistry::add(std::shared_ptr<const Plugin> plugin, std::size_t file)
     found_.push_back({std::move(plugin), file});
     return;
   }
-  // The one found earlier on the search path comes first, whichever was opened first.
-  const bool new_is_earlier = file < same->file;
+  // The one of the earlier folder comes first, whichever was opened first; within one folder,
+  // the one opened first stays (it may have been handed out).
+  const bool new_is_earlier = folder_[file] < folder_[same->file];
   const Plugin& earlier = new_is_earlier ? *plugin : *same->plugin;
   const Plugin& later = new_is_earlier ? *same->plugin : *plugin;
   const auto keep_earlier = [&] {
@@ -208,10 +210,16 @@ std::shared_ptr<const Plugin> PluginRegistry::find(mimic_kind kind,
   // Its own file first, then the files of its kind, then the rest (plugin_registry.hpp).
   const std::string kind_prefix = "mimic_" + kind_name(kind) + "_";
   const std::string own_file = kind_prefix + wanted + ".so";
-  open_files([&](const std::string& name) { return name == own_file; });
+  const auto name_of = [&](std::size_t k) { return files_[k].filename().string(); };
+  open_files([&](std::size_t k) { return name_of(k) == own_file; });
   if (!lookup(kind, wanted))
-    open_files([&](const std::string& name) { return name.rfind(kind_prefix, 0) == 0; });
+    open_files([&](std::size_t k) { return name_of(k).rfind(kind_prefix, 0) == 0; });
   if (!lookup(kind, wanted)) open_all();
+  // A plugin of the same kind and id in an earlier folder, under any file name, precedes it.
+  if (const Found* f = lookup(kind, wanted)) {
+    const std::size_t folder = folder_[f->file];
+    open_files([&](std::size_t k) { return folder_[k] < folder; });
+  }
   for (std::size_t c = 0; c < conflicting_.size(); ++c)
     if (conflicting_[c].first == kind && conflicting_[c].second == wanted)
       throw Error(conflict_messages_[c]);

@@ -16,12 +16,15 @@
 // every file (`mimic plugins` lists them all); failures(), warnings() and conflicts() tell of
 // the files opened so far.
 //
-// A plugin with the kind and id of one found earlier on the search path: from an identical file
-// (an installed copy of the build tree's), it is ignored; from a different file, the id is a
-// conflict that find() refuses to resolve, naming both files, unless
-// PluginLoadOptions::first_plugin_wins (then the earlier one wins, with a warning). Conflicts
-// are seen among the files opened: a copy with the plugin's own file name anywhere on the
-// path, always; a differently named file holding the same id, once every file is opened.
+// Once find() has found a plugin in a folder, it also opens every file of the folders before
+// that one, so that a plugin earlier on the search path always takes precedence, whatever its
+// file's name. A plugin with the kind and id of one found in an earlier folder: from an
+// identical file (an installed copy of the build tree's), it is ignored; from a different file,
+// the id is a conflict that find() refuses to resolve, naming both files, unless
+// PluginLoadOptions::first_plugin_wins (then the earlier one wins, with a warning). A copy in a
+// later folder, or another file of the same folder, is seen when it is opened: a copy under
+// the plugin's own file name always; another file holding the same id once every file is opened
+// (a plugin already handed out is then kept, and the conflict reported in conflicts()).
 #pragma once
 
 #include <filesystem>
@@ -72,9 +75,9 @@ class PluginRegistry {
  private:
   struct Found {
     std::shared_ptr<const Plugin> plugin;
-    std::size_t file;  ///< index in files_: its place on the search path
+    std::size_t file;  ///< index in files_
   };
-  /// Opens the files not opened yet whose name `wanted` accepts (one probe for all of them).
+  /// Opens the files not opened yet that `wanted(index in files_)` accepts (one probe for all).
   template <class Wanted>
   void open_files(Wanted wanted) const;
   void open_all() const;
@@ -84,6 +87,7 @@ class PluginRegistry {
   std::vector<std::filesystem::path> search_path_;
   PluginLoadOptions options_;
   std::vector<std::filesystem::path> files_;  ///< every candidate, in search order
+  std::vector<std::size_t> folder_;           ///< each file's folder, its index in search_path_
   // What opening the files found; filled as find() and the accessors need (the registry is
   // const to its users and opens lazily: not for use from several threads at once).
   mutable std::vector<bool> is_open_;

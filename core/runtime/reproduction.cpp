@@ -141,6 +141,12 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     const int dof = kinematics ? kinematics->num_joints(robot_self) : 0;
     Eigen::VectorXd q(std::max(dof, 1));
     if (dof > 0) out.joints.setConstant(dof, T, kNaN);
+    // at_robot_limit = "stop": the robot's clamp counts, read after every step.
+    const ClampCountsFn count_clamps =
+        o.stop_at_robot_limit && dof > 0 ? clamp_counter(robot) : nullptr;
+    JointClamps held;
+    for (auto* c : {&held.position, &held.velocity, &held.effort})
+      c->assign(count_clamps ? static_cast<std::size_t>(dof) : 0, 0);
 
     // A plugin's failed call or a value that is not finite stops this attempt only: what it
     // did so far is kept, the reason recorded, and the next attempt runs (issue 14, item 5).
@@ -212,6 +218,23 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
       if (s != MIMIC_OK) {
         out.failure = step_failure(robot, "apply", err, a, k, s);
         break;
+      }
+      if (count_clamps) {
+        s = count_clamps(robot_self, held.position.data(), held.velocity.data(), held.effort.data(),
+                         dof, &err);
+        if (s != MIMIC_OK) {
+          out.failure = step_failure(robot, "clamp_counts", err, a, k, s);
+          break;
+        }
+        if (held.any()) {  // this step is whole: it is kept
+          out.failure = robot.plugin().describe() + ": at attempt " + std::to_string(a + 1) +
+                        ", step " + std::to_string(k) + ", " +
+                        (joints ? describe_clamps(held, *joints)
+                                : std::string("a joint was held at a limit")) +
+                        " (at_robot_limit = \"stop\")";
+          ++k;
+          break;
+        }
       }
     }
     if (!out.failure.empty()) {

@@ -36,6 +36,9 @@ struct ReproductionOptions {
   /// known (such a controller then refuses to reset).
   double duration = 0.0;
   double sample_interval = 0.0;
+  /// [reproduction] at_robot_limit = "stop": an attempt stops at the first step the robot held a
+  /// joint at a limit (robots that count their clamps; the others are never stopped for it).
+  bool stop_at_robot_limit = false;
 };
 
 /// The steps of one attempt that held each joint at a limit (mimic.robot.kinematics/1, ABI 2.1).

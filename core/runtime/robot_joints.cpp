@@ -94,19 +94,22 @@ bool JointClamps::any() const {
   return false;
 }
 
-std::optional<JointClamps> robot_clamps(const RobotHandle& robot) {
+ClampCountsFn clamp_counter(const RobotHandle& robot) {
   const mimic_robot_kinematics* k = table_of(robot);
-  if (k == nullptr || !covers(*k, offsetof(mimic_robot_kinematics, clamp_counts)) ||
-      k->clamp_counts == nullptr)
-    return std::nullopt;
+  if (k == nullptr || !covers(*k, offsetof(mimic_robot_kinematics, clamp_counts))) return nullptr;
+  return k->clamp_counts;
+}
+
+std::optional<JointClamps> robot_clamps(const RobotHandle& robot) {
+  const ClampCountsFn count = clamp_counter(robot);
+  if (count == nullptr) return std::nullopt;
   void* self = const_cast<void*>(robot.instance());
-  const int dof = k->num_joints(self);
+  const int dof = table_of(robot)->num_joints(self);
   JointClamps c;
   for (auto* v : {&c.position, &c.velocity, &c.effort}) v->assign(static_cast<std::size_t>(dof), 0);
   mimic_error err{};
-  robot.check(
-      k->clamp_counts(self, c.position.data(), c.velocity.data(), c.effort.data(), dof, &err), err,
-      "clamp_counts");
+  robot.check(count(self, c.position.data(), c.velocity.data(), c.effort.data(), dof, &err), err,
+              "clamp_counts");
   return c;
 }
 

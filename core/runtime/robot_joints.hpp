@@ -46,6 +46,12 @@ struct RobotJoints {
 /// naming the robot if the extension answers badly.
 std::optional<RobotJoints> robot_joints(const RobotHandle& robot);
 
+/// The robot's clamp_counts (mimic.robot.kinematics/1, ABI 2.1), or null when it does not count
+/// its clamps. Called with the instance (RobotHandle::instance()) and dof-sized arrays.
+using ClampCountsFn = mimic_status (*)(void* self, int64_t* position, int64_t* velocity,
+                                       int64_t* effort, int32_t dof, mimic_error* err);
+ClampCountsFn clamp_counter(const RobotHandle& robot);
+
 /// The clamps of the robot's current reproduction, or nothing when it does not count them.
 /// Throws mimic::Error naming the robot if it reports an error.
 std::optional<JointClamps> robot_clamps(const RobotHandle& robot);

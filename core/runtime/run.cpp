@@ -78,6 +78,7 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   ReproductionOptions o;
   const ReproductionSettings& r = p.reproduction;
   o.dt = r.dt ? *r.dt : median_sample_interval(demos);
+  o.stop_at_robot_limit = r.stop_at_robot_limit;
   if (r.steps) {
     o.steps = *r.steps;
   } else {

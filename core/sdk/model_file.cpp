@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
 
 #include "core/common/error.hpp"
 
@@ -77,6 +78,31 @@ void check_members(const nlohmann::json& given, const nlohmann::json& written,
 }
 
 }  // namespace
+
+int64_t json_integer(const nlohmann::json& j, const char* name, int64_t lo, int64_t hi) {
+  const auto fail = [&] {
+    return Error("model: \"" + std::string(name) + "\" must be an integer in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]",
+                 ErrorKind::io);
+  };
+  if (!j.is_object() || !j.contains(name)) throw fail();
+  const nlohmann::json& v = j[name];
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<uint64_t>();
+    if (u > static_cast<uint64_t>(hi)) throw fail();
+    return static_cast<int64_t>(u);
+  }
+  if (!v.is_number_integer()) throw fail();
+  const auto i = v.get<int64_t>();
+  if (i < lo || i > hi) throw fail();
+  return i;
+}
+
+int64_t json_integer_or(const nlohmann::json& j, const char* name, int64_t fallback, int64_t lo,
+                        int64_t hi) {
+  if (!j.is_object() || !j.contains(name)) return fallback;
+  return json_integer(j, name, lo, hi);
+}
 
 void check_no_unknown_members(const nlohmann::json& given, const nlohmann::json& written) {
   check_members(given, written, "");

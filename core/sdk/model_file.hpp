@@ -32,6 +32,18 @@ nlohmann::json read_model_file(std::string_view bytes, const std::string& format
 /// silently dropped. Objects are compared member by member, arrays element by element.
 void check_no_unknown_members(const nlohmann::json& given, const nlohmann::json& written);
 
+/// The integer member j[name], in [lo, hi]; throws mimic::Error (io) naming it otherwise: a
+/// float (converting a double out of an integer's range is undefined behaviour, found by
+/// fuzz_model_*), a string, or a value out of range (a large integer would wrap).
+int64_t json_integer(const nlohmann::json& j, const char* name, int64_t lo, int64_t hi);
+/// json_integer, or `fallback` when j is not an object holding `name`.
+int64_t json_integer_or(const nlohmann::json& j, const char* name, int64_t fallback, int64_t lo,
+                        int64_t hi);
+/// The largest dimension and component count a model file may declare: bounds far beyond any
+/// demonstration, which keep the sizes computed from them from overflowing.
+inline constexpr int64_t kMaxModelDim = 10000;
+inline constexpr int64_t kMaxModelComponents = 1000000;
+
 /// Reading helpers that throw mimic::Error naming the member.
 Eigen::VectorXd json_vector(const nlohmann::json& j, const char* name, Eigen::Index size = -1);
 Eigen::MatrixXd json_matrix(const nlohmann::json& j, const char* name, Eigen::Index rows = -1,

@@ -89,8 +89,9 @@ int main(int argc, char** argv) {
       ->add_option("id", describe_id, "Plugin id, or data / reproduction / perturbation / output")
       ->required();
   bool describe_schema = false;
-  describe->add_flag("--schema", describe_schema,
-                     "Print the parameter schema as the TOML document a plugin declares");
+  describe->add_flag(
+      "--schema", describe_schema,
+      "Print the parameter schema as a TOML document, in the form of a plugin's params_toml");
 
   std::string analyze_dir;
   CLI::App* analyze = app.add_subcommand(

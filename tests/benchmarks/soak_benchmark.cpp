@@ -103,6 +103,10 @@ void BM_Soak(benchmark::State& state) {
         worst_distance = std::max(worst_distance, (x - goal).norm());
       }
       allocations += counter.count();
+      // The state the last step left.
+      failed_steps += robot.read_state(buffer, err) != MIMIC_OK;
+      finite = finite && x.allFinite() && v.allFinite();
+      worst_distance = std::max(worst_distance, (x - goal).norm());
       // Measured between reproductions: reading /proc allocates.
       if (resident_after_warmup == 0.0 && k >= steps / 100)
         resident_after_warmup = resident_bytes();
@@ -111,7 +115,7 @@ void BM_Soak(benchmark::State& state) {
   }
   state.counters["steps"] = static_cast<double>(steps);
   state.counters["reproductions"] = static_cast<double>(episodes);
-  state.counters["ns_per_step"] = benchmark::Counter(
+  state.counters["time_per_step"] = benchmark::Counter(
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["resident_growth_KiB"] = resident_growth / 1024.0;
   state.counters["worst_distance_over_extent"] = worst_distance / extent;

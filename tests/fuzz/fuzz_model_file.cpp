@@ -39,15 +39,17 @@ void step_from_origin(mimic::EncoderHandle& e) {
   mimic_state now{sizeof(mimic_state), info.dim, x.data(), v.data(), 0.0};
   // The buffers as the host's reproduction loop gives them (core/runtime/reproduction.cpp).
   std::vector<double> target_x(info.dim), target_v(info.dim);
-  std::vector<double> weights(std::max(info.num_components, 1));
+  // At most 64 weights, as the host asks (ReproductionOptions::max_weights): K is the file's.
+  const int K = std::clamp(info.num_components, 0, 64);
+  std::vector<double> weights(std::max(K, 1));
   for (int k = 0; k < 20; ++k) {
     mimic_target target{};
     target.struct_size = sizeof target;
     target.dim = info.dim;
     target.position = target_x.data();
     target.velocity = target_v.data();
-    target.weights = info.num_components > 0 ? weights.data() : nullptr;
-    target.weights_capacity = info.num_components;
+    target.weights = K > 0 ? weights.data() : nullptr;
+    target.weights_capacity = K;
     mimic_error err{};
     if (e.step(now, 0.01, target, err) != MIMIC_OK) return;
     now.t += 0.01;

@@ -22,20 +22,27 @@ namespace mimic::fuzz {
 /// The scratch file (created once, private to this process, removed at exit) holding `data`.
 inline const std::filesystem::path& scratch_file(const uint8_t* data, std::size_t size,
                                                  const char* suffix) {
-  static const std::filesystem::path path = [suffix] {
-    std::string name = (std::filesystem::temp_directory_path() / "mimic-fuzz-XXXXXX").string();
-    name += suffix;
-    const int fd = ::mkstemps(name.data(), static_cast<int>(std::string(suffix).size()));
-    if (fd < 0) throw std::runtime_error("cannot create a scratch file");
-    ::close(fd);
-    std::atexit([] { std::filesystem::remove(path); });
-    return std::filesystem::path(name);
-  }();
-  FILE* f = std::fopen(path.c_str(), "wb");
+  struct Scratch {
+    std::filesystem::path path;
+    explicit Scratch(const char* suffix) {
+      std::string name = (std::filesystem::temp_directory_path() / "mimic-fuzz-XXXXXX").string();
+      name += suffix;
+      const int fd = ::mkstemps(name.data(), static_cast<int>(std::string(suffix).size()));
+      if (fd < 0) throw std::runtime_error("cannot create a scratch file");
+      ::close(fd);
+      path = name;
+    }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove(path, ec);
+    }
+  };
+  static const Scratch scratch(suffix);
+  FILE* f = std::fopen(scratch.path.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot write the scratch file");
   if (size) std::fwrite(data, 1, size, f);
   std::fclose(f);
-  return path;
+  return scratch.path;
 }
 
 /// The registry of the build tree's plugins, as the host scans it (probed once per process).

@@ -14,6 +14,7 @@
 #   timeout-* or oom-* and fail the script. WORK/summary.tsv: target, seconds, executions,
 #   corpus files.
 set -euo pipefail
+shopt -s nullglob
 fuzz_build=$(realpath "$1")
 host_build=$(realpath "$2")
 seconds=$3
@@ -29,7 +30,9 @@ rm -rf "$seeds"
 mkdir -p "$seeds"/{pipeline,param_schema,csv,mat,plugin_file,plugin_descriptor,robot_description}
 cp "$source_dir"/configs/pipelines/*.toml "$seeds/pipeline/"
 cp "$source_dir"/configs/robots/*.urdf "$seeds/robot_description/"
-for id in $("$mimic" -q plugins | awk '$1 ~ /^(encoder|controller|robot)$/ {print $2}' | sort -u); do
+plugin_ids=$("$mimic" -q plugins | awk '$1 ~ /^(encoder|controller|robot)$/ {print $2}' | sort -u)
+[ -n "$plugin_ids" ] || { echo "run.sh: $mimic lists no plugins"; exit 1; }
+for id in $plugin_ids; do
   "$mimic" -q describe "$id" --schema > "$seeds/param_schema/$id.toml"
 done
 for section in data reproduction perturbation output; do
@@ -47,21 +50,24 @@ done
 # The CSV files cut to their first rows: small seeds keep the fuzzer fast.
 head -n 40 "$runs/hmm/demos.csv" > "$seeds/csv/demos.csv"
 head -n 40 "$runs/hmm/reproductions.csv" > "$seeds/csv/reproductions.csv"
+# (None when ../shared/data is absent: the MAT target then starts from nothing.)
 for f in "$shared_data"/letters/*.mat "$shared_data"/lasa/*.mat; do
-  [ -f "$f" ] && echo "$(stat -c %s "$f") $f"
+  echo "$(stat -c %s "$f") $f"
 done | sort -n | head -n 2 | while read -r _ f; do cp "$f" "$seeds/mat/"; done
 cp "$host_build/tests/fixtures/mimic_controller_missing_function.so" "$seeds/plugin_file/" 2>/dev/null ||
   cp "$host_build"/lib/mimic/plugins/mimic_controller_velocity.so "$seeds/plugin_file/"
-printf 'x' > "$seeds/plugin_descriptor/empty"
+printf 'x' > "$seeds/plugin_descriptor/one_byte"
 
 # ---- runs ----
 run_one() {
   local target=$1 name=${1#fuzz_}
   local dir="$work/$target"
   mkdir -p "$dir/corpus"
+  rm -f "$dir/summary.tsv"
   local start=$SECONDS
   # A leak inside urdfdom on a failed parse is upstream's (lsan.supp says which).
   export LSAN_OPTIONS="suppressions=$source_dir/tests/fuzz/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1"
   # -timeout: one input; -rss_limit_mb: the whole process; stdout closed (loggers), stderr kept.
   if ! (cd "$dir" && "$fuzz_build/fuzz/$target" "$dir/corpus" "$seeds/$name" \
           -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -close_fd_mask=1 \
@@ -91,6 +97,6 @@ for target in "${targets[@]}"; do
 done
 for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
 printf 'target\tseconds\texecutions\tcorpus\n' > "$work/summary.tsv"
-cat "$work"/fuzz_*/summary.tsv >> "$work/summary.tsv" 2>/dev/null || true
-column -t "$work/summary.tsv"
+for f in "$work"/fuzz_*/summary.tsv; do cat "$f" >> "$work/summary.tsv"; done
+awk -F'\t' '{printf "%-24s %8s %12s %8s\n", $1, $2, $3, $4}' "$work/summary.tsv"
 exit $failed

@@ -114,6 +114,49 @@ TEST(MimicRun, AStartOutOfReachNamesTheAttempt) {
   fs::remove_all(out);
 }
 
+// Issue 14: a command beyond a joint's limit is clamped by the robot and counted (the default,
+// as a real arm's controller does), or, with at_robot_limit = "stop", stops that attempt at the
+// first such step, naming the joint; the other attempts run and the run exits with 3. A strong
+// perturbation (σ = 50 on iCub in joint space) pushes joints to their velocity limits.
+TEST(MimicRun, AtRobotLimitStopStopsTheAttemptThatReachedALimit) {
+  const std::string pipeline =
+      (fs::path(MIMIC_SOURCE_DIR) / "configs/pipelines/icub_joint.toml").string();
+  const fs::path clamp = scratch("icub_limit_clamp"), stop = scratch("icub_limit_stop");
+  const std::string common = " --set perturbation.sigma=50 --set output.plots=false";
+  const Result clamped = host("run -q " + pipeline + " --out " + clamp.string() + common);
+  ASSERT_EQ(clamped.code, 0) << clamped.output;
+  const auto m = nlohmann::json::parse(slurp(clamp / "metrics.json"));
+  int64_t clamped_steps = 0;
+  for (const auto& a : m["attempts"]) clamped_steps += a["clamps"]["velocity"].get<int64_t>();
+  ASSERT_GT(clamped_steps, 0) << "the perturbation no longer reaches a limit: the test is vacuous";
+
+  const Result stopped = host("run -q " + pipeline + " --out " + stop.string() + common +
+                              " --set reproduction.at_robot_limit=stop");
+  EXPECT_EQ(stopped.code, 3) << stopped.output;
+  const auto s = nlohmann::json::parse(slurp(stop / "metrics.json"));
+  ASSERT_EQ(s["attempts"].size(), m["attempts"].size());
+  for (std::size_t a = 0; a < s["attempts"].size(); ++a) {
+    SCOPED_TRACE(a);
+    const auto& at = s["attempts"][a];
+    if (m["attempts"][a]["clamps"]["velocity"].get<int64_t>() == 0) {
+      EXPECT_EQ(at["status"], "completed");
+      continue;
+    }
+    EXPECT_EQ(at["status"], "stopped");
+    const std::string error = at["error"].get<std::string>();
+    EXPECT_NE(error.find("held at its velocity limit in 1 step (at_robot_limit = \"stop\")"),
+              std::string::npos)
+        << error;
+    // Stopped at the step the limit was reached, that step kept.
+    EXPECT_LT(at["steps"].get<int64_t>(), m["attempts"][a]["steps"].get<int64_t>());
+    EXPECT_NE(error.find(", step " + std::to_string(at["steps"].get<int64_t>() - 1) + ", "),
+              std::string::npos)
+        << error;
+  }
+  fs::remove_all(clamp);
+  fs::remove_all(stop);
+}
+
 // `mimic describe <robot>` lists the joints with their limits and the frames (issue 12).
 TEST(MimicRun, DescribeARobotListsItsJointsLimitsAndFrames) {
   const Result r = host("describe wam");

@@ -1,6 +1,7 @@
 #include "dmp_model.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/common/error.hpp"
 #include "core/sdk/model_file.hpp"
@@ -28,11 +29,8 @@ nlohmann::json model_to_json(const DmpModel& m) {
 
 DmpModel model_from_json(const nlohmann::json& j) {
   DmpModel m;
-  for (const char* key : {"dim", "num_basis"})
-    if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<int>() < 1)
-      throw Error(std::string("model: \"") + key + "\" must be an integer >= 1", ErrorKind::io);
-  m.dim = j["dim"].get<int>();
-  const int K = j["num_basis"].get<int>();
+  m.dim = static_cast<int>(sdk::json_integer(j, "dim", 1, sdk::kMaxModelDim));
+  const int K = static_cast<int>(sdk::json_integer(j, "num_basis", 1, sdk::kMaxModelComponents));
   auto positive = [&](const char* key) {
     if (!j.contains(key) || !j[key].is_number() || !(j[key].get<double>() > 0) ||
         !std::isfinite(j[key].get<double>()))
@@ -57,8 +55,10 @@ DmpModel model_from_json(const nlohmann::json& j) {
   m.centers = sdk::json_matrix(j, "centers", K, m.dim).transpose();
   if (j.contains("fit")) {
     m.residual_rms = j["fit"].value("residual_rms", 0.0);
-    m.solver_iterations = j["fit"].value("solver_iterations", 0);
-    m.num_samples = j["fit"].value("num_samples", int64_t{0});
+    m.solver_iterations = static_cast<int>(
+        sdk::json_integer_or(j["fit"], "solver_iterations", 0, 0, std::numeric_limits<int>::max()));
+    m.num_samples =
+        sdk::json_integer_or(j["fit"], "num_samples", 0, 0, std::numeric_limits<int64_t>::max());
   }
   return m;
 }

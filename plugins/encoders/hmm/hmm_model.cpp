@@ -1,6 +1,7 @@
 #include "hmm_model.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/common/error.hpp"
 #include "core/math/gaussian.hpp"
@@ -44,13 +45,8 @@ nlohmann::json model_to_json(const HmmModel& m) {
 
 HmmModel model_from_json(const nlohmann::json& j) {
   HmmModel m;
-  if (!j.contains("dim") || !j["dim"].is_number_integer() || j["dim"].get<int>() < 1)
-    throw Error("model: \"dim\" must be an integer >= 1", ErrorKind::io);
-  if (!j.contains("num_states") || !j["num_states"].is_number_integer() ||
-      j["num_states"].get<int>() < 1)
-    throw Error("model: \"num_states\" must be an integer >= 1", ErrorKind::io);
-  m.dim = j["dim"].get<int>();
-  const int K = j["num_states"].get<int>();
+  m.dim = static_cast<int>(sdk::json_integer(j, "dim", 1, sdk::kMaxModelDim));
+  const int K = static_cast<int>(sdk::json_integer(j, "num_states", 1, sdk::kMaxModelComponents));
   const int d = 2 * m.dim;
   m.hmm.prior = json_vector(j, "prior", K);
   m.hmm.transition = json_matrix(j, "transition", K, K);
@@ -72,14 +68,19 @@ HmmModel model_from_json(const nlohmann::json& j) {
   m.demos_min_closest = j["workspace"]["demos_min_closest"].get<double>();
   m.demos_min_mixture = j["workspace"]["demos_min_mixture"].get<double>();
   if (j.contains("fit")) {
-    m.iterations = j["fit"].value("iterations", 0);
+    m.iterations = static_cast<int>(
+        sdk::json_integer_or(j["fit"], "iterations", 0, 0, std::numeric_limits<int>::max()));
     m.log_likelihood = j["fit"].value("log_likelihood", 0.0);
-    m.num_samples = j["fit"].value("num_samples", int64_t{0});
+    m.num_samples =
+        sdk::json_integer_or(j["fit"], "num_samples", 0, 0, std::numeric_limits<int64_t>::max());
   }
   if (j.contains("bic") && j["bic"].is_array())
     for (const auto& b : j["bic"])
-      m.bic.push_back({b.value("num_states", 0), b.value("bic", 0.0),
-                       b.value("log_likelihood", 0.0), b.value("iterations", 0)});
+      m.bic.push_back(
+          {static_cast<int>(sdk::json_integer_or(b, "num_states", 0, 0, sdk::kMaxModelComponents)),
+           b.value("bic", 0.0), b.value("log_likelihood", 0.0),
+           static_cast<int>(
+               sdk::json_integer_or(b, "iterations", 0, 0, std::numeric_limits<int>::max()))});
   m.bic_at_range_top = j.value("bic_at_range_top", false);
   if (!j.contains("end") || !j["end"].is_object())
     throw Error("model: no \"end\" object (the goal and the states' end occupancy)", ErrorKind::io);

@@ -1,6 +1,7 @@
 #include "lwpr_model.hpp"
 
 #include <Eigen/Cholesky>
+#include <limits>
 
 #include "core/common/error.hpp"
 #include "core/sdk/model_file.hpp"
@@ -128,8 +129,8 @@ math::LwprOptions options_from_json(const nlohmann::json& j, int n_in, int n_out
                          {"update_cutoff", &o.update_cutoff},
                          {"predict_cutoff", &o.predict_cutoff}})
     *v = number(j, name);
-  o.init_n_reg = static_cast<int>(number(j, "init_n_reg"));
-  o.max_n_reg = static_cast<int>(number(j, "max_n_reg"));
+  o.init_n_reg = static_cast<int>(sdk::json_integer(j, "init_n_reg", 1, sdk::kMaxModelDim));
+  o.max_n_reg = static_cast<int>(sdk::json_integer(j, "max_n_reg", 1, sdk::kMaxModelDim));
   for (auto [name, b] :
        {std::pair{"diag_only", &o.diag_only}, {"update_D", &o.update_D}, {"meta", &o.meta}}) {
     if (!j.contains(name) || !j[name].is_boolean())
@@ -138,7 +139,11 @@ math::LwprOptions options_from_json(const nlohmann::json& j, int n_in, int n_out
   }
   o.norm_in = json_vector(j, "norm_in", n_in);
   o.norm_out = json_vector(j, "norm_out", n_out);
-  o.seed = static_cast<uint64_t>(number(j, "seed"));
+  // The seed is any 64-bit unsigned integer (a cast of a double beyond it is undefined).
+  if (!j.contains("seed") || !(j["seed"].is_number_unsigned() ||
+                               (j["seed"].is_number_integer() && j["seed"].get<int64_t>() >= 0)))
+    throw Error("model: lwpr option \"seed\" must be an unsigned integer", ErrorKind::io);
+  o.seed = j["seed"].get<uint64_t>();
   return o;
 }
 
@@ -166,12 +171,11 @@ nlohmann::json model_to_json(const LwprModel& m) {
 
 LwprModel model_from_json(const nlohmann::json& j) {
   LwprModel m;
-  if (!j.contains("dim") || !j["dim"].is_number_integer() || j["dim"].get<int>() < 1)
-    throw Error("model: \"dim\" must be an integer >= 1", ErrorKind::io);
-  m.dim = j["dim"].get<int>();
+  m.dim = static_cast<int>(sdk::json_integer(j, "dim", 1, sdk::kMaxModelDim));
   m.workspace = sdk::json_box(j, "workspace", m.dim);
   m.log_likelihood_min = number(j, "log_likelihood_min");
-  m.num_receptive_fields = static_cast<int>(number(j, "num_receptive_fields"));
+  m.num_receptive_fields =
+      static_cast<int>(sdk::json_integer(j, "num_receptive_fields", 0, sdk::kMaxModelComponents));
   if (j.contains("fit")) {
     m.w_gen = j["fit"].value("w_gen", 0.0);
     if (j["fit"].contains("nmse"))
@@ -182,7 +186,7 @@ LwprModel model_from_json(const nlohmann::json& j) {
   const auto& l = j["lwpr"];
   m.lwpr.n_in = m.dim;
   m.lwpr.n_out = m.dim;
-  m.lwpr.n_updates = static_cast<int64_t>(number(l, "n_updates"));
+  m.lwpr.n_updates = sdk::json_integer(l, "n_updates", 0, std::numeric_limits<int64_t>::max());
   if (!l.contains("options")) throw Error("model: no lwpr \"options\"", ErrorKind::io);
   m.lwpr.options = options_from_json(l["options"], m.dim, m.dim);
   if (!l.contains("outputs") || !l["outputs"].is_array() ||
@@ -190,7 +194,8 @@ LwprModel model_from_json(const nlohmann::json& j) {
     throw Error("model: lwpr \"outputs\" must hold one sub-model per dimension", ErrorKind::io);
   for (const auto& sub : l["outputs"]) {
     math::LwprSubModel s;
-    s.n_pruned = static_cast<int>(number(sub, "n_pruned"));
+    s.n_pruned =
+        static_cast<int>(sdk::json_integer(sub, "n_pruned", 0, std::numeric_limits<int>::max()));
     if (!sub.contains("fields") || !sub["fields"].is_array())
       throw Error("model: a sub-model has no \"fields\"", ErrorKind::io);
     for (const auto& f : sub["fields"]) s.fields.push_back(field_from_json(f, m.dim));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/common/error.hpp"
@@ -39,11 +40,9 @@ nlohmann::json model_to_json(const LwrModel& m) {
 
 LwrModel model_from_json(const nlohmann::json& j) {
   LwrModel m;
-  for (const char* key : {"dim", "num_samples"})
-    if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<int>() < 1)
-      throw Error(std::string("model: \"") + key + "\" must be an integer >= 1", ErrorKind::io);
-  m.dim = j["dim"].get<int>();
-  const int N = j["num_samples"].get<int>();
+  m.dim = static_cast<int>(sdk::json_integer(j, "dim", 1, sdk::kMaxModelDim));
+  const int N =
+      static_cast<int>(sdk::json_integer(j, "num_samples", 1, std::numeric_limits<int>::max()));
   m.positions = sdk::json_matrix(j, "positions", N, m.dim).transpose();
   m.velocities = sdk::json_matrix(j, "velocities", N, m.dim).transpose();
   m.bandwidth = sdk::json_vector(j, "bandwidth", m.dim);
@@ -53,9 +52,9 @@ LwrModel model_from_json(const nlohmann::json& j) {
     throw Error("model: \"demo_first\" must list each demonstration's first sample and N",
                 ErrorKind::io);
   for (const auto& f : j["demo_first"]) {
-    if (!f.is_number_integer())
-      throw Error("model: \"demo_first\" must hold integers", ErrorKind::io);
-    m.demo_first.push_back(f.get<int>());
+    if (!f.is_number_integer() || f.get<int64_t>() < 0 || f.get<int64_t>() > N)
+      throw Error("model: \"demo_first\" must hold integers in [0, num_samples]", ErrorKind::io);
+    m.demo_first.push_back(static_cast<int>(f.get<int64_t>()));
   }
   if (m.demo_first.front() != 0 || m.demo_first.back() != N ||
       !std::is_sorted(m.demo_first.begin(), m.demo_first.end()))
@@ -70,7 +69,8 @@ LwrModel model_from_json(const nlohmann::json& j) {
     m.fit.cross_validation = f.value("cross_validation", "");
     m.fit.initial_error = f.value("initial_error", 0.0);
     m.fit.final_error = f.value("final_error", 0.0);
-    m.fit.iterations = f.value("iterations", 0);
+    m.fit.iterations = static_cast<int>(
+        sdk::json_integer_or(f, "iterations", 0, 0, std::numeric_limits<int>::max()));
   }
   return m;
 }

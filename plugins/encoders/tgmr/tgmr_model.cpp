@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/common/error.hpp"
@@ -69,11 +70,8 @@ nlohmann::json model_to_json(const TgmrModel& m) {
 
 TgmrModel model_from_json(const nlohmann::json& j) {
   TgmrModel m;
-  for (const char* key : {"dim", "num_states"})
-    if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<int>() < 1)
-      throw Error(std::string("model: \"") + key + "\" must be an integer >= 1", ErrorKind::io);
-  m.dim = j["dim"].get<int>();
-  const int K = j["num_states"].get<int>();
+  m.dim = static_cast<int>(sdk::json_integer(j, "dim", 1, sdk::kMaxModelDim));
+  const int K = static_cast<int>(sdk::json_integer(j, "num_states", 1, sdk::kMaxModelComponents));
   m.gmm.priors = json_vector(j, "priors", K);
   if (!(m.gmm.priors.array() >= 0).all() || std::abs(m.gmm.priors.sum() - 1.0) > 1e-6)
     throw Error("model: \"priors\" must be a probability vector", ErrorKind::io);
@@ -83,11 +81,16 @@ TgmrModel model_from_json(const nlohmann::json& j) {
   m.duration = j["duration"].get<double>();
   m.goal = json_vector(j, "goal", m.dim);
   m.workspace = sdk::json_box(j, "workspace", m.dim);
-  if (j.contains("alignment")) m.reference = j["alignment"].value("reference_demo", 1) - 1;
+  if (j.contains("alignment"))
+    m.reference = static_cast<int>(sdk::json_integer_or(j["alignment"], "reference_demo", 1, 1,
+                                                        std::numeric_limits<int>::max())) -
+                  1;
   if (j.contains("fit")) {
-    m.iterations = j["fit"].value("iterations", 0);
+    m.iterations = static_cast<int>(
+        sdk::json_integer_or(j["fit"], "iterations", 0, 0, std::numeric_limits<int>::max()));
     m.log_likelihood = j["fit"].value("log_likelihood", 0.0);
-    m.num_samples = j["fit"].value("num_samples", int64_t{0});
+    m.num_samples =
+        sdk::json_integer_or(j["fit"], "num_samples", 0, 0, std::numeric_limits<int64_t>::max());
   }
   return m;
 }

@@ -547,3 +547,24 @@ TEST(Loader, FindingAPluginOpensOnlyTheLibrariesItNeeds) {
   ::unsetenv("MIMIC_FIXTURE_MARK");
   fs::remove_all(dir);
 }
+
+// Lazy opening keeps the search order's precedence: a plugin in an earlier folder takes
+// precedence over one under its own file name in a later folder, whatever its file is named.
+TEST(Loader, APluginInAnEarlierFolderPrecedesOneUnderItsOwnFileNameLater) {
+  const fs::path early = mimic::test::fresh_folder("mimic_precedence_early");
+  const fs::path late = mimic::test::fresh_folder("mimic_precedence_late");
+  const fs::path velocity = fs::path(MIMIC_BUILD_PLUGIN_DIR) / "mimic_controller_velocity.so";
+  fs::copy_file(velocity, early / "mimic_controller_bundle.so");
+  fs::copy_file(velocity, late / "mimic_controller_velocity.so");
+  std::ofstream(late / "mimic_controller_velocity.so", std::ios::binary | std::ios::app) << "x";
+  const mimic::PluginRegistry registry({early, late});
+  const std::string message = error_of([&] { registry.find(MIMIC_KIND_CONTROLLER, "velocity"); });
+  EXPECT_NE(message.find("is provided by two different files"), std::string::npos) << message;
+  mimic::PluginLoadOptions first;
+  first.first_plugin_wins = true;
+  const mimic::PluginRegistry wins({early, late}, first);
+  EXPECT_EQ(wins.find(MIMIC_KIND_CONTROLLER, "velocity")->path,
+            early / "mimic_controller_bundle.so");
+  fs::remove_all(early);
+  fs::remove_all(late);
+}

@@ -250,3 +250,20 @@ TEST(Pipeline, ADeviceIsNotReadAsAPipeline) {
     EXPECT_NE(std::string(e.what()).find("/dev/zero: not a"), std::string::npos) << e.what();
   }
 }
+
+// Found by fuzz_pipeline: a --set value that is not TOML and that toml++ cannot write back as a
+// string either (a line end and three quotes: it writes a multi-line literal string, which the
+// quotes end early) let toml++'s exception out of the quoting fallback. Now one error naming
+// the key.
+TEST(Pipeline, ASetValueTomlCannotHoldIsAnErrorNamingTheKey) {
+  toml::table doc;
+  try {
+    mimic::apply_override(doc, "encoder.kp=x\n'''y");
+    FAIL() << "the value was accepted";
+  } catch (const mimic::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "--set encoder.kp: the value is neither TOML nor a string toml++ can quote"),
+              std::string::npos)
+        << e.what();
+  }
+}
