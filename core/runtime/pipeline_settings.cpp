@@ -206,7 +206,7 @@ const ParamTable<ReproductionSettings>& reproduction_table() {
             "A command beyond a joint's position, velocity or effort limit: \"clamp\" = the robot "
             "holds the joint at the limit and the steps are counted (metrics.json), as a real "
             "arm's controller does; \"stop\" = the attempt stops at the first such step, named "
-            "(robots that count their clamps)");
+            "(robots that count their clamps; the host reads the counts after every step)");
     return t;
   }();
   return t;

@@ -19,30 +19,58 @@
 namespace {
 
 // An error as one line of printable text (issue 14: a CR-only CSV was echoed whole with its raw
-// bytes): line ends and other control bytes are written as escapes (\r, \n, \x01), and a
-// message longer than 2000 bytes keeps its first and last 1000.
+// bytes): line ends, other control bytes and bytes that are not UTF-8 are written as escapes
+// (\r, \n, \x01, \xff); text in UTF-8 (κP, ẋ) stays. A message longer than 2000 bytes keeps
+// its first and last 1000 (cut between characters).
 std::string one_line(std::string_view message) {
   constexpr std::size_t kKeep = 1000;
   std::string out;
-  for (const char c : message) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
+  const auto escape = [&](unsigned char u) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", u);
+    out += hex;
+  };
+  for (std::size_t i = 0; i < message.size();) {
+    const auto u = static_cast<unsigned char>(message[i]);
+    if (u == '\n') {
       out += "\\n";
-    } else if (c == '\r') {
+    } else if (u == '\r') {
       out += "\\r";
-    } else if (c == '\t') {
+    } else if (u == '\t') {
       out += ' ';
     } else if (u < 0x20 || u == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", u);
-      out += hex;
+      escape(u);
+    } else if (u < 0x80) {
+      out += static_cast<char>(u);
     } else {
-      out += c;
+      // A UTF-8 sequence: its length from the lead byte, then continuation bytes 10xxxxxx;
+      // C1 controls (U+0080..U+009F, 0xc2 0x80..0x9f) are escaped like the C0 ones.
+      const std::size_t n = u >= 0xf0 && u <= 0xf4 ? 4 : u >= 0xe0 ? 3 : u >= 0xc2 ? 2 : 0;
+      bool valid = n > 0 && u < 0xf5 && i + n <= message.size();
+      for (std::size_t k = 1; valid && k < n; ++k)
+        valid = (static_cast<unsigned char>(message[i + k]) & 0xc0) == 0x80;
+      if (valid && u == 0xc2 && static_cast<unsigned char>(message[i + 1]) < 0xa0) valid = false;
+      if (!valid) {
+        escape(u);
+        ++i;
+        continue;
+      }
+      out.append(message.substr(i, n));
+      i += n;
+      continue;
     }
+    ++i;
   }
-  if (out.size() > 2 * kKeep)
-    out = out.substr(0, kKeep) + " [... " + std::to_string(out.size() - 2 * kKeep) +
-          " bytes ...] " + out.substr(out.size() - kKeep);
+  if (out.size() > 2 * kKeep) {
+    // Cut between characters: never inside a UTF-8 sequence (escapes are plain ASCII).
+    std::size_t head = kKeep, tail = out.size() - kKeep;
+    while (head > 0 && (static_cast<unsigned char>(out[head]) & 0xc0) == 0x80) --head;
+    while (tail < out.size() && (static_cast<unsigned char>(out[tail]) & 0xc0) == 0x80) ++tail;
+    std::string cut = out.substr(0, head);
+    cut.append(" [... ").append(std::to_string(tail - head)).append(" bytes ...] ");
+    cut.append(out, tail, std::string::npos);
+    out = std::move(cut);
+  }
   return out;
 }
 

@@ -14,11 +14,14 @@
 #include <filesystem>
 #include <string>
 
+#include "benchmark_checks.hpp"
 #include "core/data/vite.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
 
 namespace {
+
+using mimic::bench::expect;
 
 const mimic::PluginRegistry& registry() {
   static const mimic::PluginRegistry r({std::filesystem::path(MIMIC_BUILD_PLUGIN_DIR)});
@@ -31,17 +34,6 @@ mimic::DemoSet vite(int dims, int demos, uint64_t seed = 1) {
   o.demos = demos;
   o.seed = seed;
   return mimic::generate_vite(o);
-}
-
-/// How many benchmarks failed a check; main exits with 1 if any did.
-int g_failed_checks = 0;
-
-/// The benchmarks' assertion: unless `ok`, marks the benchmark as failed (Google Benchmark's
-/// error report) and makes the binary exit with 1, so a smoke run of a broken encoder fails.
-void expect(benchmark::State& state, bool ok, const std::string& what) {
-  if (ok) return;
-  ++g_failed_checks;
-  state.SkipWithError(what.c_str());
 }
 
 std::string hmm_config(int K, const std::string& extra = "") {
@@ -216,10 +208,5 @@ int main(int argc, char** argv) {
                                  BM_MethodLearning, m)
         ->Unit(benchmark::kMillisecond);
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  if (g_failed_checks > 0) std::fprintf(stderr, "%d benchmark check(s) failed\n", g_failed_checks);
-  return g_failed_checks > 0 ? 1 : 0;
+  return mimic::bench::run_benchmarks(argc, argv);
 }

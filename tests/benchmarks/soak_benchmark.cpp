@@ -20,22 +20,17 @@
 #include <string>
 
 #include "allocation_counter.hpp"
+#include "benchmark_checks.hpp"
 #include "core/data/vite.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
 
 namespace {
 
+using mimic::bench::expect;
+
 constexpr int kDim = 14;
 constexpr double kDt = 0.003;  // VITE's step (Sec. III-A)
-
-int g_failed_checks = 0;
-
-void expect(benchmark::State& state, bool ok, const std::string& what) {
-  if (ok) return;
-  ++g_failed_checks;
-  state.SkipWithError(what.c_str());
-}
 
 /// The resident set of this process (bytes), from /proc/self/statm.
 double resident_bytes() {
@@ -133,11 +128,4 @@ BENCHMARK(BM_Soak)->Arg(100000)->Arg(10000000)->Iterations(1)->Unit(benchmark::k
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  if (g_failed_checks > 0) std::fprintf(stderr, "%d benchmark check(s) failed\n", g_failed_checks);
-  return g_failed_checks > 0 ? 1 : 0;
-}
+int main(int argc, char** argv) { return mimic::bench::run_benchmarks(argc, argv); }

@@ -11,7 +11,7 @@ function(mimic_add_fuzzer name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${fuzz_dir} UNITY_BUILD OFF)
   target_link_libraries(${name} PRIVATE ${F_LIBRARIES} mimic_warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE MIMIC_BUILD_PLUGIN_DIR="${MIMIC_BUILD_PLUGIN_DIR}"
                                              ${F_DEFINITIONS})
   list(APPEND MIMIC_FUZZ_TARGETS ${name})

@@ -13,9 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "build_registry.hpp"
 #include "core/common/error.hpp"
-#include "core/runtime/plugin_probe.hpp"
-#include "core/runtime/plugin_registry.hpp"
 
 namespace mimic::fuzz {
 
@@ -45,15 +44,7 @@ inline const std::filesystem::path& scratch_file(const uint8_t* data, std::size_
   return scratch.path;
 }
 
-/// The registry of the build tree's plugins, as the host scans it (probed once per process).
-inline const PluginRegistry& build_registry() {
-  static const PluginRegistry registry = [] {
-    PluginLoadOptions options;
-    options.probe_cache = default_probe_cache();
-    return PluginRegistry({std::filesystem::path(MIMIC_BUILD_PLUGIN_DIR)}, options);
-  }();
-  return registry;
-}
+using test::build_registry;
 
 /// Runs f(), letting mimic::Error (a reader's refusal, the expected outcome of most inputs)
 /// pass silently.

@@ -146,6 +146,12 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   EXPECT_NE(cr.output.find("mimic: error: "), std::string::npos) << cr.output;
   EXPECT_NE(cr.output.find("cr.csv:1: bad header: column 3 is 'x1\\r1'"), std::string::npos)
       << cr.output;
+  // Bytes that are not UTF-8 and control bytes in a value are escapes in the message.
+  std::ofstream(dir / "bytes.csv", std::ios::binary) << "demo,t,x1\n1,0,\xff\x01\n";
+  std::ofstream(dir / "bytes.toml") << "[data]\nsource = \"csv\"\npath = \"bytes.csv\"\n";
+  const Result bytes = host("-q run " + (dir / "bytes.toml").string());
+  EXPECT_EQ(bytes.code, 1);
+  EXPECT_NE(bytes.output.find("'\\xff\\x01' is not a number"), std::string::npos) << bytes.output;
   // Issue 14: 10⁹ steps ended in a bare std::bad_alloc; the records' size is checked first.
   const Result huge =
       host("run --set reproduction.steps=1000000000 --out " + (dir / "huge").string());

@@ -8,23 +8,10 @@
 #include <filesystem>
 #include <string>
 
+#include "build_registry.hpp"
 #include "core/runtime/handles.hpp"
-#include "core/runtime/plugin_probe.hpp"
-#include "core/runtime/plugin_registry.hpp"
 
 namespace mimic::test {
-
-/// The registry of the build tree's plugins (scanned once per process), with the probe's cache
-/// as the host uses it: ctest runs every test in its own process, and probing every library in
-/// a child each time cost about 400 s of the sanitizer suite.
-inline const PluginRegistry& build_registry() {
-  static const PluginRegistry registry = [] {
-    PluginLoadOptions options;
-    options.probe_cache = default_probe_cache();
-    return PluginRegistry({std::filesystem::path(MIMIC_BUILD_PLUGIN_DIR)}, options);
-  }();
-  return registry;
-}
 
 inline std::shared_ptr<const Plugin> find_plugin(mimic_kind kind, const std::string& id) {
   return build_registry().find(kind, id);
