@@ -2,7 +2,8 @@
 // plugin's load over the C ABI as `mimic run` with [encoder] model does, then, when it loads,
 // described, saved and stepped from the origin. An input that is a JSON object with a "model"
 // gets its checksum recomputed first: a mutated file would otherwise never get past the
-// checksum to the reading of its members, which is what this target is after.
+// checksum to the reading of its members, which is what this target is after. A model that
+// loads must save as a file that loads again and saves the same.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -15,6 +16,13 @@
 namespace {
 
 mimic::EncoderHandle& encoder() {
+  static mimic::EncoderHandle handle(
+      mimic::fuzz::build_registry().find(MIMIC_KIND_ENCODER, MIMIC_FUZZ_ENCODER), "");
+  return handle;
+}
+
+/// A second instance, for the round trip of a model that loaded.
+mimic::EncoderHandle& reloaded() {
   static mimic::EncoderHandle handle(
       mimic::fuzz::build_registry().find(MIMIC_KIND_ENCODER, MIMIC_FUZZ_ENCODER), "");
   return handle;
@@ -64,7 +72,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     mimic::EncoderHandle& e = encoder();
     e.load(bytes);
     (void)e.inspect();
-    (void)e.save();
+    // A model that loaded is saved as a file that loads again and saves the same.
+    const std::string saved = e.save();
+    mimic::fuzz::require_no_error(
+        [&] {
+          reloaded().load(saved);
+          mimic::fuzz::require(reloaded().save() == saved, "a saved model reloads differently");
+        },
+        "a saved model does not load again");
     step_from_origin(e);
   });
   return 0;

@@ -1,5 +1,7 @@
 // Fuzz target: a plugin's parameter schema (its params_toml, read by `mimic describe` and by
-// every pipeline naming the plugin), then a configuration section checked against it.
+// every pipeline naming the plugin), then a configuration section checked against it. A schema
+// that parses must read back from its own TOML as the same schema (`mimic describe --schema`
+// prints it so).
 #include <toml++/toml.h>
 
 #include "core/params/param_schema.hpp"
@@ -15,7 +17,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
       nul == std::string_view::npos ? std::string_view() : input.substr(nul + 1);
   mimic::fuzz::expect_only_mimic_errors([&] {
     const auto schema = mimic::ParamSchema::parse(schema_text, "fuzz schema");
-    (void)schema.to_toml();
+    const std::string written = schema.to_toml();
+    mimic::fuzz::require_no_error(
+        [&] {
+          mimic::fuzz::require(
+              mimic::ParamSchema::parse(written, "fuzz schema, written").to_toml() == written,
+              "a schema read back from its TOML differs");
+        },
+        "a schema's own TOML does not parse");
     (void)schema.describe();
     mimic::check_toml_nesting(section_text, "fuzz section");
     toml::table section;

@@ -1,6 +1,7 @@
 // Fuzz target: a pipeline's text through the host's parser and validator (TOML syntax, nesting
 // depth, every host section against its table, the plugins' sections against their schemas),
-// and one `--set` assignment applied to it.
+// and one `--set` assignment applied to it. A pipeline that resolves must resolve again, to the
+// same text, from the resolved form the run folder keeps.
 #include "core/runtime/pipeline.hpp"
 #include "fuzz_support.hpp"
 
@@ -15,7 +16,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
       (void)mimic::apply_overrides(doc, {std::string(input.substr(nul + 1))});
     const mimic::Pipeline p = mimic::resolve_pipeline(doc, "fuzz.toml", "/nonexistent", "fuzz",
                                                       mimic::fuzz::build_registry());
-    (void)p.to_toml();
+    // The run folder keeps the resolved pipeline to be run again: it must resolve to itself.
+    const std::string resolved = p.to_toml();
+    mimic::fuzz::require_no_error(
+        [&] {
+          const mimic::Pipeline again = mimic::resolve_pipeline(
+              mimic::parse_pipeline_text(resolved, "resolved.toml"), "resolved.toml",
+              "/nonexistent", "fuzz", mimic::fuzz::build_registry());
+          mimic::fuzz::require(again.to_toml() == resolved,
+                               "a resolved pipeline resolves to another one");
+        },
+        "a resolved pipeline does not resolve again");
   });
   return 0;
 }

@@ -3,7 +3,8 @@
 // here: versions, sizes, the plugin count, each descriptor's kind, its strings (fuzzed text,
 // overlong, null, running into an unmapped page, or a wild address) and each pointer (valid,
 // null, a wild address, heap memory no loaded object holds). Whatever the input, the checks
-// must refuse it with a message or accept it, never follow a pointer they could not read.
+// must refuse it with a message or accept it, never follow a pointer they could not read; what
+// they accept comes through the valid factory, one plugin per descriptor, with well-formed ids.
 #include <fuzzer/FuzzedDataProvider.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -129,8 +130,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   }
   const mimic_library* factory =
       fuzzed_pointer(in, static_cast<const mimic_library*>(&library), fake);
-  mimic::fuzz::expect_only_mimic_errors(
-      [&] { (void)mimic::checked_plugins(factory, "fuzz.so", nullptr); });
+  std::vector<std::shared_ptr<const mimic::Plugin>> plugins;
+  if (mimic::fuzz::expect_only_mimic_errors(
+          [&] { plugins = mimic::checked_plugins(factory, "fuzz.so", nullptr); })) {
+    // Accepted: only through the valid factory, one plugin per descriptor, ids well formed.
+    mimic::fuzz::require(factory == &library, "a wild factory was accepted");
+    mimic::fuzz::require(plugins.size() == fake.count, "a plugin count the factory did not give");
+    for (const auto& p : plugins) {
+      mimic::fuzz::require(!p->id.empty() && p->id.size() <= 64, "an id of a bad length");
+      for (const char c : p->id)
+        mimic::fuzz::require((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_',
+                             "an id outside [a-z0-9_]");
+    }
+  }
   current = nullptr;
   return 0;
 }

@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -46,13 +48,36 @@ inline const std::filesystem::path& scratch_file(const uint8_t* data, std::size_
 
 using test::build_registry;
 
-/// Runs f(), letting mimic::Error (a reader's refusal, the expected outcome of most inputs)
-/// pass silently.
+/// A target's assertion: a property every input must keep. When it does not, `what` is printed
+/// and the process aborts, which libFuzzer reports as a finding and saves the input for.
+inline void require(bool ok, const char* what) {
+  if (ok) return;
+  std::fprintf(stderr, "fuzz: property violated: %s\n", what);
+  std::abort();
+}
+
+/// Runs f() and says whether it returned. mimic::Error (a reader's refusal, the expected outcome
+/// of most inputs) is caught and must carry a message; any other exception escapes (a finding).
 template <class F>
-void expect_only_mimic_errors(F&& f) {
+bool expect_only_mimic_errors(F&& f) {
   try {
     f();
-  } catch (const Error&) {
+    return true;
+  } catch (const Error& e) {
+    require(e.what()[0] != '\0', "a refusal without a message");
+    return false;
+  }
+}
+
+/// Runs f() and requires that it does not throw mimic::Error either: a property of an input
+/// that was accepted (`what` names it).
+template <class F>
+void require_no_error(F&& f, const char* what) {
+  try {
+    f();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "fuzz: %s\n", e.what());
+    require(false, what);
   }
 }
 
