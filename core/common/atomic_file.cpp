@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <ostream>
 #include <streambuf>
@@ -16,7 +17,7 @@
 #include "core/common/error.hpp"
 
 namespace mimic {
-namespace {
+namespace atomic_file_detail {
 
 void remove_quietly(const std::filesystem::path& path) noexcept {
   std::error_code ignored;
@@ -67,7 +68,91 @@ class FdBuffer : public std::streambuf {
   std::vector<char> buffer_;
 };
 
-}  // namespace
+}  // namespace atomic_file_detail
+
+using namespace atomic_file_detail;
+
+unsigned default_file_mode(unsigned base) {
+  // The kernel states the umask in /proc/self/status ("Umask:\t0022", Linux >= 4.7).
+  if (std::FILE* f = std::fopen("/proc/self/status", "re")) {
+    char line[256];
+    unsigned mask = 0;
+    bool found = false;
+    while (!found && std::fgets(line, sizeof line, f))
+      found = std::sscanf(line, "Umask: %o", &mask) == 1;
+    std::fclose(f);
+    if (found) return base & ~mask;
+  }
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return base & ~static_cast<unsigned>(mask);
+}
+
+struct AtomicFile::Open {
+  explicit Open(int descriptor, std::filesystem::path temporary)
+      : fd(descriptor), tmp(std::move(temporary)), buffer(fd), out(&buffer) {}
+  int fd;
+  std::filesystem::path tmp;
+  FdBuffer buffer;
+  std::ostream out;
+};
+
+AtomicFile::AtomicFile(std::filesystem::path path, int mode) : path_(std::move(path)), mode_(mode) {
+  if (path_.empty()) throw Error("cannot write a file with an empty path", ErrorKind::io);
+  // A fresh name that no one can have planted: mkstemp opens it O_CREAT | O_EXCL (which also
+  // refuses a symbolic link in its place), mode 0600.
+  std::string name = path_.string() + ".tmp.XXXXXX";
+  const int fd = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd < 0)
+    fail(path_, std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
+  try {
+    open_ = std::make_unique<Open>(fd, std::filesystem::path(name));
+  } catch (...) {
+    ::close(fd);
+    remove_quietly(name);
+    throw;
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!open_) return;
+  ::close(open_->fd);
+  remove_quietly(open_->tmp);
+}
+
+std::ostream& AtomicFile::stream() {
+  if (!open_) throw Error("'" + path_.string() + "' is already written", ErrorKind::internal);
+  return open_->out;
+}
+
+void AtomicFile::commit() {
+  if (!open_) throw Error("'" + path_.string() + "' is already written", ErrorKind::internal);
+  const std::unique_ptr<Open> f = std::move(open_);
+  auto give_up = [&](const std::string& what) {
+    ::close(f->fd);
+    remove_quietly(f->tmp);
+    fail(path_, what);
+  };
+  f->out.flush();
+  if (!f->out || f->buffer.error() != 0)
+    give_up("writing '" + f->tmp.string() +
+            "' failed: " + std::strerror(f->buffer.error() != 0 ? f->buffer.error() : EIO));
+  // The permissions a new file gets, and the data on disk before the name points at it.
+  ::fchmod(f->fd, static_cast<mode_t>(mode_ >= 0 ? static_cast<unsigned>(mode_)
+                                                  : default_file_mode()));
+  if (::fsync(f->fd) != 0)
+    give_up("writing '" + f->tmp.string() + "' to disk failed: " + std::strerror(errno));
+  if (::close(f->fd) != 0) {
+    remove_quietly(f->tmp);
+    fail(path_, "closing '" + f->tmp.string() + "' failed: " + std::strerror(errno));
+  }
+  std::error_code ec;
+  std::filesystem::rename(f->tmp, path_, ec);
+  if (ec) {
+    remove_quietly(f->tmp);
+    fail(path_, "renaming '" + f->tmp.string() + "' into place failed: " + ec.message());
+  }
+}
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents, int mode) {
   write_file_atomically(
@@ -80,55 +165,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& writer, int mode) {
-  if (path.empty()) throw Error("cannot write a file with an empty path", ErrorKind::io);
-  // A fresh name that no one can have planted: mkstemp opens it O_CREAT | O_EXCL (which also
-  // refuses a symbolic link in its place), mode 0600.
-  std::string name = path.string() + ".tmp.XXXXXX";
-  const int fd = ::mkostemp(name.data(), O_CLOEXEC);
-  if (fd < 0)
-    fail(path, std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
-  const std::filesystem::path tmp(name);
-  auto give_up = [&](const std::string& what) {
-    ::close(fd);
-    remove_quietly(tmp);
-    fail(path, what);
-  };
-  FdBuffer buffer(fd);
-  {
-    std::ostream out(&buffer);
-    try {
-      writer(out);
-    } catch (...) {
-      ::close(fd);
-      remove_quietly(tmp);
-      throw;
-    }
-    out.flush();
-    if (!out || buffer.error() != 0)
-      give_up("writing '" + tmp.string() +
-              "' failed: " + std::strerror(buffer.error() != 0 ? buffer.error() : EIO));
-  }
-  // The permissions a new file gets (0666 less the umask), and the data on disk before the
-  // name points at it.
-  if (mode >= 0) {
-    ::fchmod(fd, static_cast<mode_t>(mode));
-  } else {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-  }
-  if (::fsync(fd) != 0)
-    give_up("writing '" + tmp.string() + "' to disk failed: " + std::strerror(errno));
-  if (::close(fd) != 0) {
-    remove_quietly(tmp);
-    fail(path, "closing '" + tmp.string() + "' failed: " + std::strerror(errno));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    remove_quietly(tmp);
-    fail(path, "renaming '" + tmp.string() + "' into place failed: " + ec.message());
-  }
+  AtomicFile file(path, mode);
+  writer(file.stream());  // a writer that throws: ~AtomicFile removes the temporary file
+  file.commit();
 }
 
 }  // namespace mimic

@@ -8,7 +8,6 @@
 
 #include "core/common/error.hpp"
 #include "core/data/random.hpp"
-#include "core/signal/cubic_spline.hpp"
 
 namespace mimic {
 namespace {
@@ -51,7 +50,7 @@ std::vector<std::int64_t> distinct_steps(std::mt19937_64& rng, std::int64_t lo, 
 
 PerturbationForce::PerturbationForce(int dim, std::int64_t steps, double dt, double sigma,
                                      std::uint64_t seed, int keypoints)
-    : dt_(dt) {
+    : dt_(dt), steps_(steps) {
   check_options(dim, steps, dt, sigma, keypoints);
   std::mt19937_64 rng(seed);
   keypoint_steps_ = distinct_steps(rng, 1, steps - 2, keypoints);
@@ -70,25 +69,28 @@ PerturbationForce::PerturbationForce(int dim, std::int64_t steps, double dt, dou
   for (std::int64_t s : keypoint_steps_) knots.push_back(static_cast<double>(s));
   knots.push_back(static_cast<double>(steps - 1));
 
-  samples_.resize(dim, steps);
+  splines_.reserve(static_cast<std::size_t>(dim));
   for (int d = 0; d < dim; ++d) {
     std::vector<double> values;
     values.reserve(knots.size());
     values.push_back(0.0);
     for (int j = 0; j < keypoints; ++j) values.push_back(amplitudes_(d, j));
     values.push_back(0.0);
-    const NaturalCubicSpline spline(knots, std::move(values));
-    for (std::int64_t s = 0; s < steps; ++s) samples_(d, s) = spline(static_cast<double>(s));
+    splines_.emplace_back(knots, std::move(values));
   }
-  // The anchors exactly, whatever the rounding of the spline formula.
-  samples_.col(0).setZero();
-  samples_.col(steps - 1).setZero();
-  zero_ = Eigen::VectorXd::Zero(dim);
 }
 
-const double* PerturbationForce::at(std::int64_t step) const noexcept {
-  if (step < 0 || step >= samples_.cols()) return zero_.data();
-  return samples_.data() + step * samples_.rows();
+void PerturbationForce::at(std::int64_t step, double* out) const noexcept {
+  // The anchors exactly, whatever the rounding of the spline formula.
+  const bool zero = step <= 0 || step >= steps_ - 1;
+  for (std::size_t d = 0; d < splines_.size(); ++d)
+    out[d] = zero ? 0.0 : splines_[d](static_cast<double>(step));
+}
+
+Eigen::MatrixXd PerturbationForce::samples() const {
+  Eigen::MatrixXd s(dim(), steps_);
+  for (std::int64_t k = 0; k < steps_; ++k) at(k, s.col(k).data());
+  return s;
 }
 
 }  // namespace mimic

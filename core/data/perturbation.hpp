@@ -14,12 +14,15 @@
 //   keypoints (core/signal/cubic_spline.hpp), one spline per dimension.
 // - Draw order: the keypoint steps, then the amplitudes keypoint by keypoint, dimension by
 //   dimension, from std::mt19937_64(seed) with the portable mappings of random.hpp.
-// Everything is computed in the constructor; at() is real-time safe.
+// The splines are fitted in the constructor and evaluated step by step: memory does not grow
+// with the steps (a 10⁷-step run), and at() is real-time safe.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+
+#include "core/signal/cubic_spline.hpp"
 
 namespace mimic {
 
@@ -31,27 +34,28 @@ class PerturbationForce {
   PerturbationForce(int dim, std::int64_t steps, double dt, double sigma, std::uint64_t seed,
                     int keypoints = 4);
 
-  /// The force at `step` (dim doubles, valid as long as this object lives); zeros for a
-  /// step outside 0..steps-1. Real-time safe: no allocation, no lock.
-  const double* at(std::int64_t step) const noexcept;
+  /// The force at `step` into `out` (dim doubles); zeros for a step outside 0..steps-1 and
+  /// exactly zero at both ends. Real-time safe: no allocation, no lock.
+  void at(std::int64_t step, double* out) const noexcept;
 
-  /// dim x steps, column s = the force at step s.
-  const Eigen::MatrixXd& samples() const noexcept { return samples_; }
+  /// dim x steps, column s = at(s): every step at once (O(dim · steps) memory; for tests and
+  /// figures, not for the loop).
+  Eigen::MatrixXd samples() const;
 
   /// The sorted keypoint steps (1..steps-2) and their amplitudes (dim x keypoints).
   const std::vector<std::int64_t>& keypoint_steps() const noexcept { return keypoint_steps_; }
   const Eigen::MatrixXd& keypoint_amplitudes() const noexcept { return amplitudes_; }
 
-  int dim() const noexcept { return static_cast<int>(samples_.rows()); }
-  std::int64_t steps() const noexcept { return static_cast<std::int64_t>(samples_.cols()); }
+  int dim() const noexcept { return static_cast<int>(splines_.size()); }
+  std::int64_t steps() const noexcept { return steps_; }
   double dt() const noexcept { return dt_; }
 
  private:
   double dt_;
+  std::int64_t steps_;
   std::vector<std::int64_t> keypoint_steps_;
   Eigen::MatrixXd amplitudes_;
-  Eigen::MatrixXd samples_;
-  Eigen::VectorXd zero_;
+  std::vector<NaturalCubicSpline> splines_;  ///< one per dimension, over the step index
 };
 
 }  // namespace mimic

@@ -47,6 +47,18 @@ std::string format_value(const toml::node& n) {
   return s.str();
 }
 
+namespace {
+
+/// A bound of a number's range as people read it: whole bounds in full (2^28 = 268435456, not
+/// 2.68435e+08), others as format_value prints them.
+std::string bound_text(double bound) {
+  if (bound == std::floor(bound) && std::abs(bound) < 9007199254740992.0)  // 2^53
+    return std::to_string(static_cast<int64_t>(bound));
+  return format_value(toml::value<double>(bound));
+}
+
+}  // namespace
+
 std::string toml_type_name(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::integer:
@@ -200,14 +212,14 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
         throw Error(at + ": expected a finite number, got " + format_value(node));
       if (spec->min && v < *spec->min)
         throw Error(at + ": " + format_value(node) + " is below the minimum " +
-                    format_value(toml::value<double>(*spec->min)));
+                    bound_text(*spec->min));
       if (spec->above && !(v > *spec->above))
         throw Error(at + ": expected a number above " +
-                    format_value(toml::value<double>(*spec->above)) + ", got " +
+                    bound_text(*spec->above) + ", got " +
                     format_value(node));
       if (spec->max && v > *spec->max)
         throw Error(at + ": " + format_value(node) + " is above the maximum " +
-                    format_value(toml::value<double>(*spec->max)));
+                    bound_text(*spec->max));
     }
     // Keep the user's value; integers given where only floats are allowed become floats.
     bool integer_allowed = false;

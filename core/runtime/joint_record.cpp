@@ -1,7 +1,6 @@
 #include "core/runtime/joint_record.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/common/atomic_file.hpp"
 #include "core/runtime/plots.hpp"
@@ -9,39 +8,6 @@
 namespace mimic {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-/// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-}  // namespace
-
-void write_joints_csv(const fs::path& path, const std::vector<Attempt>& attempts,
-                      const RobotJoints& joints) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.precision(17);
-    out << "attempt,step,t";
-    for (const auto& j : joints.joints) out << ',' << csv_field(j.name);
-    out << '\n';
-    for (std::size_t a = 0; a < attempts.size(); ++a) {
-      const Attempt& at = attempts[a];
-      for (Eigen::Index k = 0; k < at.joints.cols(); ++k) {
-        out << a + 1 << ',' << k << ',' << at.t(k);
-        for (Eigen::Index j = 0; j < at.joints.rows(); ++j) {
-          out << ',';
-          if (std::isfinite(at.joints(j, k))) out << at.joints(j, k);
-        }
-        out << '\n';
-      }
-    }
-  });
-}
 
 void write_joint_plots(const fs::path& run_dir, const std::vector<Attempt>& attempts,
                        const RobotJoints& joints, const std::string& title) {

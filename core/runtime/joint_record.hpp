@@ -1,6 +1,7 @@
-// The robot's joints over a run, where it offers mimic.robot.kinematics/1: joints.csv (every
-// attempt's joint angles) and plots/joints.png (each joint against its limits), so a
-// reproduction learned in task space can be checked where the robot actually is.
+// The robot's joints over a run, where it offers mimic.robot.kinematics/1: plots/joints.png
+// (each joint against its limits, from the attempts' kept samples), so a reproduction learned
+// in task space can be checked where the robot actually is. joints.csv, every step, is written
+// as the loop runs (step_files.hpp).
 #pragma once
 
 #include <filesystem>
@@ -10,10 +11,6 @@
 #include "core/runtime/robot_joints.hpp"
 
 namespace mimic {
-
-/// attempt, step, t, then one column per joint (named). Written atomically.
-void write_joints_csv(const std::filesystem::path& path, const std::vector<Attempt>& attempts,
-                      const RobotJoints& joints);
 
 /// plots/joints.dat, .gp and .png: one panel per joint, every attempt's angle over time with
 /// the joint's limits dashed. `title` heads the figure.

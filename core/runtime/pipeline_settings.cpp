@@ -207,6 +207,13 @@ const ParamTable<ReproductionSettings>& reproduction_table() {
             "holds the joint at the limit and the steps are counted (metrics.json), as a real "
             "arm's controller does; \"stop\" = the attempt stops at the first such step, named "
             "(robots that count their clamps; the host reads the counts after every step)");
+    t.number("kept_samples", &S::kept_samples, 65536)
+        .min(2)
+        .max(int64_t{1} << 28)
+        .doc(
+            "Samples of each attempt kept in memory for the metrics and plots: every step when "
+            "steps <= kept_samples, else every ⌈steps / kept_samples⌉-th (metrics.json: "
+            "record_stride); reproductions.csv and joints.csv always hold every step");
     return t;
   }();
   return t;

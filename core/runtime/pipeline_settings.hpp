@@ -62,6 +62,7 @@ struct ReproductionSettings {
   std::vector<StartPoint> extra_starts;
   bool start_velocity_from_demos{};  ///< start_velocity = "demos"
   bool stop_at_robot_limit{};        ///< at_robot_limit = "stop"
+  int64_t kept_samples{};            ///< samples of each attempt kept for metrics and plots
 };
 
 struct PerturbationSettings {

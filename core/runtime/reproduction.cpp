@@ -38,8 +38,10 @@ std::string not_finite(const PluginInstance& who, const char* what, std::size_t 
          ", step " + std::to_string(step) + " is not finite (NaN or inf)";
 }
 
-/// Keeps the first `n` steps of an attempt's records.
-void keep_steps(Attempt& a, Eigen::Index n) {
+/// Keeps the samples of an attempt's first `steps` steps.
+void keep_steps(Attempt& a, int64_t steps) {
+  a.steps = steps;
+  const Eigen::Index n = steps > 0 ? static_cast<Eigen::Index>((steps - 1) / a.stride + 1) : 0;
   a.t.conservativeResize(n);
   for (Eigen::MatrixXd* m :
        {&a.position, &a.velocity, &a.target_position, &a.target_velocity, &a.weights, &a.joints})
@@ -56,35 +58,43 @@ std::string start_name(const ReproductionStart& start) {
   return s + "]";
 }
 
-/// The attempts' records (time, x, ẋ, x̂, ẋ̂, κP, L, the weights and the joints of every
-/// step) are allocated before the loop; refused, naming the key, when they would need more than
-/// half of the machine's memory (steps = 10⁹ ended in a bare std::bad_alloc).
+/// The attempts' records (time, x, ẋ, x̂, ẋ̂, κP, L, the weights and the joints of every kept
+/// sample) are allocated before the loop; refused, naming the key, when they would need more
+/// than half of the machine's memory.
 void check_record_size(const ReproductionOptions& o, int num_components, std::size_t num_joints) {
   Eigen::Index D = 0;
   for (const auto& s : o.starts) D = std::max(D, s.position.size());
   const double per_step =
       8.0 * static_cast<double>(3 + 4 * D + std::max(0, std::min(o.max_weights, num_components)) +
                                 static_cast<Eigen::Index>(num_joints));
-  const double bytes =
-      per_step * static_cast<double>(o.steps) * static_cast<double>(o.starts.size());
+  const int64_t kept = (o.steps - 1) / kept_stride(o.steps, o.kept_samples) + 1;
+  const double bytes = per_step * static_cast<double>(kept) * static_cast<double>(o.starts.size());
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return;
   const double half = 0.5 * static_cast<double>(pages) * static_cast<double>(page);
   if (bytes > half) {
     std::ostringstream m;
     m.precision(3);
-    m << "[reproduction] steps = " << o.steps << ": the records of " << o.starts.size()
-      << " attempts need " << bytes / double(1 << 30) << " GiB, more than half of this machine's "
-      << half * 2 / double(1 << 30) << " GiB; use fewer steps or starts";
+    m << "[reproduction] kept_samples = " << o.kept_samples << ": the records of "
+      << o.starts.size() << " attempts need " << bytes / double(1 << 30)
+      << " GiB, more than half of this machine's " << half * 2 / double(1 << 30)
+      << " GiB; keep fewer samples or use fewer starts";
     throw Error(m.str());
   }
 }
 
 }  // namespace
 
+int64_t kept_stride(int64_t steps, int64_t kept_samples) {
+  if (steps <= kept_samples || kept_samples < 1) return 1;
+  return (steps + kept_samples - 1) / kept_samples;  // ⌈steps / kept_samples⌉
+}
+
 std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
-                               RobotHandle& robot, const ReproductionOptions& o) {
+                               RobotHandle& robot, const ReproductionOptions& o,
+                               StepStream* stream) {
   if (o.steps < 1) throw Error("reproduction: steps must be >= 1");
+  if (o.kept_samples < 2) throw Error("reproduction: kept_samples must be >= 2");
   if (!(o.dt > 0)) throw Error("reproduction: dt must be > 0");
   if (o.duration > 0) controller.set_time_scale(o.duration, o.sample_interval);
   std::vector<Attempt> attempts;
@@ -111,17 +121,20 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
 
     Attempt out;
     out.start = start;
-    out.t.resize(T);
-    out.position.resize(D, T);
-    out.velocity.resize(D, T);
-    out.target_position.setConstant(D, T, kNaN);
-    out.target_velocity.setConstant(D, T, kNaN);
-    out.kp.setConstant(T, kNaN);
-    out.log_likelihood.setConstant(T, kNaN);
-    out.weights.setConstant(K, T, kNaN);
+    out.stride = kept_stride(T, o.kept_samples);
+    const int64_t stride = out.stride;
+    const auto kept = static_cast<Eigen::Index>((T - 1) / stride + 1);
+    out.t.resize(kept);
+    out.position.resize(D, kept);
+    out.velocity.resize(D, kept);
+    out.target_position.setConstant(D, kept, kNaN);
+    out.target_velocity.setConstant(D, kept, kNaN);
+    out.kp.setConstant(kept, kNaN);
+    out.log_likelihood.setConstant(kept, kNaN);
+    out.weights.setConstant(K, kept, kNaN);
 
     // Buffers of the loop, all allocated here.
-    Eigen::VectorXd x(D), v(D), x_hat(D), v_hat(D), acc(D), h(std::max(K, 1));
+    Eigen::VectorXd x(D), v(D), x_hat(D), v_hat(D), acc(D), push(D), h(std::max(K, 1));
     mimic_state_buffer buffer{sizeof(mimic_state_buffer), D, D, x.data(), v.data(), 0.0};
     mimic_target target{};
     target.struct_size = sizeof target;
@@ -140,7 +153,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     void* robot_self = const_cast<void*>(robot.instance());
     const int dof = kinematics ? kinematics->num_joints(robot_self) : 0;
     Eigen::VectorXd q(std::max(dof, 1));
-    if (dof > 0) out.joints.setConstant(dof, T, kNaN);
+    if (dof > 0) out.joints.setConstant(dof, kept, kNaN);
     // at_robot_limit = "stop": the robot's clamp counts, read after every step.
     const ClampCountsFn count_clamps =
         o.stop_at_robot_limit && dof > 0 ? clamp_counter(robot) : nullptr;
@@ -172,11 +185,19 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
         break;
       }
       const mimic_state now{sizeof(mimic_state), D, x.data(), v.data(), buffer.t};
-      out.t(k) = static_cast<double>(k) * o.dt;
-      out.position.col(k) = x;
-      out.velocity.col(k) = v;
-      if (dof > 0 && kinematics->joint_state(robot_self, q.data(), nullptr, dof, &err) == MIMIC_OK)
-        out.joints.col(k) = q;
+      const bool keep = k % stride == 0;  // this step's sample is kept, in column j
+      const auto j = static_cast<Eigen::Index>(k / stride);
+      const double t = static_cast<double>(k) * o.dt;
+      if (keep) {
+        out.t(j) = t;
+        out.position.col(j) = x;
+        out.velocity.col(j) = v;
+      }
+      if (dof > 0) {
+        if (kinematics->joint_state(robot_self, q.data(), nullptr, dof, &err) != MIMIC_OK)
+          q.setConstant(kNaN);
+        if (keep) out.joints.col(j) = q;
+      }
 
       target.valid = 0;
       target.num_weights = 0;
@@ -203,17 +224,26 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
       }
       retrieval += t1 - t0;
 
-      if (target.valid & MIMIC_TARGET_POSITION) out.target_position.col(k) = x_hat;
-      if (target.valid & MIMIC_TARGET_VELOCITY) out.target_velocity.col(k) = v_hat;
-      if (target.valid & MIMIC_TARGET_LOG_LIKELIHOOD) out.log_likelihood(k) = target.log_likelihood;
-      if ((target.valid & MIMIC_TARGET_WEIGHTS) && K > 0) {
-        const int n = std::clamp(target.num_weights, 0, K);  // never trust a plugin's count
-        out.weights.col(k).head(n) = h.head(n);
+      const double log_likelihood =
+          (target.valid & MIMIC_TARGET_LOG_LIKELIHOOD) ? target.log_likelihood : kNaN;
+      if (keep) {
+        if (target.valid & MIMIC_TARGET_POSITION) out.target_position.col(j) = x_hat;
+        if (target.valid & MIMIC_TARGET_VELOCITY) out.target_velocity.col(j) = v_hat;
+        out.log_likelihood(j) = log_likelihood;
+        if ((target.valid & MIMIC_TARGET_WEIGHTS) && K > 0) {
+          const int n = std::clamp(target.num_weights, 0, K);  // never trust a plugin's count
+          out.weights.col(j).head(n) = h.head(n);
+        }
+        out.kp(j) = command.kp;
       }
-      out.kp(k) = command.kp;
+      // The step as it stands, told to the stream once it is whole (after the robot's apply).
+      const StepRecord record{a,        k,           t,    D,   x.data(), v.data(),
+                              command.kp, log_likelihood, dof, dof > 0 ? q.data() : nullptr};
 
-      if (force)
-        acc += Eigen::Map<const Eigen::VectorXd>(force->at(k), D);  // Sec. III-C: added to ẍ
+      if (force) {
+        force->at(k, push.data());
+        acc += push;  // Sec. III-C: added to ẍ
+      }
       s = robot.apply(acc.data(), D, o.dt, err);
       if (s != MIMIC_OK) {
         out.failure = step_failure(robot, "apply", err, a, k, s);
@@ -227,6 +257,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
           break;
         }
         if (held.any()) {  // this step is whole: it is kept
+          if (stream) stream->record(record);
           out.failure = robot.plugin().describe() + ": at attempt " + std::to_string(a + 1) +
                         ", step " + std::to_string(k) + ", " +
                         (joints ? describe_clamps(held, *joints)
@@ -236,7 +267,9 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
           break;
         }
       }
+      if (stream) stream->record(record);
     }
+    out.steps = k;
     if (!out.failure.empty()) {
       keep_steps(out, k);
       spdlog::warn("attempt {} stopped after {} of {} steps: {}", a + 1, k, T, out.failure);

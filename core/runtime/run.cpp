@@ -23,6 +23,7 @@
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/robot_terms.hpp"
 #include "core/runtime/run_folder.hpp"
+#include "core/runtime/step_files.hpp"
 #include "core/runtime/task_record.hpp"
 
 namespace mimic {
@@ -46,32 +47,6 @@ nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
-void write_reproductions_csv(const fs::path& path, const std::vector<Attempt>& attempts, int D) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.precision(17);
-    out << "attempt,step,t";
-    for (int d = 1; d <= D; ++d) out << ",x" << d;
-    for (int d = 1; d <= D; ++d) out << ",v" << d;
-    out << ",kp,log_likelihood\n";
-    auto num = [&](double v) {
-      if (std::isfinite(v)) out << v;  // empty field where unknown
-    };
-    for (std::size_t a = 0; a < attempts.size(); ++a) {
-      const Attempt& at = attempts[a];
-      for (Eigen::Index k = 0; k < at.t.size(); ++k) {
-        out << a + 1 << ',' << k << ',' << at.t(k);
-        for (int d = 0; d < D; ++d) out << ',' << at.position(d, k);
-        for (int d = 0; d < D; ++d) out << ',' << at.velocity(d, k);
-        out << ',';
-        num(at.kp(k));
-        out << ',';
-        num(at.log_likelihood(k));
-        out << '\n';
-      }
-    }
-  });
-}
-
 }  // namespace
 
 ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos) {
@@ -79,6 +54,7 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   const ReproductionSettings& r = p.reproduction;
   o.dt = r.dt ? *r.dt : median_sample_interval(demos);
   o.stop_at_robot_limit = r.stop_at_robot_limit;
+  o.kept_samples = r.kept_samples;
   if (r.steps) {
     o.steps = *r.steps;
   } else {
@@ -182,7 +158,22 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
 
   spdlog::info("reproduction: {} attempt(s) of {} steps, dt = {:.6g} s", options.starts.size(),
                options.steps, options.dt);
-  result.attempts = reproduce(encoder, controller, robot, options);
+  // The robot's joints and frames (robots with mimic.robot.kinematics/1): clamps' names,
+  // joints.csv, task.csv.
+  const std::optional<RobotJoints> joints = robot_joints(robot);
+  {  // reproductions.csv and joints.csv, a row per step as the loop runs
+    StepFiles step_files(
+        out_dir, demos.dim(), joints ? &*joints : nullptr,
+        static_cast<double>(options.steps) * static_cast<double>(options.starts.size()));
+    result.attempts = reproduce(encoder, controller, robot, options, &step_files);
+    step_files.commit();
+  }
+  const int64_t stride = result.attempts.empty() ? 1 : result.attempts.front().stride;
+  if (stride > 1)
+    spdlog::info(
+        "reproduction: metrics and plots from every {}th step ([reproduction] kept_samples = {}); "
+        "reproductions.csv holds every step",
+        stride, options.kept_samples);
 
   // Metrics M1..M5 (Sec. III-C).
   std::vector<Eigen::MatrixXd> demo_positions;
@@ -195,6 +186,8 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   m["M4"] = result.learning_seconds;
   m["dt"] = options.dt;
   m["steps"] = options.steps;
+  // The metrics of the attempts are computed from every record_stride-th step (1: every step).
+  m["record_stride"] = stride;
   {  // M3 needs 4 samples for a third difference: shorter demonstrations are left out
     std::vector<Eigen::MatrixXd> long_enough;
     for (const auto& d : demo_positions)
@@ -217,9 +210,6 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
     m["demos_M1"] = spread1 / static_cast<double>(demo_positions.size());
     m["demos_M2"] = spread2 / static_cast<double>(demo_positions.size());
   }
-  // The robot's joints and frames (robots with mimic.robot.kinematics/1): clamps' names,
-  // joints.csv, task.csv.
-  const std::optional<RobotJoints> joints = robot_joints(robot);
   nlohmann::json attempts = nlohmann::json::array();
   double s1 = 0, s2 = 0, s3 = 0, s5 = 0;
   int completed = 0;
@@ -228,7 +218,7 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
     j["start"] = vector_json(a.start.position);
     j["demo"] = a.start.demo >= 0 ? nlohmann::json(a.start.demo + 1) : nlohmann::json();
     j["status"] = a.failure.empty() ? "completed" : "stopped";
-    j["steps"] = a.position.cols();
+    j["steps"] = a.steps;
     if (!a.failure.empty()) {  // stopped early: why, and no metrics of a partial motion
       j["error"] = a.failure;
       j["M1"] = j["M2"] = j["M3"] = nullptr;
@@ -241,7 +231,9 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
     const double m1 = metric_m1(a.position, demo_positions);
     const double m2 = metric_m2(a.position, demo_positions);
     // M3 needs 4 samples for a third difference; shorter runs report it as null.
-    const double m3 = a.position.cols() >= 4 ? metric_m3(a.position, options.dt) : std::nan("");
+    const double m3 = a.position.cols() >= 4
+                          ? metric_m3(a.position, options.dt * static_cast<double>(a.stride))
+                          : std::nan("");
     j["M1"] = number_or_null(m1);
     j["M2"] = number_or_null(m2);
     j["M3"] = number_or_null(m3);
@@ -283,14 +275,12 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
       "# Fully resolved pipeline written by mimic (every default filled in).\n# Origin: " +
           p.origin + "\n\n" + p.to_toml());
   write_csv(out_dir / "demos.csv", demos);
-  write_reproductions_csv(out_dir / "reproductions.csv", result.attempts, demos.dim());
   // Where the robot's joints were.
   const bool joint_record =
       joints && !result.attempts.empty() &&
       result.attempts.front().joints.rows() == static_cast<Eigen::Index>(joints->joints.size());
   std::optional<TaskPaths> task;  // where the robot's frame went (and the demonstrations')
   if (joint_record) {
-    write_joints_csv(out_dir / "joints.csv", result.attempts, *joints);
     task = task_paths(demos, result.attempts, *joints, RobotKinematicsView(robot));
     if (task->attempts.empty())
       task.reset();

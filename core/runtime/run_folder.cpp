@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 
 namespace mimic {
@@ -93,9 +94,7 @@ void RunFolder::commit() {
     throw Error(std::string(e.what()) + "; the run is in " + path_.string(), ErrorKind::io);
   }
   // mkdtemp made it 0700; a run folder is as readable as any other folder the user creates.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::chmod(path_.c_str(), 0777 & ~mask);
+  ::chmod(path_.c_str(), static_cast<mode_t>(default_file_mode(0777)));
   sync_folder(path_);
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(target_, ec))) {

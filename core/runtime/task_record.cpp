@@ -65,6 +65,7 @@ TaskPaths task_paths(const DemoSet& demos, const std::vector<Attempt>& attempts,
     if (a.joints.rows() != robot.dof()) continue;
     out.attempts.push_back(path_of(a.joints, frame, view));
     out.times.push_back(a.t);
+    out.strides.push_back(a.stride);
   }
   if (robot.has_tree && !attempts.empty() && attempts.front().joints.rows() == robot.dof()) {
     const Attempt& a = attempts.front();
@@ -85,7 +86,7 @@ void write_task_csv(const fs::path& path, const TaskPaths& paths) {
     out << "attempt,step,t,x,y,z\n";
     for (std::size_t a = 0; a < paths.attempts.size(); ++a)
       for (Eigen::Index k = 0; k < paths.attempts[a].cols(); ++k) {
-        out << a + 1 << ',' << k << ',' << paths.times[a](k);
+        out << a + 1 << ',' << k * paths.strides[a] << ',' << paths.times[a](k);
         for (int c = 0; c < 3; ++c) {
           out << ',';
           if (std::isfinite(paths.attempts[a](c, k))) out << paths.attempts[a](c, k);

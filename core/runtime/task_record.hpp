@@ -26,6 +26,7 @@ struct TaskPaths {
   std::vector<Eigen::Matrix3Xd> demos;     ///< its path in each demonstration (may be empty)
   std::vector<Eigen::Matrix3Xd> attempts;  ///< in each attempt, from the recorded joints
   std::vector<Eigen::VectorXd> times;      ///< of each attempt
+  std::vector<int64_t> strides;            ///< of each attempt: column k is step k · stride
   std::vector<Posture> postures;           ///< of the first attempt at a few instants
 };
 
@@ -37,7 +38,9 @@ struct TaskPaths {
 TaskPaths task_paths(const DemoSet& demos, const std::vector<Attempt>& attempts,
                      const RobotJoints& robot, const RobotKinematicsView& kinematics);
 
-/// attempt, step, t, x, y, z (m, the frame's position in the base frame). Written atomically.
+/// attempt, step, t, x, y, z (m, the frame's position in the base frame), at the attempts' kept
+/// samples (every step unless [reproduction] kept_samples is below the steps). Written
+/// atomically.
 void write_task_csv(const std::filesystem::path& path, const TaskPaths& paths);
 
 /// plots/task_*.dat, task.gp and task.png. `title` heads the figure.

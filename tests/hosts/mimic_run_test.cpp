@@ -152,13 +152,21 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   const Result bytes = host("-q run " + (dir / "bytes.toml").string());
   EXPECT_EQ(bytes.code, 1);
   EXPECT_NE(bytes.output.find("'\\xff\\x01' is not a number"), std::string::npos) << bytes.output;
-  // Issue 14: 10⁹ steps ended in a bare std::bad_alloc; the records' size is checked first.
+  // Issue 14: 10⁹ steps ended in a bare std::bad_alloc. Issue 13: the steps are streamed to
+  // reproductions.csv, whose least size is checked against the disk's free space first (10¹⁵
+  // steps need petabytes), and the kept samples against the memory.
   const Result huge =
-      host("run --set reproduction.steps=1000000000 --out " + (dir / "huge").string());
+      host("run --set reproduction.steps=1000000000000000 --out " + (dir / "huge").string());
   EXPECT_EQ(huge.code, 1);
-  EXPECT_NE(huge.output.find("mimic: error: [reproduction] steps = 1000000000: the records of"),
+  EXPECT_NE(huge.output.find("mimic: error: [reproduction] steps: the rows of reproductions.csv "
+                             "and joints.csv need at least"),
             std::string::npos)
       << huge.output;
+  const Result kept =
+      host("run --set reproduction.kept_samples=100000000000 --out " + (dir / "kept").string());
+  EXPECT_EQ(kept.code, 1);
+  EXPECT_NE(kept.output.find("kept_samples"), std::string::npos) << kept.output;
+  EXPECT_NE(kept.output.find("268435456"), std::string::npos) << kept.output;
   // A plugin's error names the plugin and the operation once ("hmm: fit: " is the plugin's own
   // prefix, which the host's "encoder 'hmm' (...): fit: " replaces).
   const Result fit = host("run --set encoder.num_states=700 --out " + (dir / "fit").string());

@@ -12,15 +12,21 @@ namespace {
 
 using test::expect_error;
 
+Eigen::VectorXd force_at(const PerturbationForce& f, std::int64_t step) {
+  Eigen::VectorXd out(f.dim());
+  f.at(step, out.data());
+  return out;
+}
+
 TEST(PerturbationForce, IsZeroAtBothEndsAndOutsideTheMotion) {
   const PerturbationForce f(3, 500, 0.01, 2.0, 42);
   ASSERT_EQ(f.samples().rows(), 3);
   ASSERT_EQ(f.samples().cols(), 500);
   for (int d = 0; d < 3; ++d) {
-    EXPECT_EQ(f.at(0)[d], 0.0);
-    EXPECT_EQ(f.at(499)[d], 0.0);
-    EXPECT_EQ(f.at(-1)[d], 0.0);
-    EXPECT_EQ(f.at(500)[d], 0.0);
+    EXPECT_EQ(force_at(f, 0)(d), 0.0);
+    EXPECT_EQ(force_at(f, 499)(d), 0.0);
+    EXPECT_EQ(force_at(f, -1)(d), 0.0);
+    EXPECT_EQ(force_at(f, 500)(d), 0.0);
   }
   EXPECT_GT(f.samples().cwiseAbs().maxCoeff(), 0.0);
 }
@@ -36,9 +42,9 @@ TEST(PerturbationForce, PassesThroughItsKeypoints) {
       EXPECT_GT(steps[j], steps[j - 1]);  // sorted and distinct
     }
     for (int d = 0; d < 2; ++d) {
-      EXPECT_NEAR(f.at(steps[j])[d], f.keypoint_amplitudes()(d, static_cast<Eigen::Index>(j)),
+      EXPECT_NEAR(force_at(f, steps[j])(d), f.keypoint_amplitudes()(d, static_cast<Eigen::Index>(j)),
                   1e-12);
-      EXPECT_NEAR(f.samples()(d, steps[j]), f.at(steps[j])[d], 0.0);
+      EXPECT_NEAR(f.samples()(d, steps[j]), force_at(f, steps[j])(d), 0.0);
     }
   }
 }
