@@ -82,6 +82,9 @@ target_compile_options(mimic_abi_tests PRIVATE -Werror)
 mimic_add_test_dir(mimic_runtime_tests core/runtime LIBRARIES mimic_runtime)
 if(TARGET mimic_runtime_tests)
   add_dependencies(mimic_runtime_tests mimic mimic_fixtures)
+  # The reproduction loop's allocations are counted (reproduction_test.cpp).
+  target_sources(mimic_runtime_tests PRIVATE $<TARGET_OBJECTS:mimic_test_alloc>)
+  set_target_properties(mimic_runtime_tests PROPERTIES ENABLE_EXPORTS ON)
 endif()
 
 # One gtest binary per plugin, loading it through the loader (never linking it).
