@@ -138,8 +138,8 @@ void AtomicFile::commit() {
     give_up("writing '" + f->tmp.string() +
             "' failed: " + std::strerror(f->buffer.error() != 0 ? f->buffer.error() : EIO));
   // The permissions a new file gets, and the data on disk before the name points at it.
-  ::fchmod(f->fd, static_cast<mode_t>(mode_ >= 0 ? static_cast<unsigned>(mode_)
-                                                  : default_file_mode()));
+  ::fchmod(f->fd,
+           static_cast<mode_t>(mode_ >= 0 ? static_cast<unsigned>(mode_) : default_file_mode()));
   if (::fsync(f->fd) != 0)
     give_up("writing '" + f->tmp.string() + "' to disk failed: " + std::strerror(errno));
   if (::close(f->fd) != 0) {

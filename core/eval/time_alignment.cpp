@@ -55,7 +55,7 @@ int medoid_demonstration(const DemoSet& demos) {
   for (std::size_t m = 0; m < M; ++m) {
     double cost = 0;
     for (std::size_t n = 0; n < M; ++n)
-      if (n != m) cost += dtw(demos.demos[m].position, demos.demos[n].position).cost;
+      if (n != m) cost += dtw_distance(demos.demos[m].position, demos.demos[n].position).cost;
     if (cost < best_cost) {
       best_cost = cost;
       best = static_cast<int>(m);

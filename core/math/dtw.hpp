@@ -5,11 +5,22 @@
 // no slope constraint; the path runs from (0, 0) to (Ta-1, Tb-1) and the cost is the sum of
 // the local costs along it (the DTWD of lasa-reference.md). Cumulative costs
 //   C(i, j) = ||a_i - b_j|| + min(C(i-1, j-1), C(i-1, j), C(i, j-1))
-// in one flat Ta x Tb vector (O(Ta Tb) time and memory). Ties on the way back are broken in
-// the order diagonal, then (i-1, j), then (i, j-1), so equal sequences give the diagonal.
+// Ties on the way back are broken in the order diagonal, then (i-1, j), then (i, j-1), so
+// equal sequences give the diagonal.
+//
+// Memory (issue 13): dtw_full_matrix() keeps C whole (Ta x Tb doubles: 20 GB for two
+// 50 000-sample recordings). dtw() gives the same path from at most about 3 `max_cells` doubles
+// plus O(Tb) per level: the rows are computed once, keeping every few-th row (checkpoints); the
+// way back then recomputes one block of rows at a time from the checkpoint above it, bottom
+// block first. Blocks that do not fit are split again (recursive checkpointing; two levels
+// for 50 000 x 50 000 at the default budget), and a block is recomputed only up to the column
+// where the path left the block below (the path is monotone). The arithmetic of every cell is
+// the same, so the costs and the path equal dtw_full_matrix()'s exactly, at about 2-3 times
+// its time when C does not fit in max_cells.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -20,8 +31,16 @@ struct DtwResult {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> path;  ///< (i, j) pairs, (0,0) first
 };
 
-/// a: D x Ta, b: D x Tb (same D, Ta, Tb >= 1). Throws mimic::Error (argument) otherwise.
-DtwResult dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+/// 2^22 cells: 32 MiB for a block of C or a level's checkpoints.
+inline constexpr std::size_t kDtwMaxCells = std::size_t{1} << 22;
+
+/// a: D x Ta, b: D x Tb (same D, Ta, Tb >= 1). Throws mimic::Error (argument) otherwise. The
+/// full matrix when Ta · Tb <= max_cells, else checkpointed (above); max_cells >= 1.
+DtwResult dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+              std::size_t max_cells = kDtwMaxCells);
+
+/// The textbook algorithm, C kept whole (O(Ta Tb) memory): the reference dtw() equals.
+DtwResult dtw_full_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
 /// The cost of dtw() and the length of its path, without the path: the same recursion kept two
 /// rows at a time, each cell carrying the length of the path that reaches it through the

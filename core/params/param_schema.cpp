@@ -214,8 +214,7 @@ toml::table ParamSchema::resolve(const toml::table* section, const std::string& 
         throw Error(at + ": " + format_value(node) + " is below the minimum " +
                     bound_text(*spec->min));
       if (spec->above && !(v > *spec->above))
-        throw Error(at + ": expected a number above " +
-                    bound_text(*spec->above) + ", got " +
+        throw Error(at + ": expected a number above " + bound_text(*spec->above) + ", got " +
                     format_value(node));
       if (spec->max && v > *spec->max)
         throw Error(at + ": " + format_value(node) + " is above the maximum " +

@@ -237,8 +237,11 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
         out.kp(j) = command.kp;
       }
       // The step as it stands, told to the stream once it is whole (after the robot's apply).
-      const StepRecord record{a,        k,           t,    D,   x.data(), v.data(),
-                              command.kp, log_likelihood, dof, dof > 0 ? q.data() : nullptr};
+      const StepRecord record{a,          k,
+                              t,          D,
+                              x.data(),   v.data(),
+                              command.kp, log_likelihood,
+                              dof,        dof > 0 ? q.data() : nullptr};
 
       if (force) {
         force->at(k, push.data());

@@ -84,8 +84,8 @@ struct JointClamps {
 /// step j · stride (all steps when stride = 1).
 struct Attempt {
   ReproductionStart start;
-  int64_t steps = 0;   ///< whole steps run
-  int64_t stride = 1;  ///< kept_stride(steps asked, kept_samples)
+  int64_t steps = 0;                ///< whole steps run
+  int64_t stride = 1;               ///< kept_stride(steps asked, kept_samples)
   Eigen::VectorXd t;                ///< T
   Eigen::MatrixXd position;         ///< D x T
   Eigen::MatrixXd velocity;         ///< D x T
@@ -104,9 +104,9 @@ struct Attempt {
   std::string failure;
 };
 
-/// Runs every start, each whole step given to `stream` (when not null). A plugin call that fails or a value that is not finite stops that attempt
-/// (Attempt::failure) and the next one runs. Throws mimic::Error for a start a plugin refuses
-/// in reset, and when the user stops the run (Ctrl-C).
+/// Runs every start, each whole step given to `stream` (when not null). A plugin call that fails or
+/// a value that is not finite stops that attempt (Attempt::failure) and the next one runs. Throws
+/// mimic::Error for a start a plugin refuses in reset, and when the user stops the run (Ctrl-C).
 std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& controller,
                                RobotHandle& robot, const ReproductionOptions& options,
                                StepStream* stream = nullptr);

@@ -92,8 +92,8 @@ std::filesystem::path with_room_for(const std::filesystem::path& run_dir, double
 
 /// At least 8 bytes a field (a comma and seven characters; real rows hold about 20).
 double least_bytes(double rows, int dim, const RobotJoints* joints) {
-  const double fields = 5.0 + 2.0 * dim +
-                        (joints ? 3.0 + static_cast<double>(joints->joints.size()) : 0.0);
+  const double fields =
+      5.0 + 2.0 * dim + (joints ? 3.0 + static_cast<double>(joints->joints.size()) : 0.0);
   return 8.0 * fields * rows;
 }
 

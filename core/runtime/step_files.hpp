@@ -23,8 +23,7 @@ class StepFiles : public StepStream {
   /// `rows` (the steps of all attempts) is checked against the space free in `run_dir` first:
   /// at least 8 bytes a field (a comma and seven characters; real rows hold about 20) more than
   /// is free is refused, naming [reproduction] steps, instead of filling the disk.
-  StepFiles(const std::filesystem::path& run_dir, int dim, const RobotJoints* joints,
-            double rows);
+  StepFiles(const std::filesystem::path& run_dir, int dim, const RobotJoints* joints, double rows);
 
   /// Throws mimic::Error (io) naming the file once a write has failed (a full disk).
   void record(const StepRecord& step) override;

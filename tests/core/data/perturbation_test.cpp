@@ -42,8 +42,8 @@ TEST(PerturbationForce, PassesThroughItsKeypoints) {
       EXPECT_GT(steps[j], steps[j - 1]);  // sorted and distinct
     }
     for (int d = 0; d < 2; ++d) {
-      EXPECT_NEAR(force_at(f, steps[j])(d), f.keypoint_amplitudes()(d, static_cast<Eigen::Index>(j)),
-                  1e-12);
+      EXPECT_NEAR(force_at(f, steps[j])(d),
+                  f.keypoint_amplitudes()(d, static_cast<Eigen::Index>(j)), 1e-12);
       EXPECT_NEAR(f.samples()(d, steps[j]), force_at(f, steps[j])(d), 0.0);
     }
   }

@@ -99,3 +99,30 @@ TEST(Dtw, DistanceWithoutThePathEqualsTheFullAlignment) {
   }
   EXPECT_THROW(mimic::dtw_distance(Eigen::MatrixXd(2, 3), Eigen::MatrixXd(3, 3)), mimic::Error);
 }
+
+// Issue 13: dtw() in bounded memory gives the full matrix's path and cost exactly, through
+// every level of its recursion (budgets from one row to the whole matrix), also where ties
+// decide the path (integer sequences) and on real-valued random walks of different lengths.
+TEST(Dtw, CheckpointedPathEqualsTheFullMatrix) {
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<int> value(0, 3);
+  std::uniform_int_distribution<int> length(1, 120);
+  std::normal_distribution<double> step(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int D = 1 + trial % 3;
+    Eigen::MatrixXd a(D, length(rng)), b(D, length(rng));
+    const bool ties = trial % 2 == 0;
+    for (Eigen::MatrixXd* m : {&a, &b})
+      for (Eigen::Index k = 0; k < m->cols(); ++k)
+        for (int d = 0; d < D; ++d)
+          (*m)(d, k) = ties ? value(rng) : (k > 0 ? (*m)(d, k - 1) : 0.0) + step(rng);
+    const mimic::DtwResult full = mimic::dtw_full_matrix(a, b);
+    for (const std::size_t budget :
+         {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{500}, std::size_t{100000}}) {
+      const mimic::DtwResult bounded = mimic::dtw(a, b, budget);
+      ASSERT_EQ(bounded.cost, full.cost) << "trial " << trial << ", budget " << budget;
+      ASSERT_EQ(bounded.path, full.path) << "trial " << trial << ", budget " << budget;
+    }
+  }
+  EXPECT_THROW(mimic::dtw(Eigen::MatrixXd(1, 3), Eigen::MatrixXd(1, 3), 0), mimic::Error);
+}

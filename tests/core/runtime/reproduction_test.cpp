@@ -89,8 +89,8 @@ TEST(Reproduction, EveryStepIsStreamedAndTheRecordsKeepEvenlySpacedSamples) {
   }
   // Fewer steps than kept_samples: every step is kept, as the stream has it.
   Collect few;
-  const auto whole = mimic::reproduce(loop.encoder, loop.controller, loop.robot,
-                                      loop.options(300, 65536), &few);
+  const auto whole =
+      mimic::reproduce(loop.encoder, loop.controller, loop.robot, loop.options(300, 65536), &few);
   ASSERT_EQ(whole[0].position.cols(), 300);
   EXPECT_EQ(whole[0].stride, 1);
   for (Eigen::Index k = 0; k < 300; ++k)
