@@ -1,15 +1,23 @@
-// The forward-backward recursions of Baum-Welch (Rabiner 1989, ref. [19] of the paper), in
-// log space with Rabiner's per-step normalisation:
+// The forward-backward recursions of Baum-Welch (Rabiner 1989, ref. [19] of the paper), with
+// Rabiner's per-step normalisation:
 //
-//   log α̂_1(i) = log Π_i + log b_i(1) - log c_1
-//   log α̂_t(i) = log b_i(t) + LSE_j(log α̂_{t-1}(j) + log a_ji) - log c_t
-//   log β̂_T(i) = 0,  log β̂_t(i) = LSE_j(log a_ij + log b_j(t+1) + log β̂_{t+1}(j)) - log c_{t+1}
-//   γ_t(i) = α̂_t(i) β̂_t(i),   ξ_t(i,j) = α̂_t(i) a_ij b_j(t+1) β̂_{t+1}(j) / c_{t+1}
+//   α̂_1(i) = Π_i b_i(1) / c_1,   α̂_t(i) = b_i(t) Σ_j α̂_{t-1}(j) a_ji / c_t
+//   β̂_T(i) = 1,                  β̂_t(i) = Σ_j a_ij b_j(t+1) β̂_{t+1}(j) / c_{t+1}
+//   γ_t(i) = α̂_t(i) β̂_t(i),     ξ_t(i,j) = α̂_t(i) a_ij b_j(t+1) β̂_{t+1}(j) / c_{t+1}
 //   log p(x_1..x_T) = Σ_t log c_t
 //
-// where c_t makes α̂_t sum to 1. Structural zeros (Π_i = 0, a_ij = 0) are log(0) = -inf and stay
-// exactly zero in γ and ξ, which is what keeps a left-right model left-right. Used offline
-// (fitting, evaluation); allocates.
+// where c_t makes α̂_t sum to 1. Two forms of the same recursions:
+// - forward_backward() runs them in probability space (issue 13: matrix-vector products, and
+//   one exp per state and sample instead of K per transition). The densities enter as
+//   b̃_i(t) = exp(log b_i(t) - m_t), m_t = max_i log b_i(t), so every column's largest entry is
+//   1 and no column underflows however long the sequence or far the sample; m_t is added back
+//   to log c_t. Should a scale c_t still come out 0 (a sample that only states the chain cannot
+//   reach explain, by more than e^-745 over the others), the sequence is run again in log space,
+//   which tells an impossible sequence from an unlikely one.
+// - forward_backward_log() runs them in log space with log-sum-exp (the reference; slower).
+// Structural zeros (Π_i = 0, a_ij = 0) are log(0) = -inf, exp(-inf) = 0, and stay exactly zero in
+// γ and ξ, which is what keeps a left-right model left-right. Used offline (fitting,
+// evaluation); allocates.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,11 +29,12 @@ namespace mimic::math {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct ForwardBackwardResult {
-  Eigen::MatrixXd log_alpha;  ///< K x T, log α̂ (each column sums to 1 in probability)
-  Eigen::VectorXd log_scale;  ///< T, log c_t
+  Eigen::MatrixXd alpha;      ///< K x T, α̂ (each column sums to 1)
+  Eigen::VectorXd log_scale;  ///< T, log c_t (of the densities as given)
   Eigen::MatrixXd gamma;      ///< K x T, P(s_t = i | x_1..x_T), columns sum to 1
   Eigen::MatrixXd xi_sum;     ///< K x K, Σ_{t<T} ξ_t(i,j): expected transition counts
   double log_likelihood = 0;  ///< log p(x_1..x_T); -inf if the sequence is impossible
+  bool log_space = false;     ///< computed in log space (forward_backward_log, or its fallback)
 };
 
 /// log_prior: K (entries may be -inf), log_transition: K x K (log a_ij, may be -inf),
@@ -34,6 +43,11 @@ struct ForwardBackwardResult {
 ForwardBackwardResult forward_backward(const Eigen::VectorXd& log_prior,
                                        const Eigen::MatrixXd& log_transition,
                                        const Eigen::MatrixXd& log_b);
+
+/// The same in log space (the reference forward_backward() equals to rounding).
+ForwardBackwardResult forward_backward_log(const Eigen::VectorXd& log_prior,
+                                           const Eigen::MatrixXd& log_transition,
+                                           const Eigen::MatrixXd& log_b);
 
 /// The forward pass alone: log p(x_1..x_T). Same arguments as forward_backward().
 double forward_log_likelihood(const Eigen::VectorXd& log_prior,

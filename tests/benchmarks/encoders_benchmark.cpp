@@ -18,15 +18,13 @@
 #include "core/data/vite.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
+#include "step_loop.hpp"
 
 namespace {
 
 using mimic::bench::expect;
 
-const mimic::PluginRegistry& registry() {
-  static const mimic::PluginRegistry r({std::filesystem::path(MIMIC_BUILD_PLUGIN_DIR)});
-  return r;
-}
+const mimic::PluginRegistry& registry() { return mimic::bench::build_plugins(); }
 
 mimic::DemoSet vite(int dims, int demos, uint64_t seed = 1) {
   mimic::ViteOptions o;
@@ -51,46 +49,17 @@ void check_model(benchmark::State& state, mimic::EncoderHandle& encoder, int D, 
 }
 
 /// M5: times one encoder step plus one adaptive PD step along a 3-demonstration VITE set of
-/// dimension D, restarting the encoder at the end of the demonstration (time-driven encoders).
-/// weights: how many activation weights h_i to ask for (0: none).
+/// dimension D (step_loop.hpp). weights: how many activation weights h_i to ask for (0: none).
 void time_steps(benchmark::State& state, const char* encoder_id, const std::string& encoder_config,
                 const std::string& controller_config, int D, int weights) {
-  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, encoder_id), encoder_config);
-  mimic::ControllerHandle controller(registry().find(MIMIC_KIND_CONTROLLER, "adaptive_pd"),
-                                     controller_config);
-  const auto demos = vite(D, 3);
-  encoder.fit(demos);
-  const auto& demo = demos.demos[0];
-  encoder.reset(demo.position.col(0), Eigen::VectorXd(), 0.003);
-  controller.set_time_scale(demos.mean_duration(), 0.003);  // as the host does: kp_max = "auto"
-  controller.reset(D, 0.003);
-  Eigen::VectorXd x_hat(D), v_hat(D), acc(D), h(std::max(weights, 1));
-  mimic_target target{};
-  target.struct_size = sizeof target;
-  target.dim = D;
-  target.position = x_hat.data();
-  target.velocity = v_hat.data();
-  target.weights = weights > 0 ? h.data() : nullptr;
-  target.weights_capacity = weights;
-  mimic_command command{sizeof command, D, acc.data(), 0, 0};
-  mimic_error err{};
-  Eigen::Index k = 0;
-  mimic_status status = MIMIC_OK;
+  mimic::bench::StepLoop loop(encoder_id, encoder_config, controller_config, vite(D, 3), weights);
   for (auto _ : state) {
-    const mimic_state now{sizeof(mimic_state), D, demo.position.col(k).data(),
-                          demo.velocity.col(k).data(), 0.0};
-    status |= encoder.step(now, 0.003, target, err);
-    status |= controller.step(now, target, 0.003, command, err);
-    benchmark::DoNotOptimize(acc.data());
-    if (++k == demo.length()) {
-      k = 0;
-      encoder.reset(demo.position.col(0), Eigen::VectorXd(), 0.003);
-    }
+    loop.step();
+    benchmark::DoNotOptimize(loop.command());
   }
   // A benchmark of failing steps measures nothing: report it (CI's smoke run fails on it).
-  expect(state, status == MIMIC_OK, err.message);
-  expect(state, (target.valid & MIMIC_TARGET_VELOCITY) && acc.allFinite(),
-         "the steps gave no desired velocity or a non-finite acceleration");
+  const std::string failure = loop.failure();
+  expect(state, failure.empty(), failure);
 }
 
 // M5: one HMM-GMR step plus one adaptive PD step.
