@@ -92,12 +92,22 @@ bool scaled_forward(const Eigen::VectorXd& log_prior, const Eigen::MatrixXd& log
   r.alpha.resize(K, T);
   r.log_scale.resize(T);
   double total = 0.0;
+  // Plain loops over K: Eigen's dynamic-size products cost more than the arithmetic at K <= 20.
+  const double* a = s.a.data();  // a_ji at a[j + i K] (column i: into state i)
   for (Eigen::Index t = 0; t < T; ++t) {
-    if (t == 0)
-      r.alpha.col(0) = prior.cwiseProduct(s.b.col(0));
-    else
-      r.alpha.col(t).noalias() = (s.a.transpose() * r.alpha.col(t - 1)).cwiseProduct(s.b.col(t));
-    const double c = r.alpha.col(t).sum();
+    double* now = r.alpha.col(t).data();
+    const double* b = s.b.col(t).data();
+    double c = 0.0;
+    if (t == 0) {
+      for (Eigen::Index i = 0; i < K; ++i) c += now[i] = prior[i] * b[i];
+    } else {
+      const double* before = r.alpha.col(t - 1).data();
+      for (Eigen::Index i = 0; i < K; ++i) {
+        double into = 0.0;  // Σ_j α̂_{t-1}(j) a_ji
+        for (Eigen::Index j = 0; j < K; ++j) into += before[j] * a[j + i * K];
+        c += now[i] = into * b[i];
+      }
+    }
     if (std::isnan(c))
       throw Error("forward_backward: NaN at sample " + std::to_string(t), ErrorKind::numeric);
     if (!(c > 0.0) || !std::isfinite(c)) return false;
@@ -123,19 +133,31 @@ bool scaled_backward(const ScaledTerms& s, ForwardBackwardResult& r) {
   Eigen::VectorXd beta = Eigen::VectorXd::Ones(K), next(K);
   Eigen::MatrixXd xi(K, K);
   r.gamma.col(T - 1) = r.alpha.col(T - 1);
+  const double* a = s.a.data();  // a_ij at a[i + j K]
   for (Eigen::Index t = T - 2; t >= 0; --t) {
-    next = s.b.col(t + 1).cwiseProduct(beta);  // b_j(t+1) β_{t+1}(j)
-    xi.noalias() = (r.alpha.col(t) * next.transpose()).cwiseProduct(s.a);
-    const double xi_total = xi.sum();
+    const double* alpha = r.alpha.col(t).data();
+    const double* b = s.b.col(t + 1).data();
+    for (Eigen::Index j = 0; j < K; ++j) next[j] = b[j] * beta[j];  // b_j(t+1) β_{t+1}(j)
+    // ξ_t(i,j) ∝ α̂_t(i) a_ij b_j(t+1) β_{t+1}(j), and β_t(i) = Σ_j a_ij b_j(t+1) β_{t+1}(j).
+    beta.setZero();
+    double xi_total = 0.0;
+    for (Eigen::Index j = 0; j < K; ++j)
+      for (Eigen::Index i = 0; i < K; ++i) {
+        const double w = a[i + j * K] * next[j];
+        beta[i] += w;
+        xi_total += xi(i, j) = alpha[i] * w;
+      }
     if (!(xi_total > 0.0) || !std::isfinite(xi_total)) return false;
     r.xi_sum += xi / xi_total;
-    beta.noalias() = s.a * next;
     // A state ruled out at t (α̂_t(i) = 0) enters γ and ξ only through products that are 0
     // whatever its β (α̂_{t-1}(k) a_ki b̃_i(t) <= α̃_t(i) = 0): its β is set to 0, so that it
     // cannot overflow into 0 · inf.
-    beta = (r.alpha.col(t).array() > 0.0).select(beta, 0.0);
-    r.gamma.col(t) = r.alpha.col(t).cwiseProduct(beta);
-    const double total = r.gamma.col(t).sum();  // Σ_i α̂_t(i) β_t(i)
+    double* gamma = r.gamma.col(t).data();
+    double total = 0.0;  // Σ_i α̂_t(i) β_t(i)
+    for (Eigen::Index i = 0; i < K; ++i) {
+      if (!(alpha[i] > 0.0)) beta[i] = 0.0;
+      total += gamma[i] = alpha[i] * beta[i];
+    }
     if (!(total > 0.0) || !std::isfinite(total)) return false;
     beta /= total;
   }

@@ -3,6 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <utility>
 #include <limits>
 
 #include "core/common/error.hpp"
@@ -82,38 +85,63 @@ constexpr std::uint64_t kPrimes[] = {2,  3,  5,  7,   11,  13,  17,  19,  23,  2
 double closest_likelihood_min(const std::vector<GaussianDensity>& densities, const Box& w,
                               int samples) {
   if (densities.empty()) throw Error("closest_likelihood_min: no Gaussians");
-  Eigen::VectorXd ws(w.lower.size());
-  return lowest_over_workspace(
-      w,
-      [&](const Eigen::VectorXd& p) {
-        double best = -std::numeric_limits<double>::infinity();
-        for (const GaussianDensity& g : densities) best = std::max(best, g.log_density(p, ws));
-        return best;
-      },
-      samples);
+  // Every point at once: one triangular solve per Gaussian over all the points (issue 13: a
+  // solve per point and Gaussian was a quarter of the hmm fit).
+  const Eigen::MatrixXd points = workspace_points(w, samples);
+  Eigen::VectorXd best = Eigen::VectorXd::Constant(points.cols(),
+                                                   -std::numeric_limits<double>::infinity());
+  Eigen::VectorXd log_density(points.cols());
+  for (const GaussianDensity& g : densities) {
+    g.log_density_columns(points, log_density);
+    best = best.cwiseMax(log_density);
+  }
+  return best.minCoeff();
 }
 
 double lowest_over_workspace(const Box& w, const std::function<double(const Eigen::VectorXd&)>& f,
                              int samples) {
-  const Eigen::Index D = w.lower.size();
-  Eigen::VectorXd x(D);
-  const auto& closest = f;
+  const Eigen::MatrixXd points = workspace_points(w, samples);
   double lowest = std::numeric_limits<double>::infinity();
-  if (D <= kExactVertexLimit)
-    for (std::uint64_t v = 0; v < (std::uint64_t{1} << D); ++v) {
-      for (Eigen::Index d = 0; d < D; ++d) x(d) = (v >> d) & 1u ? w.upper(d) : w.lower(d);
-      lowest = std::min(lowest, closest(x));
-    }
-  for (int n = 1; n <= samples; ++n) {
-    for (Eigen::Index d = 0; d < D; ++d) {
-      // Halton in the first 32 dimensions; beyond, shifted copies (still deterministic).
-      const double u = radical_inverse(static_cast<std::uint64_t>(n), kPrimes[d % 32]);
-      const double shifted = d < 32 ? u : std::fmod(u + static_cast<double>(d / 32) / 3.0, 1.0);
-      x(d) = w.lower(d) + shifted * (w.upper(d) - w.lower(d));
-    }
-    lowest = std::min(lowest, closest(x));
-  }
+  for (Eigen::Index p = 0; p < points.cols(); ++p) lowest = std::min(lowest, f(points.col(p)));
   return lowest;
+}
+
+namespace {
+
+/// The Halton points of the unit cube, D x samples, computed once per (D, samples) and kept:
+/// every fit asks for the same few thousand (a radical inverse is a dozen divisions).
+const Eigen::MatrixXd& unit_halton(Eigen::Index D, int samples) {
+  static std::mutex guard;
+  static std::map<std::pair<Eigen::Index, int>, Eigen::MatrixXd> kept;
+  const std::lock_guard<std::mutex> lock(guard);
+  auto [it, fresh] = kept.try_emplace({D, samples});
+  if (fresh) {
+    Eigen::MatrixXd& u = it->second;
+    u.resize(D, samples);
+    for (int n = 1; n <= samples; ++n)
+      for (Eigen::Index d = 0; d < D; ++d) {
+        // Halton in the first 32 dimensions; beyond, shifted copies (still deterministic).
+        const double h = radical_inverse(static_cast<std::uint64_t>(n), kPrimes[d % 32]);
+        u(d, n - 1) = d < 32 ? h : std::fmod(h + static_cast<double>(d / 32) / 3.0, 1.0);
+      }
+  }
+  return it->second;
+}
+
+}  // namespace
+
+Eigen::MatrixXd workspace_points(const Box& w, int samples) {
+  const Eigen::Index D = w.lower.size();
+  const std::uint64_t vertices = D <= kExactVertexLimit ? std::uint64_t{1} << D : 0;
+  samples = std::max(samples, 0);
+  Eigen::MatrixXd x(D, static_cast<Eigen::Index>(vertices) + samples);
+  for (std::uint64_t v = 0; v < vertices; ++v)
+    for (Eigen::Index d = 0; d < D; ++d)
+      x(d, static_cast<Eigen::Index>(v)) = (v >> d) & 1u ? w.upper(d) : w.lower(d);
+  const Eigen::VectorXd width = w.upper - w.lower;
+  x.rightCols(samples) =
+      (unit_halton(D, samples).array().colwise() * width.array()).colwise() + w.lower.array();
+  return x;
 }
 
 }  // namespace mimic::math

@@ -53,4 +53,8 @@ double lowest_over_workspace(const Box& workspace,
                              const std::function<double(const Eigen::VectorXd&)>& f,
                              int samples = 4096);
 
+/// The points those estimates visit, D x P: every vertex of W (D <= kExactVertexLimit), then
+/// `samples` Halton points in W.
+Eigen::MatrixXd workspace_points(const Box& workspace, int samples);
+
 }  // namespace mimic::math
