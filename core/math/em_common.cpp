@@ -1,5 +1,6 @@
 #include "core/math/em_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/error.hpp"
@@ -55,9 +56,20 @@ Gaussian weighted_gaussian(const Eigen::MatrixXd& data,
                            const Eigen::VectorXd& ridge) {
   Gaussian g;
   g.mean = data * weights / weight_sum;
-  const Eigen::MatrixXd centered = data.colwise() - g.mean;
-  const Eigen::MatrixXd weighted = centered.array().rowwise() * weights.transpose().array();
-  g.covariance = regularized(weighted * centered.transpose() / weight_sum, ridge);
+  // Σ_n w_n (x_n - μ)(x_n - μ)ᵀ over blocks of columns: two d x N temporaries per state and
+  // iteration were 11 MB each at N = 10⁵, allocated and faulted in anew every time (issue 13:
+  // 70 % of a fit). A set of up to kBlock samples is one block, as before.
+  constexpr Eigen::Index kBlock = 4096;
+  const Eigen::Index N = data.cols();
+  Eigen::MatrixXd scatter = Eigen::MatrixXd::Zero(data.rows(), data.rows());
+  Eigen::MatrixXd centered, weighted;
+  for (Eigen::Index n = 0; n < N; n += kBlock) {
+    const Eigen::Index m = std::min(kBlock, N - n);
+    centered = data.middleCols(n, m).colwise() - g.mean;
+    weighted = centered.array().rowwise() * weights.segment(n, m).transpose().array();
+    scatter.noalias() += weighted * centered.transpose();
+  }
+  g.covariance = regularized(scatter / weight_sum, ridge);
   return g;
 }
 

@@ -3,10 +3,10 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <utility>
-#include <limits>
 
 #include "core/common/error.hpp"
 
@@ -88,8 +88,8 @@ double closest_likelihood_min(const std::vector<GaussianDensity>& densities, con
   // Every point at once: one triangular solve per Gaussian over all the points (issue 13: a
   // solve per point and Gaussian was a quarter of the hmm fit).
   const Eigen::MatrixXd points = workspace_points(w, samples);
-  Eigen::VectorXd best = Eigen::VectorXd::Constant(points.cols(),
-                                                   -std::numeric_limits<double>::infinity());
+  Eigen::VectorXd best =
+      Eigen::VectorXd::Constant(points.cols(), -std::numeric_limits<double>::infinity());
   Eigen::VectorXd log_density(points.cols());
   for (const GaussianDensity& g : densities) {
     g.log_density_columns(points, log_density);

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "benchmark_checks.hpp"
@@ -126,6 +127,36 @@ void BM_LearningDimension(benchmark::State& state) {
   state.SetComplexityN(D);
 }
 BENCHMARK(BM_LearningDimension)->DenseRange(2, 28, 2)->Unit(benchmark::kMillisecond);
+
+// Issue 13: no failed fit over 100 seeds of VITE data at each D = 2..14 (K = 4, 3 demonstrations
+// of 201 samples): 1300 fits, every one must give a model of the data's size. The time is per
+// fit.
+void BM_FitsOverSeeds(benchmark::State& state) {
+  mimic::EncoderHandle encoder(registry().find(MIMIC_KIND_ENCODER, "hmm"), hmm_config(4));
+  int failed = 0, fits = 0;
+  std::string first_failure;
+  for (auto _ : state) {
+    for (int D = 2; D <= 14; ++D)
+      for (uint64_t seed = 1; seed <= 100; ++seed) {
+        ++fits;
+        try {
+          encoder.fit(vite(D, 3, seed));
+          if (encoder.info().dim != D || encoder.info().num_components != 4)
+            throw std::runtime_error("a model of the wrong size");
+        } catch (const std::exception& e) {
+          if (failed++ == 0)
+            first_failure =
+                "D = " + std::to_string(D) + ", seed " + std::to_string(seed) + ": " + e.what();
+        }
+      }
+  }
+  expect(state, failed == 0,
+         std::to_string(failed) + " of " + std::to_string(fits) +
+             " fits failed; first: " + first_failure);
+  state.SetItemsProcessed(fits);
+  state.SetLabel("hmm K=4, D=2..14, seeds 1..100");
+}
+BENCHMARK(BM_FitsOverSeeds)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The five encoders side by side (Sec. III, Fig. 4-5): K = 4, D = 7, 3 VITE demonstrations.
 struct Method {
