@@ -82,6 +82,20 @@ struct LinearState {
   Eigen::VectorXd r;
 };
 
+/// An encoder step's output over caller-owned buffers: x̂ and ẋ̂ (dim each) and up to
+/// `weights_capacity` activation weights (none when weights is null).
+inline mimic_target target_over(int dim, double* position, double* velocity, double* weights,
+                                int weights_capacity) {
+  mimic_target t{};
+  t.struct_size = sizeof t;
+  t.dim = dim;
+  t.position = position;
+  t.velocity = velocity;
+  t.weights = weights;
+  t.weights_capacity = weights ? weights_capacity : 0;
+  return t;
+}
+
 class EncoderHandle : public PluginInstance {
  public:
   EncoderHandle(std::shared_ptr<const Plugin> plugin, const std::string& config_toml);

@@ -136,13 +136,7 @@ std::vector<Attempt> reproduce(EncoderHandle& encoder, ControllerHandle& control
     // Buffers of the loop, all allocated here.
     Eigen::VectorXd x(D), v(D), x_hat(D), v_hat(D), acc(D), push(D), h(std::max(K, 1));
     mimic_state_buffer buffer{sizeof(mimic_state_buffer), D, D, x.data(), v.data(), 0.0};
-    mimic_target target{};
-    target.struct_size = sizeof target;
-    target.dim = D;
-    target.position = x_hat.data();
-    target.velocity = v_hat.data();
-    target.weights = K > 0 ? h.data() : nullptr;
-    target.weights_capacity = K;
+    mimic_target target = target_over(D, x_hat.data(), v_hat.data(), K > 0 ? h.data() : nullptr, K);
     mimic_command command{sizeof(mimic_command), D, acc.data(), kNaN, kNaN};
     mimic_error err;
     err.message[0] = '\0';

@@ -35,12 +35,8 @@ class StepLoop {
     encoder_.reset(demo_.position.col(0), Eigen::VectorXd(), kDt);
     controller_.set_time_scale(demos.mean_duration(), kDt);  // as the host does: kp_max = "auto"
     controller_.reset(D_, kDt);
-    target_.struct_size = sizeof target_;
-    target_.dim = D_;
-    target_.position = x_hat_.data();
-    target_.velocity = v_hat_.data();
-    target_.weights = weights > 0 ? h_.data() : nullptr;
-    target_.weights_capacity = weights;
+    target_ =
+        target_over(D_, x_hat_.data(), v_hat_.data(), weights > 0 ? h_.data() : nullptr, weights);
     command_ = {sizeof command_, D_, acc_.data(), 0, 0};
   }
 
