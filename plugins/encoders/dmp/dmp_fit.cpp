@@ -4,14 +4,21 @@
 //   x̂_n = ẍ_n / κP + ẋ_n κV / κP + x_n         the attractor that explains its acceleration
 //   h_n = h(τ_n)                                  the kernel weights of the canonical system
 // and the centres minimise Σ_n ||Σ_i h_ni μ_i^x - x̂_n||² + λ Σ_i ||μ_i^x||², the least squares
-// Φ = (HᵀH + λI)⁻¹ HᵀX̂ of the paper (λ = 0 is its pseudo-inverse). Ceres solves it with one
-// residual block of D residuals per sample over the K centre blocks (analytic Jacobian h_ni I);
-// the problem is linear, so one Gauss-Newton step reaches the minimum. ẍ comes from central
-// differences of the demonstrated velocities. In discrete mode the last centre is by default the
-// goal, the demonstrations' mean final position, held fixed (goal = "demonstrations").
+// Φ = (HᵀH + λI)⁻¹ HᵀX̂ of the paper (λ = 0 is its pseudo-inverse). The problem separates by
+// dimension: dimension d's K centre coordinates φ_d minimise ||H φ_d - x̂_d||² + λ ||φ_d||².
+// Ceres solves it as D residual blocks of N residuals (plus K for the ridge), each over one
+// parameter block of K coordinates with the constant analytic Jacobian H, by sparse normal
+// Cholesky: JᵀJ is D diagonal blocks HᵀH + λI of K x K (issue 13: N blocks of D residuals over
+// the K centres and a dense QR of the whole (N D) x (K D) Jacobian cost 2.9 ms of a 603-sample
+// fit). The problem is linear, so one Gauss-Newton step reaches the minimum. ẍ comes from
+// central differences of the demonstrated velocities. In discrete mode the last centre is by
+// default the goal, the demonstrations' mean final position, held fixed (goal =
+// "demonstrations"), as are the centres of kernels no sample activates.
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/signal/differentiation.hpp"
@@ -21,58 +28,36 @@ namespace mimic::dmp {
 
 namespace {
 
-/// r = Σ_i h_i μ_i - x̂ (D residuals), parameters: the K centres μ_i (D each).
-class AttractorResidual final : public ceres::CostFunction {
+/// r = H φ - x̂ (N residuals) over the K coordinates φ of one dimension, and with a ridge
+/// √λ φ (K more); the Jacobian is the constant [H; √λ I], kept row-major as Ceres reads it.
+class DimensionResidual final : public ceres::CostFunction {
  public:
-  AttractorResidual(Eigen::VectorXd h, Eigen::VectorXd target)
-      : h_(std::move(h)), target_(std::move(target)) {
-    set_num_residuals(static_cast<int>(target_.size()));
-    for (Eigen::Index i = 0; i < h_.size(); ++i)
-      mutable_parameter_block_sizes()->push_back(static_cast<int>(target_.size()));
+  DimensionResidual(const Eigen::MatrixXd& H, Eigen::VectorXd target, double sqrt_lambda)
+      : target_(std::move(target)) {
+    const Eigen::Index N = H.rows(), K = H.cols();
+    const Eigen::Index rows = N + (sqrt_lambda > 0 ? K : 0);
+    jacobian_.setZero(rows, K);
+    jacobian_.topRows(N) = H;
+    if (sqrt_lambda > 0) jacobian_.bottomRows(K).diagonal().setConstant(sqrt_lambda);
+    set_num_residuals(static_cast<int>(rows));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(K));
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const auto D = target_.size();
-    Eigen::Map<Eigen::VectorXd> r(residuals, D);
-    r = -target_;
-    for (Eigen::Index i = 0; i < h_.size(); ++i)
-      r += h_(i) * Eigen::Map<const Eigen::VectorXd>(parameters[i], D);
-    if (jacobians)
-      for (Eigen::Index i = 0; i < h_.size(); ++i)
-        if (jacobians[i]) {
-          Eigen::Map<Eigen::MatrixXd> J(jacobians[i], D, D);  // square: row/column major agree
-          J.setZero();
-          J.diagonal().setConstant(h_(i));
-        }
+    const Eigen::Index N = target_.size(), K = jacobian_.cols();
+    const Eigen::Map<const Eigen::VectorXd> phi(parameters[0], K);
+    Eigen::Map<Eigen::VectorXd> r(residuals, jacobian_.rows());
+    r.noalias() = jacobian_ * phi;
+    r.head(N) -= target_;
+    if (jacobians && jacobians[0])
+      std::copy(jacobian_.data(), jacobian_.data() + jacobian_.size(), jacobians[0]);
     return true;
   }
 
  private:
-  Eigen::VectorXd h_, target_;
-};
-
-/// r = √λ μ (D residuals), the ridge.
-class RidgeResidual final : public ceres::CostFunction {
- public:
-  RidgeResidual(int D, double sqrt_lambda) : D_(D), s_(sqrt_lambda) {
-    set_num_residuals(D);
-    mutable_parameter_block_sizes()->push_back(D);
-  }
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    for (int d = 0; d < D_; ++d) residuals[d] = s_ * parameters[0][d];
-    if (jacobians && jacobians[0]) {
-      Eigen::Map<Eigen::MatrixXd> J(jacobians[0], D_, D_);
-      J.setZero();
-      J.diagonal().setConstant(s_);
-    }
-    return true;
-  }
-
- private:
-  int D_;
-  double s_;
+  Eigen::VectorXd target_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian_;
 };
 
 }  // namespace
@@ -126,39 +111,40 @@ DmpModel fit_model(const DemoSet& demos, const DmpConfig& config, const sdk::Hos
   const Eigen::VectorXd mass = H.colwise().sum().transpose();
   for (int i = 0; i < K; ++i) m.centers.col(i) /= std::max(mass(i), 1e-300);
 
-  ceres::Problem::Options problem_options;
-  ceres::Problem problem(problem_options);
-  for (n = 0; n < N; ++n) {
-    std::vector<double*> blocks;
-    for (int i = 0; i < K; ++i) blocks.push_back(m.centers.col(i).data());
-    problem.AddResidualBlock(new AttractorResidual(H.row(n).transpose(), attractors.col(n)),
-                             nullptr, blocks);
-  }
-  if (config.ridge > 0) {
-    const double lambda = config.ridge * (H.transpose() * H).diagonal().mean();
-    for (int i = 0; i < K; ++i) {
-      problem.AddResidualBlock(new RidgeResidual(D, std::sqrt(lambda)), nullptr,
-                               m.centers.col(i).data());
-    }
-  }
+  // The centres to hold: kernels no sample activates keep their initial centre, and in
+  // discrete mode the goal g of a DMP, the last attractor, is the mean final position.
+  std::vector<int> held;
   for (int i = 0; i < K; ++i)
-    if (mass(i) < 1e-12)  // a kernel no sample activates: keep its initial centre
-      problem.SetParameterBlockConstant(m.centers.col(i).data());
+    if (mass(i) < 1e-12) held.push_back(i);
   if (config.goal_from_demos && config.mode == Mode::discrete) {
-    // The goal g of a DMP: the last attractor, held at the mean final position.
     m.centers.col(K - 1).setZero();
     for (const auto& d : demos.demos) m.centers.col(K - 1) += d.position.col(d.length() - 1);
     m.centers.col(K - 1) /= static_cast<double>(demos.size());
-    problem.SetParameterBlockConstant(m.centers.col(K - 1).data());
+    if (held.empty() || held.back() != K - 1) held.push_back(K - 1);
+  }
+  // φ_d, the d-th coordinate of every centre: column d of Φ (K x D).
+  Eigen::MatrixXd phi = m.centers.transpose();
+  const double sqrt_lambda =
+      config.ridge > 0 ? std::sqrt(config.ridge * (H.transpose() * H).diagonal().mean()) : 0.0;
+  ceres::Problem problem;
+  for (int d = 0; d < D; ++d) {
+    double* block = phi.col(d).data();
+    problem.AddResidualBlock(new DimensionResidual(H, attractors.row(d).transpose(), sqrt_lambda),
+                             nullptr, block);
+    if (static_cast<int>(held.size()) == K)
+      problem.SetParameterBlockConstant(block);
+    else if (!held.empty())
+      problem.SetManifold(block, new ceres::SubsetManifold(K, held));
   }
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = 10;
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  m.centers = phi.transpose();
   if (!summary.IsSolutionUsable() || !m.centers.allFinite())
     throw Error("DMP least squares (Ceres) failed: " + summary.message, ErrorKind::numeric);
   m.solver_iterations = static_cast<int>(summary.iterations.size());
