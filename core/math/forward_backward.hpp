@@ -11,9 +11,12 @@
 //   one exp per state and sample instead of K per transition). The densities enter as
 //   b̃_i(t) = exp(log b_i(t) - m_t), m_t = max_i log b_i(t), so every column's largest entry is
 //   1 and no column underflows however long the sequence or far the sample; m_t is added back
-//   to log c_t. Should a scale c_t still come out 0 (a sample that only states the chain cannot
-//   reach explain, by more than e^-745 over the others), the sequence is run again in log space,
-//   which tells an impossible sequence from an unlikely one.
+//   to log c_t. The backward pass rescales β at every step so that Σ_i α̂_t(i) β_t(i) = 1, not
+//   by c_{t+1} (Rabiner's β̂ overflows where a state is all but ruled out), and normalises γ_t
+//   and ξ_t per t, which such a rescaling leaves unchanged. Should a scale still come out 0 or
+//   overflow (a sample that only states the chain cannot reach explain, by more than e^-745 over
+//   the others), the sequence is run again in log space, which tells an impossible sequence from
+//   an unlikely one.
 // - forward_backward_log() runs them in log space with log-sum-exp (the reference; slower).
 // Structural zeros (Π_i = 0, a_ij = 0) are log(0) = -inf, exp(-inf) = 0, and stay exactly zero in
 // γ and ξ, which is what keeps a left-right model left-right. Used offline (fitting,

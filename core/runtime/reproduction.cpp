@@ -40,7 +40,6 @@ std::string not_finite(const PluginInstance& who, const char* what, std::size_t 
 
 /// Keeps the samples of an attempt's first `steps` steps.
 void keep_steps(Attempt& a, int64_t steps) {
-  a.steps = steps;
   const Eigen::Index n = steps > 0 ? static_cast<Eigen::Index>((steps - 1) / a.stride + 1) : 0;
   a.t.conservativeResize(n);
   for (Eigen::MatrixXd* m :

@@ -171,7 +171,7 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   const int64_t stride = result.attempts.empty() ? 1 : result.attempts.front().stride;
   if (stride > 1)
     spdlog::info(
-        "reproduction: metrics and plots from every {}th step ([reproduction] kept_samples = {}); "
+        "reproduction: metrics and plots from one step in {} ([reproduction] kept_samples = {}); "
         "reproductions.csv holds every step",
         stride, options.kept_samples);
 

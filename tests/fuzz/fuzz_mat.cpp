@@ -8,13 +8,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   const auto& file = mimic::fuzz::scratch_file(data, size, ".mat");
   mimic::DemoSet set;
   if (mimic::fuzz::expect_only_mimic_errors([&] { set = mimic::load_lasa(file); }))
-    mimic::fuzz::require_no_error([&] { mimic::validate_demo_set(set, "fuzz"); },
-                                  "load_lasa accepted an invalid set");
+    MIMIC_FUZZ_ASSERT_NO_ERROR([&] { mimic::validate_demo_set(set, "fuzz"); },
+                               "load_lasa accepted an invalid set");
   mimic::MatOptions options;
   options.subsample = 2;
   options.velocity = mimic::MatOptions::Velocity::central_differences;
   if (mimic::fuzz::expect_only_mimic_errors([&] { set = mimic::load_letters(file, options); }))
-    mimic::fuzz::require_no_error([&] { mimic::validate_demo_set(set, "fuzz"); },
-                                  "load_letters accepted an invalid set");
+    MIMIC_FUZZ_ASSERT_NO_ERROR([&] { mimic::validate_demo_set(set, "fuzz"); },
+                               "load_letters accepted an invalid set");
   return 0;
 }

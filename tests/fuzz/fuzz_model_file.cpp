@@ -74,10 +74,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     (void)e.inspect();
     // A model that loaded is saved as a file that loads again and saves the same.
     const std::string saved = e.save();
-    mimic::fuzz::require_no_error(
+    MIMIC_FUZZ_ASSERT_NO_ERROR(
         [&] {
           reloaded().load(saved);
-          mimic::fuzz::require(reloaded().save() == saved, "a saved model reloads differently");
+          MIMIC_FUZZ_ASSERT(reloaded().save() == saved, "a saved model reloads differently");
         },
         "a saved model does not load again");
     step_from_origin(e);

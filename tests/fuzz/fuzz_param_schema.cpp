@@ -18,9 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   mimic::fuzz::expect_only_mimic_errors([&] {
     const auto schema = mimic::ParamSchema::parse(schema_text, "fuzz schema");
     const std::string written = schema.to_toml();
-    mimic::fuzz::require_no_error(
+    MIMIC_FUZZ_ASSERT_NO_ERROR(
         [&] {
-          mimic::fuzz::require(
+          MIMIC_FUZZ_ASSERT(
               mimic::ParamSchema::parse(written, "fuzz schema, written").to_toml() == written,
               "a schema read back from its TOML differs");
         },

@@ -18,13 +18,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
                                                       mimic::fuzz::build_registry());
     // The run folder keeps the resolved pipeline to be run again: it must resolve to itself.
     const std::string resolved = p.to_toml();
-    mimic::fuzz::require_no_error(
+    MIMIC_FUZZ_ASSERT_NO_ERROR(
         [&] {
           const mimic::Pipeline again = mimic::resolve_pipeline(
               mimic::parse_pipeline_text(resolved, "resolved.toml"), "resolved.toml",
               "/nonexistent", "fuzz", mimic::fuzz::build_registry());
-          mimic::fuzz::require(again.to_toml() == resolved,
-                               "a resolved pipeline resolves to another one");
+          MIMIC_FUZZ_ASSERT(again.to_toml() == resolved,
+                            "a resolved pipeline resolves to another one");
         },
         "a resolved pipeline does not resolve again");
   });

@@ -48,13 +48,17 @@ inline const std::filesystem::path& scratch_file(const uint8_t* data, std::size_
 
 using test::build_registry;
 
-/// A target's assertion: a property every input must keep. When it does not, `what` is printed
-/// and the process aborts, which libFuzzer reports as a finding and saves the input for.
-inline void require(bool ok, const char* what) {
+/// A target's assertion: a property every input must keep. When it does not, `what` and where
+/// are printed and the process aborts, which libFuzzer reports as a finding and saves the input
+/// for. Called through MIMIC_FUZZ_ASSERT.
+inline void require(bool ok, const char* what, const char* file = "", int line = 0) {
   if (ok) return;
-  std::fprintf(stderr, "fuzz: property violated: %s\n", what);
+  std::fprintf(stderr, "fuzz: %s:%d: property violated: %s\n", file, line, what);
   std::abort();
 }
+
+/// MIMIC_FUZZ_ASSERT(ok, what): the property `ok` must hold (require, with the place).
+#define MIMIC_FUZZ_ASSERT(ok, what) ::mimic::fuzz::require((ok), (what), __FILE__, __LINE__)
 
 /// Runs f() and says whether it returned. mimic::Error (a reader's refusal, the expected outcome
 /// of most inputs) is caught and must carry a message; any other exception escapes (a finding).
@@ -72,13 +76,18 @@ bool expect_only_mimic_errors(F&& f) {
 /// Runs f() and requires that it does not throw mimic::Error either: a property of an input
 /// that was accepted (`what` names it).
 template <class F>
-void require_no_error(F&& f, const char* what) {
+void require_no_error(F&& f, const char* what, const char* file = "", int line = 0) {
   try {
     f();
   } catch (const Error& e) {
     std::fprintf(stderr, "fuzz: %s\n", e.what());
-    require(false, what);
+    require(false, what, file, line);
   }
 }
+
+/// MIMIC_FUZZ_ASSERT_NO_ERROR(f, what): an accepted input's property `what`, that f() does not
+/// throw mimic::Error either (require_no_error, with the place).
+#define MIMIC_FUZZ_ASSERT_NO_ERROR(f, what) \
+  ::mimic::fuzz::require_no_error((f), (what), __FILE__, __LINE__)
 
 }  // namespace mimic::fuzz
