@@ -63,6 +63,32 @@ Gmr::Gmr(const std::vector<Gaussian>& components, std::vector<int> input_dims,
     conditional_covariance_.push_back(0.5 * (cond + cond.transpose()));
     A_.push_back(a);
   }
+  stack_factors();
+}
+
+// The step's factors, stacked (gmr_kernels.hpp): W_k = L_k⁻¹, c_k = -W_k μ_k^i, n_k, A_k, b_k.
+void Gmr::stack_factors() {
+  const auto K = static_cast<Eigen::Index>(A_.size());
+  const Eigen::Index di = input_dim(), dout = output_dim();
+  factors_.components = K;
+  factors_.input_dim = di;
+  factors_.output_dim = dout;
+  factors_.whitening.resize(K * di, di);
+  factors_.whitened_means.resize(K * di);
+  factors_.log_normalizers.resize(K);
+  factors_.gains.resize(K * dout, di);
+  factors_.offsets.resize(K * dout);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const auto& density = input_density_[static_cast<size_t>(k)];
+    const Eigen::MatrixXd W =
+        density.llt().matrixL().solve(Eigen::MatrixXd::Identity(di, di));  // L⁻¹
+    factors_.whitening.middleRows(k * di, di) = W;
+    factors_.whitened_means.segment(k * di, di) = -W * density.mean();
+    factors_.log_normalizers(k) = density.log_normalizer();
+    factors_.gains.middleRows(k * dout, dout) = A_[static_cast<size_t>(k)];
+    factors_.offsets.segment(k * dout, dout) = b_[static_cast<size_t>(k)];
+  }
+  kernels_ = gmr_kernels(di, dout, options_.fixed_size_kernels);
 }
 
 GmrWorkspace Gmr::make_workspace() const {
@@ -70,14 +96,13 @@ GmrWorkspace Gmr::make_workspace() const {
   ws.input.resize(input_dim());
   ws.output.resize(output_dim());
   ws.conditional_means.resize(output_dim(), num_components());
+  ws.whitened.resize(num_components() * input_dim());
   return ws;
 }
 
 void Gmr::input_log_densities(const Eigen::Ref<const Eigen::VectorXd>& input,
                               Eigen::Ref<Eigen::VectorXd> log_b, GmrWorkspace& ws) const noexcept {
-  for (size_t k = 0; k < input_density_.size(); ++k) {
-    log_b[static_cast<Eigen::Index>(k)] = input_density_[k].log_density(input, ws.input);
-  }
+  kernels_.log_densities(factors_, input.data(), log_b.data(), ws);
 }
 
 // Eq. (2): ô = Σ_k h_k (A_k in + b_k), identical to Eq. (1).
@@ -87,15 +112,7 @@ void Gmr::predict(const Eigen::Ref<const Eigen::VectorXd>& input,
                   GmrWorkspace& ws) const {
   const auto K = static_cast<Eigen::Index>(A_.size());
   const Eigen::Index n_out = output_dim();
-  out_mean.setZero();
-  for (Eigen::Index k = 0; k < K; ++k) {
-    const double h = weights[k];
-    if (h == 0.0) continue;
-    auto m = ws.conditional_means.col(k);
-    m.noalias() = A_[k] * input;
-    m += b_[k];
-    out_mean += h * m;
-  }
+  kernels_.mix(factors_, input.data(), weights.data(), out_mean.data(), ws);
   if (out_cov == nullptr) return;
   if (out_cov->rows() != n_out || out_cov->cols() != n_out) out_cov->resize(n_out, n_out);
   out_cov->setZero();

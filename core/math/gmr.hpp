@@ -23,11 +23,15 @@
 #include <vector>
 
 #include "core/math/gaussian.hpp"
+#include "core/math/gmr_kernels.hpp"
 
 namespace mimic::math {
 
 struct GmrOptions {
   bool include_mean_spread = false;
+  /// The step's kernels at compile-time size where one exists (gmr_kernels.hpp); false: the
+  /// dynamic-size ones everywhere (the reference the fixed-size ones are tested against).
+  bool fixed_size_kernels = true;
 };
 
 /// Scratch space for Gmr's real-time methods; get one from Gmr::make_workspace().
@@ -35,6 +39,7 @@ struct GmrWorkspace {
   Eigen::VectorXd input;              ///< input_dim
   Eigen::VectorXd output;             ///< output_dim
   Eigen::MatrixXd conditional_means;  ///< output_dim x K, m_k = A_k in + b_k of the last predict
+  Eigen::VectorXd whitened;           ///< K · input_dim, W_k in + c_k (gmr_kernels.hpp)
 };
 
 class Gmr {
@@ -70,6 +75,8 @@ class Gmr {
   const std::vector<int>& input_dims() const noexcept { return input_dims_; }
   const std::vector<int>& output_dims() const noexcept { return output_dims_; }
   const GmrOptions& options() const noexcept { return options_; }
+  /// The input dimension of the step's fixed-size kernels, 0 when they are the dynamic ones.
+  int kernel_dim() const noexcept { return kernels_.fixed_dim; }
 
   /// A_k = Σ_k^oi (Σ_k^ii)⁻¹: output_dim x input_dim.
   const Eigen::MatrixXd& A(int k) const { return A_.at(static_cast<size_t>(k)); }
@@ -85,6 +92,8 @@ class Gmr {
   }
 
  private:
+  void stack_factors();
+
   std::vector<int> input_dims_;
   std::vector<int> output_dims_;
   GmrOptions options_;
@@ -92,6 +101,8 @@ class Gmr {
   std::vector<Eigen::MatrixXd> A_;
   std::vector<Eigen::VectorXd> b_;
   std::vector<Eigen::MatrixXd> conditional_covariance_;
+  GmrFactors factors_;  ///< the same, stacked for the step's kernels
+  GmrKernels kernels_;
 };
 
 }  // namespace mimic::math

@@ -17,6 +17,8 @@
 
 #include "benchmark_checks.hpp"
 #include "core/data/vite.hpp"
+#include "core/math/gmr.hpp"
+#include "core/math/hmm.hpp"
 #include "core/runtime/handles.hpp"
 #include "core/runtime/plugin_registry.hpp"
 #include "step_loop.hpp"
@@ -85,6 +87,44 @@ void BM_RetrievalStepPaperForward(benchmark::State& state) {
   state.SetLabel("K=" + std::to_string(K) + " D=" + std::to_string(D) + ", the paper's");
 }
 BENCHMARK(BM_RetrievalStepPaperForward)->Args({4, 7})->Args({10, 14});
+
+// The two GMR kernels of a step (core/math/gmr_kernels.hpp), without the ABI: the K densities
+// of x and Eq. (2)'s mixture of K linear systems, with the fixed-size kernels (1) or the
+// dynamic-size ones (0). The ratio is what the dispatch buys.
+void BM_GmrKernels(benchmark::State& state) {
+  const int K = static_cast<int>(state.range(0));
+  const int D = static_cast<int>(state.range(1));
+  const bool fixed = state.range(2) != 0;
+  mimic::math::HmmOptions o;
+  o.num_states = K;
+  const auto demos = vite(D, 3);
+  std::vector<Eigen::MatrixXd> sequences;  // [x; ẋ], as the hmm encoder learns them
+  for (const auto& d : demos.demos) {
+    sequences.emplace_back(2 * D, d.length());
+    sequences.back() << d.position, d.velocity;
+  }
+  const auto hmm = mimic::math::fit_hmm(sequences, o).first;
+  std::vector<int> x(static_cast<std::size_t>(D)), v(static_cast<std::size_t>(D));
+  for (int d = 0; d < D; ++d)
+    x[static_cast<std::size_t>(d)] = d, v[static_cast<std::size_t>(d)] = D + d;
+  const mimic::math::Gmr gmr(hmm.states, x, v, {.fixed_size_kernels = fixed});
+  auto ws = gmr.make_workspace();
+  Eigen::VectorXd log_b(K), h = Eigen::VectorXd::Constant(K, 1.0 / K), out(D);
+  const Eigen::MatrixXd& path = demos.demos[0].position;
+  Eigen::Index t = 0;
+  for (auto _ : state) {
+    gmr.input_log_densities(path.col(t), log_b, ws);
+    gmr.predict(path.col(t), h, out, nullptr, ws);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(log_b.data());
+    if (++t == path.cols()) t = 0;
+  }
+  expect(state, gmr.kernel_dim() == (fixed && D <= mimic::math::kMaxFixedGmrDim ? D : 0),
+         "the kernels dispatched are of dimension " + std::to_string(gmr.kernel_dim()));
+  state.SetLabel("K=" + std::to_string(K) + " D=" + std::to_string(D) +
+                 (fixed ? " fixed-size" : " dynamic-size"));
+}
+BENCHMARK(BM_GmrKernels)->ArgsProduct({{4}, {2, 7}, {0, 1}})->Args({10, 14, 1});
 
 // M4: learning on 3 demonstrations of the paper's length (201 samples each).
 void BM_Learning(benchmark::State& state) {
