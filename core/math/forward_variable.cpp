@@ -8,20 +8,23 @@
 #include "core/common/error.hpp"
 #include "core/math/forward_backward.hpp"
 #include "core/math/gaussian.hpp"
+#include "core/math/vector_exp.hpp"
 
 namespace mimic::math {
 namespace {
 
 bool is_nan_or_pos_inf(double v) noexcept { return std::isnan(v) || v == kInf; }
 
-/// Σ_j h_j a_ji, the mass predicted into state i (negative rounding clamped to 0).
-double predicted(const Eigen::Ref<const Eigen::MatrixXd>& transition,
-                 const Eigen::Ref<const Eigen::VectorXd>& h, Eigen::Index i) noexcept {
-  const double p = transition.col(i).dot(h);
-  return p > 0.0 ? p : (std::isnan(p) ? p : 0.0);
-}
-
 }  // namespace
+
+// The prediction, Σ_j h_{j,t-1} a_ji for every i (negative rounding clamped to 0).
+void forward_predict(const Eigen::Ref<const Eigen::VectorXd>& h,
+                     const Eigen::Ref<const Eigen::MatrixXd>& transition,
+                     Eigen::Ref<Eigen::VectorXd> predicted) noexcept {
+  predicted.noalias() = transition.transpose() * h;
+  for (Eigen::Index i = 0; i < predicted.size(); ++i)
+    if (predicted[i] < 0.0) predicted[i] = 0.0;
+}
 
 // h_{i,t} ∝ (Σ_j h_{j,t-1} a_ji) N(x_t; μ_i^x, Σ_i^x), Sec. II-A (forward variable [19]).
 ForwardStep forward_step(Eigen::Ref<Eigen::VectorXd> h,
@@ -29,12 +32,20 @@ ForwardStep forward_step(Eigen::Ref<Eigen::VectorXd> h,
                          const Eigen::Ref<const Eigen::VectorXd>& log_b,
                          Eigen::Ref<Eigen::VectorXd> workspace) noexcept {
   const Eigen::Index K = h.size();
+  auto predicted = workspace.head(K);
+  forward_predict(h, transition, predicted);
+  return forward_correct(h, predicted, log_b, workspace.tail(2 * K));
+}
+
+// The correction: h_i ∝ p_i b_i, with p_i the predicted mass.
+ForwardStep forward_correct(Eigen::Ref<Eigen::VectorXd> h,
+                            const Eigen::Ref<const Eigen::VectorXd>& predicted,
+                            const Eigen::Ref<const Eigen::VectorXd>& log_b,
+                            Eigen::Ref<Eigen::VectorXd> workspace) noexcept {
+  const Eigen::Index K = h.size();
   ForwardStep step{ForwardStatus::ok, -kInf};
   double mass = 0.0;
-  for (Eigen::Index i = 0; i < K; ++i) {
-    workspace[i] = predicted(transition, h, i);
-    mass += workspace[i];
-  }
+  for (Eigen::Index i = 0; i < K; ++i) mass += predicted[i];
   if (!(mass > 0.0) || !std::isfinite(mass)) {
     step.status = ForwardStatus::no_predicted_mass;
     return step;
@@ -45,29 +56,30 @@ ForwardStep forward_step(Eigen::Ref<Eigen::VectorXd> h,
       step.status = ForwardStatus::invalid_input;
       return step;
     }
-    if (workspace[i] > 0.0) max_log_b = std::max(max_log_b, log_b[i]);
+    if (predicted[i] > 0.0) max_log_b = std::max(max_log_b, log_b[i]);
   }
   if (max_log_b == -kInf) {
     step.status = ForwardStatus::underflow;
     return step;
   }
   // Probability space, densities scaled by exp(-max_log_b) so the best state's factor is 1.
+  auto shifted = workspace.head(K).array(), factor = workspace.tail(K).array();
+  shifted = log_b.array() - max_log_b;
+  exp_into(shifted, factor);
   double sum = 0.0;
   for (Eigen::Index i = 0; i < K; ++i) {
-    workspace[i] = workspace[i] > 0.0 ? workspace[i] * std::exp(log_b[i] - max_log_b) : 0.0;
+    workspace[i] = predicted[i] > 0.0 ? predicted[i] * factor[i] : 0.0;
     sum += workspace[i];
   }
   if (sum >= std::numeric_limits<double>::min()) {
-    h = workspace / sum;
+    h = workspace.head(K) / sum;
     step.log_normalizer = max_log_b + std::log(sum);
     return step;
   }
   // The scaled sum underflowed (mass only on states far worse than the best one): log space.
-  for (Eigen::Index i = 0; i < K; ++i) {
-    const double p = predicted(transition, h, i);
-    workspace[i] = p > 0.0 ? std::log(p) + log_b[i] : -kInf;
-  }
-  const double lse = log_sum_exp(workspace);
+  for (Eigen::Index i = 0; i < K; ++i)
+    workspace[i] = predicted[i] > 0.0 ? std::log(predicted[i]) + log_b[i] : -kInf;
+  const double lse = log_sum_exp(workspace.head(K));
   if (!std::isfinite(lse)) {
     step.status = ForwardStatus::underflow;
     return step;
@@ -127,8 +139,8 @@ ForwardFilter::ForwardFilter(const Eigen::VectorXd& prior, const Eigen::MatrixXd
   fallback_log_priors_ = Eigen::VectorXd::Constant(K, -std::log(static_cast<double>(K)));
   h_ = Eigen::VectorXd::Constant(K, 1.0 / static_cast<double>(K));
   scratch_.resize(K);
-  workspace_.resize(K);
-  step_transition_ = transition_;
+  predicted_.resize(K);
+  workspace_.resize(2 * K);
   tau_ = Eigen::VectorXd::Zero(K);
   reset();
 }
@@ -140,7 +152,7 @@ void ForwardFilter::set_durations(const StateDurations& durations) {
     throw Error("ForwardFilter: durations need " + std::to_string(h_.size()) +
                     " finite means >= 0 and spreads > 0",
                 ErrorKind::argument);
-  durations_ = durations;
+  durations_.emplace(transition_, durations);
   reset();
 }
 
@@ -173,13 +185,12 @@ ForwardFilter::Update ForwardFilter::update(const Eigen::Ref<const Eigen::Vector
   if (!started_) {
     step = spatial_weights(log_prior_, log_b, scratch_);  // h_{i,1} ∝ Π_i N(x_1)
     if (step.ok()) h_ = scratch_;
-  } else if (durations_ && dt > 0.0) {
-    // The transitions of this step given how long each state has lasted (state_duration.hpp).
-    duration_transition(transition_, *durations_, tau_, dt, step_transition_);
-    advance_dwell_times(h_, step_transition_, dt, tau_);
-    step = forward_step(h_, step_transition_, log_b, workspace_);
   } else {
-    step = forward_step(h_, transition_, log_b, workspace_);
+    if (durations_ && dt > 0.0)  // the transitions given how long each state has lasted
+      durations_->predict(h_, dt, tau_, predicted_);
+    else
+      forward_predict(h_, transition_, predicted_);
+    step = forward_correct(h_, predicted_, log_b, workspace_);
   }
   if (step.ok()) {
     started_ = true;

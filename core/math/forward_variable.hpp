@@ -33,14 +33,28 @@ struct ForwardStep {
   bool ok() const noexcept { return status == ForwardStatus::ok; }
 };
 
-/// One forward-variable step, in place. h: K (in h_{t-1}, normalised; out h_t), transition:
-/// K x K (a_ij = P(j | i), rows sum to 1), log_b: K, workspace: K. On a non-ok status h is left
-/// unchanged. Computes in probability space with log_b shifted by its maximum, and redoes the
-/// step in log space if that underflows, so the result matches exact log-space arithmetic.
+/// One forward-variable step, in place: forward_predict, then forward_correct. h: K (in
+/// h_{t-1}, normalised; out h_t), transition: K x K (a_ij = P(j | i), rows sum to 1), log_b: K,
+/// workspace: 3K. On a non-ok status h is left unchanged.
 ForwardStep forward_step(Eigen::Ref<Eigen::VectorXd> h,
                          const Eigen::Ref<const Eigen::MatrixXd>& transition,
                          const Eigen::Ref<const Eigen::VectorXd>& log_b,
                          Eigen::Ref<Eigen::VectorXd> workspace) noexcept;
+
+/// The prediction: predicted_i = Σ_j h_j a_ji (negative rounding clamped to 0). h, predicted: K.
+void forward_predict(const Eigen::Ref<const Eigen::VectorXd>& h,
+                     const Eigen::Ref<const Eigen::MatrixXd>& transition,
+                     Eigen::Ref<Eigen::VectorXd> predicted) noexcept;
+
+/// The correction: h_i ∝ predicted_i b_i, normalised. predicted: K (>= 0, the mass the
+/// prediction gives each state), log_b: K, workspace: 2K (not aliasing predicted). On a non-ok
+/// status h is left unchanged. Computes in probability space with log_b shifted by its maximum,
+/// and redoes the step in log space if that underflows, so the result matches exact log-space
+/// arithmetic.
+ForwardStep forward_correct(Eigen::Ref<Eigen::VectorXd> h,
+                            const Eigen::Ref<const Eigen::VectorXd>& predicted,
+                            const Eigen::Ref<const Eigen::VectorXd>& log_b,
+                            Eigen::Ref<Eigen::VectorXd> workspace) noexcept;
 
 /// Spatial weights h_i ∝ exp(log_priors_i) exp(log_b_i). log_priors, log_b, h_out: K.
 /// Pass log_priors = 0 (any constant) for the paper's unweighted h_i(x) = N(x; μ_i, Σ_i).
@@ -99,10 +113,10 @@ class ForwardFilter {
   Eigen::VectorXd fallback_log_priors_;
   Eigen::VectorXd h_;
   Eigen::VectorXd scratch_;
+  Eigen::VectorXd predicted_;  ///< K, the prediction of this step
   Eigen::VectorXd workspace_;
-  std::optional<StateDurations> durations_;
-  Eigen::MatrixXd step_transition_;  ///< K x K, this step's transitions with durations
-  Eigen::VectorXd tau_;              ///< K, dwell times
+  std::optional<DurationPrediction> durations_;
+  Eigen::VectorXd tau_;  ///< K, dwell times
   double log_likelihood_ = 0.0;
   bool started_ = false;
 };

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/math/vector_exp.hpp"
 
 namespace mimic::math {
 
@@ -30,17 +31,28 @@ StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seco
   return s;
 }
 
-double gaussian_hazard(double tau, double mean, double stddev) noexcept {
-  const double z = (tau - mean) / stddev;
-  if (z > 20.0) {
+namespace {
+
+constexpr double kAsymptoticZ = 20.0;  ///< above: the Mills ratio's series (gaussian_hazard)
+
+/// η = φ(z) / (σ Q(z)) for a standardised z, given φ(z) and 1/σ.
+double hazard_given_density(double z, double phi, double inverse_stddev) noexcept {
+  if (z > kAsymptoticZ) {
     // Q(z) / φ(z) = 1/z - 1/z³ + 3/z⁵ - 15/z⁷ + ..., the Mills ratio's asymptotic series (below
     // z = 20 erfc is exact to double precision; φ and Q underflow past z ≈ 37).
     const double iz2 = 1.0 / (z * z);
-    return z / (stddev * (1.0 - iz2 + 3.0 * iz2 * iz2 - 15.0 * iz2 * iz2 * iz2));
+    return z * inverse_stddev / (1.0 - iz2 + 3.0 * iz2 * iz2 - 15.0 * iz2 * iz2 * iz2);
   }
-  const double phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
-  const double Q = 0.5 * std::erfc(z / std::numbers::sqrt2);
-  return phi / (stddev * Q);
+  return phi * inverse_stddev / (0.5 * std::erfc(z / std::numbers::sqrt2));
+}
+
+}  // namespace
+
+double gaussian_hazard(double tau, double mean, double stddev) noexcept {
+  const double z = (tau - mean) / stddev;
+  const double phi =
+      z > kAsymptoticZ ? 0.0 : std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
+  return hazard_given_density(z, phi, 1.0 / stddev);
 }
 
 void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
@@ -70,6 +82,58 @@ void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
     const double stayed = h(j) * step_transition(j, j);
     const double mass = step_transition.col(j).dot(h);
     tau(j) = mass > 0 ? (stayed * (tau(j) + dt) + (mass - stayed) * dt) / mass : 0.0;
+  }
+}
+
+DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
+                                       const StateDurations& durations) {
+  const Eigen::Index K = transition.rows();
+  if (transition.cols() != K || durations.mean.size() != K || durations.stddev.size() != K)
+    throw Error("DurationPrediction: " + std::to_string(transition.rows()) + " x " +
+                    std::to_string(transition.cols()) + " transitions for " +
+                    std::to_string(durations.mean.size()) + " durations",
+                ErrorKind::argument);
+  self_ = transition.diagonal().array();
+  exits_ = (1.0 - self_ > 1e-12).cast<double>();
+  exit_to_ = transition;
+  for (Eigen::Index i = 0; i < K; ++i) {
+    if (exits_(i) != 0.0) exit_to_.row(i) /= 1.0 - self_(i);  // else a_ij, as duration_transition
+    exit_to_(i, i) = 0.0;
+  }
+  mean_ = durations.mean.array();
+  inverse_stddev_ = durations.stddev.array().inverse();
+  z_.resize(K);
+  phi_.resize(K);
+  stay_.resize(K);
+  leaving_.resize(K);
+}
+
+// stay_i = a_ii exp(-η_i(τ_i) Δt); p = h ∘ stay + eᵀ (h ∘ (1 - stay)); τ ← h ∘ stay ∘ τ / p + Δt.
+void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
+                                 Eigen::Ref<Eigen::VectorXd> tau,
+                                 Eigen::Ref<Eigen::VectorXd> predicted) noexcept {
+  const Eigen::Index K = h.size();
+  z_ = (tau.array() - mean_) * inverse_stddev_;
+  stay_ = -0.5 * z_.square();  // (stay_ as scratch)
+  exp_into(stay_, phi_);
+  phi_ *= 1.0 / std::sqrt(2.0 * std::numbers::pi);  // φ(z)
+  for (Eigen::Index i = 0; i < K; ++i)
+    leaving_(i) = -dt * hazard_given_density(z_(i), phi_(i), inverse_stddev_(i));  // -η Δt
+  exp_into(leaving_, stay_);
+  for (Eigen::Index i = 0; i < K; ++i) {
+    if (exits_(i) != 0.0) {
+      stay_(i) *= self_(i);
+      leaving_(i) = h(i) * (1.0 - stay_(i));
+    } else {  // no way out: the row of a_ij as it is
+      stay_(i) = self_(i);
+      leaving_(i) = h(i);
+    }
+  }
+  predicted.noalias() = exit_to_.transpose() * leaving_.matrix();
+  for (Eigen::Index j = 0; j < K; ++j) {
+    const double stayed = h(j) * stay_(j);
+    predicted(j) += stayed;
+    tau(j) = predicted(j) > 0 ? stayed * tau(j) / predicted(j) + dt : 0.0;
   }
 }
 

@@ -62,4 +62,28 @@ void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
                          const Eigen::Ref<const Eigen::MatrixXd>& step_transition, double dt,
                          Eigen::Ref<Eigen::VectorXd> tau) noexcept;
 
+/// The forward variable's prediction with explicit durations, as the control loop runs it:
+/// the same as duration_transition followed by advance_dwell_times and Σ_i h_i s_ij (the
+/// reference, which the tests compare it with), without forming the K x K matrix s. With the
+/// exit distribution e_ij = a_ij / (1 - a_ii) precomputed,
+///   p_j = h_j stay_j + Σ_i h_i (1 - stay_i) e_ij,   τ_j ← h_j stay_j τ_j / p_j + Δt,
+/// the hazards of all states at once (vectorised exp, vector_exp.hpp). Construction allocates;
+/// predict() does not.
+class DurationPrediction {
+ public:
+  /// transition: K x K, durations: K. Throws mimic::Error (argument) on a size mismatch.
+  DurationPrediction(const Eigen::MatrixXd& transition, const StateDurations& durations);
+
+  /// predicted (K) = Σ_i h_i s_ij for a step of dt with dwell times tau (K, advanced in place).
+  void predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
+               Eigen::Ref<Eigen::VectorXd> tau, Eigen::Ref<Eigen::VectorXd> predicted) noexcept;
+
+ private:
+  Eigen::ArrayXd self_;      ///< a_ii
+  Eigen::ArrayXd exits_;     ///< 1 where the state can be left (1 - a_ii > 1e-12), else 0
+  Eigen::MatrixXd exit_to_;  ///< e_ij (zero diagonal); a_ij itself for states without exits
+  Eigen::ArrayXd mean_, inverse_stddev_;
+  Eigen::ArrayXd z_, phi_, stay_, leaving_;  ///< scratch, K
+};
+
 }  // namespace mimic::math

@@ -72,7 +72,8 @@ TEST(ForwardVariable, FarFromEveryStateStaysFiniteNormalisedAndReportsTheFallbac
   EXPECT_EQ(filter.h(), before);
 
   // Step-level function: underflow reported, h left unchanged, no NaN.
-  Eigen::Vector3d h(0.2, 0.3, 0.5), work;
+  Eigen::Vector3d h(0.2, 0.3, 0.5);
+  Eigen::VectorXd work(9);
   const auto step = forward_step(h, Eigen::Matrix3d::Identity(), log_b, work);
   EXPECT_EQ(step.status, ForwardStatus::underflow);
   EXPECT_EQ(h, Eigen::Vector3d(0.2, 0.3, 0.5));
@@ -94,7 +95,8 @@ TEST(ForwardVariable, MassOnlyOnImpossibleStatesFallsBackToSpatialWeights) {
   EXPECT_NEAR(u.log_normalizer, std::log(std::exp(-1.0) + std::exp(-2.0)) - std::log(3.0), 1e-12);
 
   // A transition row of zeros predicts no mass at all.
-  Eigen::Vector3d h(1, 0, 0), work;
+  Eigen::Vector3d h(1, 0, 0);
+  Eigen::VectorXd work(9);
   const auto step = forward_step(h, Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero(), work);
   EXPECT_EQ(step.status, ForwardStatus::no_predicted_mass);
   EXPECT_EQ(h, Eigen::Vector3d(1, 0, 0));
@@ -109,7 +111,8 @@ TEST(ForwardVariable, ProbabilitySpaceUnderflowIsRecoveredInLogSpace) {
   // Predicted mass (1e-320, 1), log b = (0, -800): both products underflow in double, the
   // exact answer is h_2 / h_1 = exp(-800) / 1e-320.
   const double tiny = 1e-320;
-  Eigen::Vector2d h(tiny, 1.0), work;
+  Eigen::Vector2d h(tiny, 1.0);
+  Eigen::VectorXd work(6);
   const auto step = forward_step(h, Eigen::Matrix2d::Identity(), Eigen::Vector2d(0, -800), work);
   ASSERT_EQ(step.status, ForwardStatus::ok);
   EXPECT_NEAR(std::log(h[1]) - std::log(h[0]), -800.0 - std::log(tiny), 1e-9);

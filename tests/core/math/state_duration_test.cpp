@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "core/common/error.hpp"
 #include "core/math/forward_variable.hpp"
@@ -98,4 +99,45 @@ TEST(StateDuration, ForwardVariableLeavesAStateThatLastsTooLong) {
   EXPECT_GT(geometric.h()(0), 0.9);
   EXPECT_GT(timed.h()(1), 0.99);
   EXPECT_GT(timed.dwell_times()(1), 0.5);
+}
+
+// The control loop's prediction (DurationPrediction) is the reference's: the K x K step
+// transitions, the dwell times advanced from them, and p_j = Σ_i h_i s_ij, on random left-right
+// and ergodic models at dwell times from well before to far past the mean durations.
+TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) {
+  std::mt19937_64 rng(140);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int K = 1 + trial % 9;
+    Eigen::MatrixXd a(K, K);
+    for (int i = 0; i < K; ++i)
+      for (int j = 0; j < K; ++j) a(i, j) = (trial % 2 == 0 && j < i) ? 0.0 : u(rng);
+    if (trial % 5 == 0) a.row(K - 1).setZero(), a(K - 1, K - 1) = 1.0;  // no way out
+    for (int i = 0; i < K; ++i) a.row(i) /= a.row(i).sum();
+    const StateDurations d{
+        Eigen::VectorXd::Random(K).cwiseAbs() + Eigen::VectorXd::Constant(K, 0.1),
+        Eigen::VectorXd::Random(K).cwiseAbs() + Eigen::VectorXd::Constant(K, 0.01)};
+    Eigen::VectorXd h = Eigen::VectorXd::Random(K).cwiseAbs();
+    h /= h.sum();
+    Eigen::VectorXd tau = 3.0 * Eigen::VectorXd::Random(K).cwiseAbs();  // up to ~300 σ past μ
+    const double dt = trial % 3 == 0 ? 0.003 : 0.05;
+
+    Eigen::MatrixXd s(K, K);
+    duration_transition(a, d, tau, dt, s);
+    Eigen::VectorXd expected_tau = tau;
+    advance_dwell_times(h, s, dt, expected_tau);
+    const Eigen::VectorXd expected = s.transpose() * h;
+
+    DurationPrediction prediction(a, d);
+    Eigen::VectorXd predicted(K);
+    prediction.predict(h, dt, tau, predicted);
+    for (int j = 0; j < K; ++j) {
+      EXPECT_NEAR(predicted(j), expected(j), 1e-13) << "trial " << trial << ", state " << j;
+      EXPECT_NEAR(tau(j), expected_tau(j), 1e-12 * (1 + expected_tau(j)))
+          << "trial " << trial << ", state " << j;
+    }
+  }
+  EXPECT_THROW(DurationPrediction(Eigen::MatrixXd::Identity(2, 2),
+                                  {Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(3)}),
+               mimic::Error);
 }

@@ -94,7 +94,7 @@ TEST(NoMalloc, GaussianLogDensity) {
 TEST(NoMalloc, ForwardStepSpatialWeightsAndFilter) {
   const int K = 6;
   const Eigen::MatrixXd a = Eigen::MatrixXd::Constant(K, K, 1.0 / K);
-  Eigen::VectorXd h = Eigen::VectorXd::Constant(K, 1.0 / K), ws(K), out(K);
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(K, 1.0 / K), ws(3 * K), out(K);
   Eigen::VectorXd log_b = Eigen::VectorXd::LinSpaced(K, -3, -1);
   const Eigen::VectorXd log_priors = Eigen::VectorXd::Constant(K, -std::log(double(K)));
   ForwardFilter filter(Eigen::VectorXd::Unit(K, 0), a);
