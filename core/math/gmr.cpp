@@ -70,9 +70,6 @@ Gmr::Gmr(const std::vector<Gaussian>& components, std::vector<int> input_dims,
 void Gmr::stack_factors() {
   const auto K = static_cast<Eigen::Index>(A_.size());
   const Eigen::Index di = input_dim(), dout = output_dim();
-  factors_.components = K;
-  factors_.input_dim = di;
-  factors_.output_dim = dout;
   factors_.whitening.resize(K * di, di);
   factors_.whitened_means.resize(K * di);
   factors_.log_normalizers.resize(K);
@@ -88,7 +85,18 @@ void Gmr::stack_factors() {
     factors_.gains.middleRows(k * dout, dout) = A_[static_cast<size_t>(k)];
     factors_.offsets.segment(k * dout, dout) = b_[static_cast<size_t>(k)];
   }
-  kernels_ = gmr_kernels(di, dout, options_.fixed_size_kernels);
+  kernels_ = gmr_kernels(di, dout, options_.fixed_size_kernels, options_.isa);
+}
+
+GmrFactorView Gmr::view() const noexcept {
+  return {num_components(),
+          input_dim(),
+          output_dim(),
+          factors_.whitening.data(),
+          factors_.whitened_means.data(),
+          factors_.log_normalizers.data(),
+          factors_.gains.data(),
+          factors_.offsets.data()};
 }
 
 GmrWorkspace Gmr::make_workspace() const {
@@ -102,7 +110,7 @@ GmrWorkspace Gmr::make_workspace() const {
 
 void Gmr::input_log_densities(const Eigen::Ref<const Eigen::VectorXd>& input,
                               Eigen::Ref<Eigen::VectorXd> log_b, GmrWorkspace& ws) const noexcept {
-  kernels_.log_densities(factors_, input.data(), log_b.data(), ws);
+  kernels_.log_densities(view(), input.data(), log_b.data(), ws.whitened.data());
 }
 
 // Eq. (2): ô = Σ_k h_k (A_k in + b_k), identical to Eq. (1).
@@ -112,7 +120,7 @@ void Gmr::predict(const Eigen::Ref<const Eigen::VectorXd>& input,
                   GmrWorkspace& ws) const {
   const auto K = static_cast<Eigen::Index>(A_.size());
   const Eigen::Index n_out = output_dim();
-  kernels_.mix(factors_, input.data(), weights.data(), out_mean.data(), ws);
+  kernels_.mix(view(), input.data(), weights.data(), out_mean.data(), ws.conditional_means.data());
   if (out_cov == nullptr) return;
   if (out_cov->rows() != n_out || out_cov->cols() != n_out) out_cov->resize(n_out, n_out);
   out_cov->setZero();

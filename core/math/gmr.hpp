@@ -32,6 +32,17 @@ struct GmrOptions {
   /// The step's kernels at compile-time size where one exists (gmr_kernels.hpp); false: the
   /// dynamic-size ones everywhere (the reference the fixed-size ones are tested against).
   bool fixed_size_kernels = true;
+  /// The instruction set of the step's kernels: the best this CPU has, or the baseline.
+  GmrIsa isa = GmrIsa::best;
+};
+
+/// The per-component factors of the step's kernels (gmr_kernels.hpp), stacked.
+struct GmrFactors {
+  Eigen::MatrixXd whitening;        ///< (K · input_dim) x input_dim, W_k = L_k⁻¹ stacked
+  Eigen::VectorXd whitened_means;   ///< K · input_dim, c_k = -W_k μ_k^i
+  Eigen::VectorXd log_normalizers;  ///< K
+  Eigen::MatrixXd gains;            ///< (K · output_dim) x input_dim, A_k stacked
+  Eigen::VectorXd offsets;          ///< K · output_dim, b_k
 };
 
 /// Scratch space for Gmr's real-time methods; get one from Gmr::make_workspace().
@@ -77,6 +88,8 @@ class Gmr {
   const GmrOptions& options() const noexcept { return options_; }
   /// The input dimension of the step's fixed-size kernels, 0 when they are the dynamic ones.
   int kernel_dim() const noexcept { return kernels_.fixed_dim; }
+  /// The instruction set of the step's kernels: "baseline" or "avx2+fma".
+  const char* kernel_isa() const noexcept { return kernels_.isa; }
 
   /// A_k = Σ_k^oi (Σ_k^ii)⁻¹: output_dim x input_dim.
   const Eigen::MatrixXd& A(int k) const { return A_.at(static_cast<size_t>(k)); }
@@ -93,6 +106,7 @@ class Gmr {
 
  private:
   void stack_factors();
+  GmrFactorView view() const noexcept;
 
   std::vector<int> input_dims_;
   std::vector<int> output_dims_;

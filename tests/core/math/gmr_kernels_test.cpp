@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "core/math/gmr.hpp"
+#include "core/math/gmr_kernels_avx2.hpp"
 #include "test_support.hpp"
 
 namespace mimic::math {
@@ -59,10 +60,17 @@ TEST(GmrKernels, FixedSizeKernelsEqualTheDynamicOnesForEveryDispatchedDimension)
         SCOPED_TRACE("d = " + std::to_string(d) + ", K = " + std::to_string(K) +
                      ", centres within " + std::to_string(offset));
         const auto states = random_states(K, d, offset, rng);
-        const Gmr fixed(states, dims(0, d), dims(d, d));
-        const Gmr dynamic(states, dims(0, d), dims(d, d), {.fixed_size_kernels = false});
+        // The reference: dynamic size, baseline instruction set.
+        const Gmr dynamic(states, dims(0, d), dims(d, d),
+                          {.fixed_size_kernels = false, .isa = GmrIsa::baseline});
+        const Gmr fixed(states, dims(0, d), dims(d, d), {.isa = GmrIsa::baseline});
+        const Gmr best(states, dims(0, d), dims(d, d));  // fixed size, AVX2 + FMA where present
+        const Gmr best_dynamic(states, dims(0, d), dims(d, d), {.fixed_size_kernels = false});
         ASSERT_EQ(fixed.kernel_dim(), d);
+        ASSERT_EQ(best.kernel_dim(), d);
         ASSERT_EQ(dynamic.kernel_dim(), 0);
+        ASSERT_EQ(best_dynamic.kernel_dim(), 0);
+        ASSERT_STREQ(best.kernel_isa(), cpu_has_avx2_fma() ? "avx2+fma" : "baseline");
         for (int trial = 0; trial < 20; ++trial) {
           // Near a centre, and far from all (log densities in the thousands).
           const Eigen::VectorXd x = states[static_cast<std::size_t>(trial % K)].mean.head(d) +
@@ -74,6 +82,13 @@ TEST(GmrKernels, FixedSizeKernelsEqualTheDynamicOnesForEveryDispatchedDimension)
           EXPECT_TRUE(close(a.log_b, b.log_b, 1e-13));
           EXPECT_TRUE(close(a.mean, b.mean, 1e-13));
           EXPECT_TRUE(close(a.conditional_means.reshaped(), b.conditional_means.reshaped(), 1e-13));
+          // The AVX2 build, fixed and dynamic: FMA rounds once where SSE2 rounds twice, so the
+          // two instruction sets agree to rounding of the stacked products (|W x| ~ |μ| / σ).
+          for (const Gmr* other : {&best, &best_dynamic}) {
+            const Step c = step(*other, x, h);
+            EXPECT_TRUE(close(c.log_b, b.log_b, 1e-11 * offset));
+            EXPECT_TRUE(close(c.mean, b.mean, 1e-11 * offset));
+          }
           // Both are GMR as written: N(x; μ_k^i, Σ_k^ii) by a triangular solve, Eq. (1).
           Eigen::VectorXd log_b(K), mean = Eigen::VectorXd::Zero(d), ws(d);
           for (int k = 0; k < K; ++k) {

@@ -1,0 +1,20 @@
+// The AVX2 + FMA build of the GMR kernels (gmr_kernels_avx2.cpp), and whether this CPU runs it.
+#pragma once
+
+#include <cstddef>
+
+#include "core/math/gmr_kernels.hpp"
+
+namespace mimic::math {
+
+/// Whether the CPU has AVX2 and FMA (and the AVX2 build exists: x86-64 with GCC or Clang).
+bool cpu_has_avx2_fma() noexcept;
+
+namespace avx2 {
+/// select_kernels of gmr_kernel_loops.hpp, compiled for AVX2 + FMA. Call only where
+/// cpu_has_avx2_fma().
+GmrKernels select_kernels(std::ptrdiff_t input_dim, std::ptrdiff_t output_dim, bool fixed_size,
+                          const char* isa) noexcept;
+}  // namespace avx2
+
+}  // namespace mimic::math
