@@ -58,3 +58,12 @@ endif()
 if(MIMIC_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# The AVX2 build of the GMR kernels (core/math/gmr_kernels_avx2.cpp) stays out of the unity
+# batches, wherever core/math is compiled (the library, and again for the no-allocation test).
+set(mimic_unity_exempt_dirs ${PROJECT_SOURCE_DIR}/core)
+if(MIMIC_BUILD_TESTS)
+  list(APPEND mimic_unity_exempt_dirs ${PROJECT_SOURCE_DIR}/tests)
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/core/math/gmr_kernels_avx2.cpp
+  DIRECTORY ${mimic_unity_exempt_dirs} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
