@@ -6,7 +6,8 @@
 //   b_k = μ_k^o - A_k μ_k^i
 //   Σ_k^cond = Σ_k^oo - Σ_k^oi (Σ_k^ii)⁻¹ Σ_k^io
 //
-// so a prediction is K matrix-vector products: Eq. (2), the mixture of linear systems
+// so a prediction is K matrix-vector products (stacked into one for the step,
+// gmr_kernels.hpp): Eq. (2), the mixture of linear systems
 //   ô = Σ_k h_k (A_k in + b_k),
 // which equals Eq. (1), Σ_k h_k [μ_k^o + Σ_k^oi (Σ_k^ii)⁻¹ (in - μ_k^i)]. The weights h come from
 // the caller (spatial_weights or the forward variable, forward_variable.hpp, fed with

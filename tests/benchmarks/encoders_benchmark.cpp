@@ -1,7 +1,7 @@
 // Benchmarks of the paper's M4 (learning time) and M5 (time of one retrieval iteration) for
 // the five encoders, through the same loader and ABI the host uses. Speed targets live here,
 // not in unit tests:
-//   hmm, M5, K = 4, D = 7: under 1 µs per encoder + controller step;
+//   hmm, M5, K = 4, D = 7: under 1 µs per encoder + controller step (issue 13: 0.2 µs);
 //   hmm, M4, K = 4, D = 7, 3 demos of 201 samples: under 20 ms;
 //   hmm learning linear in the number of samples (1e3 .. 1e6) and polynomial in D (2 .. 28);
 //   lwr, M4, D = 3, 3 demos of 201 samples, bandwidth fitted: under 50 ms (issue 10);
