@@ -67,8 +67,10 @@ Gaussian weighted_gaussian(const Eigen::MatrixXd& data,
     const Eigen::Index m = std::min(kBlock, N - n);
     centered = data.middleCols(n, m).colwise() - g.mean;
     weighted = centered.array().rowwise() * weights.segment(n, m).transpose().array();
-    scatter.noalias() += weighted * centered.transpose();
+    // The lower triangle only (a symmetric result: half the products of a full GEMM).
+    scatter.triangularView<Eigen::Lower>() += weighted * centered.transpose();
   }
+  scatter.triangularView<Eigen::StrictlyUpper>() = scatter.transpose();
   g.covariance = regularized(scatter / weight_sum, ridge);
   return g;
 }

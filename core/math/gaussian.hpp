@@ -37,6 +37,8 @@ class GaussianDensity {
   const Eigen::VectorXd& mean() const noexcept { return mean_; }
   /// The lower Cholesky factor L of Σ = L Lᵀ (d x d), as a copy.
   Eigen::MatrixXd cholesky_factor() const { return llt_.matrixL(); }
+  /// L⁻¹, lower triangular (d x d), formed once: z = L⁻¹ (x - μ) as a product.
+  const Eigen::MatrixXd& whitening() const noexcept { return whitening_; }
   /// The factorisation itself, for solves Σ⁻¹ B without forming Σ⁻¹.
   const Eigen::LLT<Eigen::MatrixXd>& llt() const noexcept { return llt_; }
   /// log |Σ| = 2 Σ_k log L_kk.
@@ -54,12 +56,14 @@ class GaussianDensity {
   /// Squared Mahalanobis distance (x - μ)ᵀ Σ⁻¹ (x - μ). x, workspace: d. Does not allocate.
   double mahalanobis_squared(const Eigen::Ref<const Eigen::VectorXd>& x,
                              Eigen::Ref<Eigen::VectorXd> workspace) const noexcept;
-  /// log N(x_n; μ, Σ) for every column. data: d x N, out: N (allocates a d x N temporary).
+  /// log N(x_n; μ, Σ) for every column. data: d x N, out: N (allocates two d x min(N, 4096)
+  /// temporaries).
   void log_density_columns(const Eigen::MatrixXd& data, Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
   Eigen::VectorXd mean_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd whitening_;  ///< L⁻¹
   double log_determinant_ = 0.0;
   double log_normalizer_ = 0.0;
 };

@@ -8,6 +8,7 @@
 #include "core/math/em_common.hpp"
 #include "core/math/kbins.hpp"
 #include "core/math/kmeans.hpp"
+#include "core/math/stacked_densities.hpp"
 
 namespace mimic::math {
 namespace {
@@ -20,11 +21,8 @@ double e_step(const Gmm& gmm, const std::vector<GaussianDensity>& densities,
   const Eigen::Index N = data.cols();
   log_r.resize(K, N);
   sample_ll.resize(N);
-  Eigen::VectorXd row(N);
-  for (Eigen::Index k = 0; k < K; ++k) {
-    densities[k].log_density_columns(data, row);
-    log_r.row(k) = (row.array() + std::log(gmm.priors[k])).transpose();
-  }
+  StackedDensities(densities).log_densities(data, log_r);
+  for (Eigen::Index k = 0; k < K; ++k) log_r.row(k).array() += std::log(gmm.priors[k]);
   double total = 0.0;
   for (Eigen::Index n = 0; n < N; ++n) {
     const double lse = log_sum_exp(log_r.col(n));

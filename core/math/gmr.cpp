@@ -66,37 +66,31 @@ Gmr::Gmr(const std::vector<Gaussian>& components, std::vector<int> input_dims,
   stack_factors();
 }
 
-// The step's factors, stacked (gmr_kernels.hpp): W_k = L_k⁻¹, c_k = -W_k μ_k^i, n_k, A_k, b_k.
+// The step's factors, stacked (gmr_kernels.hpp): the input marginals' W_k = L_k⁻¹,
+// c_k = -W_k μ_k^i and n_k (StackedDensities), and A_k, b_k.
 void Gmr::stack_factors() {
   const auto K = static_cast<Eigen::Index>(A_.size());
-  const Eigen::Index di = input_dim(), dout = output_dim();
-  factors_.whitening.resize(K * di, di);
-  factors_.whitened_means.resize(K * di);
-  factors_.log_normalizers.resize(K);
-  factors_.gains.resize(K * dout, di);
-  factors_.offsets.resize(K * dout);
+  const Eigen::Index dout = output_dim();
+  // The kernels' sizes: the input and output dimensions (fixed-size where they are equal).
+  stacked_densities_ = StackedDensities(input_density_, options_.fixed_size_kernels, options_.isa);
+  systems_.gains.resize(K * dout, input_dim());
+  systems_.offsets.resize(K * dout);
   for (Eigen::Index k = 0; k < K; ++k) {
-    const auto& density = input_density_[static_cast<size_t>(k)];
-    const Eigen::MatrixXd W =
-        density.llt().matrixL().solve(Eigen::MatrixXd::Identity(di, di));  // L⁻¹
-    factors_.whitening.middleRows(k * di, di) = W;
-    factors_.whitened_means.segment(k * di, di) = -W * density.mean();
-    factors_.log_normalizers(k) = density.log_normalizer();
-    factors_.gains.middleRows(k * dout, dout) = A_[static_cast<size_t>(k)];
-    factors_.offsets.segment(k * dout, dout) = b_[static_cast<size_t>(k)];
+    systems_.gains.middleRows(k * dout, dout) = A_[static_cast<size_t>(k)];
+    systems_.offsets.segment(k * dout, dout) = b_[static_cast<size_t>(k)];
   }
-  kernels_ = gmr_kernels(di, dout, options_.fixed_size_kernels, options_.isa);
+  if (dout != input_dim())  // the mixture's kernel then runs at dynamic size
+    kernels_ = gmr_kernels(input_dim(), dout, options_.fixed_size_kernels, options_.isa);
+  else
+    kernels_ = stacked_densities_.kernels();
 }
 
 GmrFactorView Gmr::view() const noexcept {
-  return {num_components(),
-          input_dim(),
-          output_dim(),
-          factors_.whitening.data(),
-          factors_.whitened_means.data(),
-          factors_.log_normalizers.data(),
-          factors_.gains.data(),
-          factors_.offsets.data()};
+  GmrFactorView f = stacked_densities_.view();
+  f.output_dim = output_dim();
+  f.gains = systems_.gains.data();
+  f.offsets = systems_.offsets.data();
+  return f;
 }
 
 GmrWorkspace Gmr::make_workspace() const {

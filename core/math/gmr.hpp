@@ -25,6 +25,7 @@
 
 #include "core/math/gaussian.hpp"
 #include "core/math/gmr_kernels.hpp"
+#include "core/math/stacked_densities.hpp"
 
 namespace mimic::math {
 
@@ -37,13 +38,10 @@ struct GmrOptions {
   GmrIsa isa = GmrIsa::best;
 };
 
-/// The per-component factors of the step's kernels (gmr_kernels.hpp), stacked.
-struct GmrFactors {
-  Eigen::MatrixXd whitening;        ///< (K · input_dim) x input_dim, W_k = L_k⁻¹ stacked
-  Eigen::VectorXd whitened_means;   ///< K · input_dim, c_k = -W_k μ_k^i
-  Eigen::VectorXd log_normalizers;  ///< K
-  Eigen::MatrixXd gains;            ///< (K · output_dim) x input_dim, A_k stacked
-  Eigen::VectorXd offsets;          ///< K · output_dim, b_k
+/// The linear systems of the step's kernels (gmr_kernels.hpp), stacked.
+struct GmrSystems {
+  Eigen::MatrixXd gains;    ///< (K · output_dim) x input_dim, A_k stacked
+  Eigen::VectorXd offsets;  ///< K · output_dim, b_k
 };
 
 /// Scratch space for Gmr's real-time methods; get one from Gmr::make_workspace().
@@ -116,7 +114,8 @@ class Gmr {
   std::vector<Eigen::MatrixXd> A_;
   std::vector<Eigen::VectorXd> b_;
   std::vector<Eigen::MatrixXd> conditional_covariance_;
-  GmrFactors factors_;  ///< the same, stacked for the step's kernels
+  StackedDensities stacked_densities_;  ///< the input marginals, stacked for the step's kernels
+  GmrSystems systems_;                  ///< A_k and b_k, stacked likewise
   GmrKernels kernels_;
 };
 

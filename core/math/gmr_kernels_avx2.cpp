@@ -30,9 +30,7 @@
 #else  // no AVX2 build: cpu_has_avx2_fma() is false, so this is never called
 
 namespace mimic::math::avx2 {
-GmrKernels select_kernels(std::ptrdiff_t, std::ptrdiff_t, bool, const char*) noexcept {
-  return {};
-}
+GmrKernels select_kernels(std::ptrdiff_t, std::ptrdiff_t, bool, const char*) noexcept { return {}; }
 }  // namespace mimic::math::avx2
 
 #endif

@@ -10,6 +10,7 @@
 #include "core/math/forward_variable.hpp"
 #include "core/math/kbins.hpp"
 #include "core/math/kmeans.hpp"
+#include "core/math/stacked_densities.hpp"
 
 namespace mimic::math {
 namespace {
@@ -77,15 +78,11 @@ Statistics e_step(const Hmm& hmm, const std::vector<Eigen::MatrixXd>& sequences,
   st.xi = Eigen::MatrixXd::Zero(K, K);
   st.gamma.resize(K, N);
   Eigen::Index offset = 0;
-  Eigen::VectorXd row;
+  const StackedDensities stacked(densities);
+  Eigen::MatrixXd log_b;
   for (size_t m = 0; m < sequences.size(); ++m) {
     const auto& s = sequences[m];
-    Eigen::MatrixXd log_b(K, s.cols());
-    row.resize(s.cols());
-    for (Eigen::Index k = 0; k < K; ++k) {
-      densities[k].log_density_columns(s, row);
-      log_b.row(k) = row.transpose();
-    }
+    stacked.log_densities(s, log_b);  // K x T
     const ForwardBackwardResult fb = forward_backward(log_prior, log_transition, log_b);
     if (!std::isfinite(fb.log_likelihood)) {
       throw Error(kWho + ": iteration " + std::to_string(iteration) + ": sequence " +
@@ -243,18 +240,13 @@ std::pair<Hmm, FitReport> fit_hmm(const std::vector<Eigen::MatrixXd>& sequences,
 
 Eigen::MatrixXd state_log_densities(const Hmm& hmm, const Eigen::MatrixXd& sequence) {
   validate(hmm);
-  const auto K = static_cast<Eigen::Index>(hmm.states.size());
   if (sequence.rows() != hmm.states.front().mean.size()) {
     throw Error("state_log_densities: sequence has " + std::to_string(sequence.rows()) +
                 " dimensions, the model " + std::to_string(hmm.states.front().mean.size()));
   }
-  const auto densities = detail::make_densities(hmm.states, "state_log_densities");
-  Eigen::MatrixXd log_b(K, sequence.cols());
-  Eigen::VectorXd row(sequence.cols());
-  for (Eigen::Index k = 0; k < K; ++k) {
-    densities[k].log_density_columns(sequence, row);
-    log_b.row(k) = row.transpose();
-  }
+  const StackedDensities stacked(detail::make_densities(hmm.states, "state_log_densities"));
+  Eigen::MatrixXd log_b;
+  stacked.log_densities(sequence, log_b);
   return log_b;
 }
 
