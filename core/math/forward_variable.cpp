@@ -21,9 +21,13 @@ bool is_nan_or_pos_inf(double v) noexcept { return std::isnan(v) || v == kInf; }
 void forward_predict(const Eigen::Ref<const Eigen::VectorXd>& h,
                      const Eigen::Ref<const Eigen::MatrixXd>& transition,
                      Eigen::Ref<Eigen::VectorXd> predicted) noexcept {
-  predicted.noalias() = transition.transpose() * h;
-  for (Eigen::Index i = 0; i < predicted.size(); ++i)
-    if (predicted[i] < 0.0) predicted[i] = 0.0;
+  const Eigen::Index K = h.size();
+  for (Eigen::Index j = 0; j < K; ++j) {  // column j of a: the transitions into j (K is small)
+    const double* a_j = transition.col(j).data();
+    double p = 0.0;
+    for (Eigen::Index i = 0; i < K; ++i) p += a_j[i] * h[i];
+    predicted[j] = p < 0.0 ? 0.0 : p;
+  }
 }
 
 // h_{i,t} ∝ (Σ_j h_{j,t-1} a_ji) N(x_t; μ_i^x, Σ_i^x), Sec. II-A (forward variable [19]).

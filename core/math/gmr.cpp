@@ -69,20 +69,43 @@ Gmr::Gmr(const std::vector<Gaussian>& components, std::vector<int> input_dims,
 // The step's factors, stacked (gmr_kernels.hpp): the input marginals' W_k = L_k⁻¹,
 // c_k = -W_k μ_k^i and n_k (StackedDensities), and A_k, b_k.
 void Gmr::stack_factors() {
-  const auto K = static_cast<Eigen::Index>(A_.size());
-  const Eigen::Index dout = output_dim();
   // The kernels' sizes: the input and output dimensions (fixed-size where they are equal).
   stacked_densities_ = StackedDensities(input_density_, options_.fixed_size_kernels, options_.isa);
+  stack_systems();
+  if (output_dim() != input_dim())  // the mixture's kernel then runs at dynamic size
+    kernels_ = gmr_kernels(input_dim(), output_dim(), options_.fixed_size_kernels, options_.isa);
+  else
+    kernels_ = stacked_densities_.kernels();
+}
+
+void Gmr::stack_systems() {
+  const auto K = static_cast<Eigen::Index>(A_.size());
+  const Eigen::Index dout = output_dim();
   systems_.gains.resize(K * dout, input_dim());
   systems_.offsets.resize(K * dout);
   for (Eigen::Index k = 0; k < K; ++k) {
     systems_.gains.middleRows(k * dout, dout) = A_[static_cast<size_t>(k)];
     systems_.offsets.segment(k * dout, dout) = b_[static_cast<size_t>(k)];
   }
-  if (dout != input_dim())  // the mixture's kernel then runs at dynamic size
-    kernels_ = gmr_kernels(input_dim(), dout, options_.fixed_size_kernels, options_.isa);
-  else
-    kernels_ = stacked_densities_.kernels();
+}
+
+void Gmr::set_system(int k, const Eigen::MatrixXd& gain, const Eigen::VectorXd& offset) {
+  if (k < 0 || k >= num_components())
+    throw Error("Gmr::set_system: component " + std::to_string(k) + " of " +
+                    std::to_string(num_components()),
+                ErrorKind::argument);
+  if (gain.rows() != output_dim() || gain.cols() != input_dim() || offset.size() != output_dim())
+    throw Error("Gmr::set_system: expected a " + std::to_string(output_dim()) + " x " +
+                    std::to_string(input_dim()) + " gain and an offset of " +
+                    std::to_string(output_dim()) + ", got " + std::to_string(gain.rows()) + " x " +
+                    std::to_string(gain.cols()) + " and " + std::to_string(offset.size()),
+                ErrorKind::argument);
+  if (!gain.allFinite() || !offset.allFinite())
+    throw Error("Gmr::set_system: component " + std::to_string(k) + ": non-finite system",
+                ErrorKind::argument);
+  A_[static_cast<size_t>(k)] = gain;
+  b_[static_cast<size_t>(k)] = offset;
+  stack_systems();
 }
 
 GmrFactorView Gmr::view() const noexcept {

@@ -79,6 +79,13 @@ class Gmr {
                Eigen::Ref<Eigen::VectorXd> out_mean, Eigen::MatrixXd* out_cov,
                GmrWorkspace& ws) const;
 
+  /// Replaces component k's linear system by out = gain · input + offset (gain: output_dim x
+  /// input_dim, offset: output_dim, finite) in Eq. (2)'s mixture; its input density and
+  /// conditional covariance stay. For a state whose regression is overridden by a known one (the
+  /// hmm encoder's terminal states: x = g + A*⁻¹ ẋ), at no cost per step. Allocates. Throws
+  /// mimic::Error (argument) on a bad k, size or value.
+  void set_system(int k, const Eigen::MatrixXd& gain, const Eigen::VectorXd& offset);
+
   int num_components() const noexcept { return static_cast<int>(A_.size()); }
   int input_dim() const noexcept { return static_cast<int>(input_dims_.size()); }
   int output_dim() const noexcept { return static_cast<int>(output_dims_.size()); }
@@ -105,6 +112,7 @@ class Gmr {
 
  private:
   void stack_factors();
+  void stack_systems();
   GmrFactorView view() const noexcept;
 
   std::vector<int> input_dims_;

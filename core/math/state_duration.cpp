@@ -6,7 +6,6 @@
 #include <string>
 
 #include "core/common/error.hpp"
-#include "core/math/vector_exp.hpp"
 
 namespace mimic::math {
 
@@ -33,26 +32,25 @@ StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seco
 
 namespace {
 
-constexpr double kAsymptoticZ = 20.0;  ///< above: the Mills ratio's series (gaussian_hazard)
+constexpr double kAsymptoticZ = 20.0;  ///< above: the Mills ratio's series (hazard)
 
-/// η = φ(z) / (σ Q(z)) for a standardised z, given φ(z) and 1/σ.
-double hazard_given_density(double z, double phi, double inverse_stddev) noexcept {
+/// η(τ) = φ(z) / (σ Q(z)), z = (τ - μ) / σ, given 1/σ.
+double hazard(double tau, double mean, double inverse_stddev) noexcept {
+  const double z = (tau - mean) * inverse_stddev;
   if (z > kAsymptoticZ) {
     // Q(z) / φ(z) = 1/z - 1/z³ + 3/z⁵ - 15/z⁷ + ..., the Mills ratio's asymptotic series (below
     // z = 20 erfc is exact to double precision; φ and Q underflow past z ≈ 37).
     const double iz2 = 1.0 / (z * z);
     return z * inverse_stddev / (1.0 - iz2 + 3.0 * iz2 * iz2 - 15.0 * iz2 * iz2 * iz2);
   }
+  const double phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
   return phi * inverse_stddev / (0.5 * std::erfc(z / std::numbers::sqrt2));
 }
 
 }  // namespace
 
 double gaussian_hazard(double tau, double mean, double stddev) noexcept {
-  const double z = (tau - mean) / stddev;
-  const double phi =
-      z > kAsymptoticZ ? 0.0 : std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
-  return hazard_given_density(z, phi, 1.0 / stddev);
+  return hazard(tau, mean, 1.0 / stddev);
 }
 
 void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
@@ -102,37 +100,34 @@ DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
   }
   mean_ = durations.mean.array();
   inverse_stddev_ = durations.stddev.array().inverse();
-  z_.resize(K);
-  phi_.resize(K);
   stay_.resize(K);
   leaving_.resize(K);
 }
 
 // stay_i = a_ii exp(-η_i(τ_i) Δt); p = h ∘ stay + eᵀ (h ∘ (1 - stay)); τ ← h ∘ stay ∘ τ / p + Δt.
+// A state without exits keeps its row a_ij whatever its dwell time: its hazard (an erfc and two
+// exps, the costliest part of a step) is not evaluated. Plain scalar loops: K is small, and
+// Eigen's dynamic-size expressions and products cost more in setup than in arithmetic here.
 void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
                                  Eigen::Ref<Eigen::VectorXd> tau,
                                  Eigen::Ref<Eigen::VectorXd> predicted) noexcept {
   const Eigen::Index K = h.size();
-  z_ = (tau.array() - mean_) * inverse_stddev_;
-  stay_ = -0.5 * z_.square();  // (stay_ as scratch)
-  exp_into(stay_, phi_);
-  phi_ *= 1.0 / std::sqrt(2.0 * std::numbers::pi);  // φ(z)
-  for (Eigen::Index i = 0; i < K; ++i)
-    leaving_(i) = -dt * hazard_given_density(z_(i), phi_(i), inverse_stddev_(i));  // -η Δt
-  exp_into(leaving_, stay_);
   for (Eigen::Index i = 0; i < K; ++i) {
     if (exits_(i) != 0.0) {
-      stay_(i) *= self_(i);
+      const double eta = hazard(tau(i), mean_(i), inverse_stddev_(i));
+      stay_(i) = self_(i) * std::exp(-eta * dt);
       leaving_(i) = h(i) * (1.0 - stay_(i));
     } else {  // no way out: the row of a_ij as it is
       stay_(i) = self_(i);
       leaving_(i) = h(i);
     }
   }
-  predicted.noalias() = exit_to_.transpose() * leaving_.matrix();
   for (Eigen::Index j = 0; j < K; ++j) {
+    const double* e_j = exit_to_.col(j).data();  // e_ij over i
+    double arriving = 0.0;
+    for (Eigen::Index i = 0; i < K; ++i) arriving += e_j[i] * leaving_(i);
     const double stayed = h(j) * stay_(j);
-    predicted(j) += stayed;
+    predicted(j) = arriving + stayed;
     tau(j) = predicted(j) > 0 ? stayed * tau(j) / predicted(j) + dt : 0.0;
   }
 }

@@ -67,8 +67,8 @@ void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
 /// reference, which the tests compare it with), without forming the K x K matrix s. With the
 /// exit distribution e_ij = a_ij / (1 - a_ii) precomputed,
 ///   p_j = h_j stay_j + Σ_i h_i (1 - stay_i) e_ij,   τ_j ← h_j stay_j τ_j / p_j + Δt,
-/// the hazards of all states at once (vectorised exp, vector_exp.hpp). Construction allocates;
-/// predict() does not.
+/// the hazards of the states that can be left at once (vectorised exp, vector_exp.hpp).
+/// Construction allocates; predict() does not.
 class DurationPrediction {
  public:
   /// transition: K x K, durations: K. Throws mimic::Error (argument) on a size mismatch.
@@ -83,7 +83,7 @@ class DurationPrediction {
   Eigen::ArrayXd exits_;     ///< 1 where the state can be left (1 - a_ii > 1e-12), else 0
   Eigen::MatrixXd exit_to_;  ///< e_ij (zero diagonal); a_ij itself for states without exits
   Eigen::ArrayXd mean_, inverse_stddev_;
-  Eigen::ArrayXd z_, phi_, stay_, leaving_;  ///< scratch, K
+  Eigen::ArrayXd stay_, leaving_;  ///< scratch, K
 };
 
 }  // namespace mimic::math

@@ -14,8 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   if (mimic::fuzz::expect_only_mimic_errors([&] { named = mimic::load_named_csv(file); })) {
     MIMIC_FUZZ_ASSERT_NO_ERROR([&] { mimic::validate_demo_set(named.set, "fuzz"); },
                                "load_named_csv accepted an invalid set");
-    MIMIC_FUZZ_ASSERT(static_cast<int>(named.columns.size()) == named.set.dim(),
-                      "load_named_csv: one name per position column");
+    MIMIC_FUZZ_ASSERT_TRUE(static_cast<int>(named.columns.size()) == named.set.dim(),
+                           "load_named_csv: one name per position column");
   }
   return 0;
 }

@@ -77,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     MIMIC_FUZZ_ASSERT_NO_ERROR(
         [&] {
           reloaded().load(saved);
-          MIMIC_FUZZ_ASSERT(reloaded().save() == saved, "a saved model reloads differently");
+          MIMIC_FUZZ_ASSERT_TRUE(reloaded().save() == saved, "a saved model reloads differently");
         },
         "a saved model does not load again");
     step_from_origin(e);

@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     const std::string written = schema.to_toml();
     MIMIC_FUZZ_ASSERT_NO_ERROR(
         [&] {
-          MIMIC_FUZZ_ASSERT(
+          MIMIC_FUZZ_ASSERT_TRUE(
               mimic::ParamSchema::parse(written, "fuzz schema, written").to_toml() == written,
               "a schema read back from its TOML differs");
         },

@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
           const mimic::Pipeline again = mimic::resolve_pipeline(
               mimic::parse_pipeline_text(resolved, "resolved.toml"), "resolved.toml",
               "/nonexistent", "fuzz", mimic::fuzz::build_registry());
-          MIMIC_FUZZ_ASSERT(again.to_toml() == resolved,
-                            "a resolved pipeline resolves to another one");
+          MIMIC_FUZZ_ASSERT_TRUE(again.to_toml() == resolved,
+                                 "a resolved pipeline resolves to another one");
         },
         "a resolved pipeline does not resolve again");
   });

@@ -134,13 +134,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   if (mimic::fuzz::expect_only_mimic_errors(
           [&] { plugins = mimic::checked_plugins(factory, "fuzz.so", nullptr); })) {
     // Accepted: only through the valid factory, one plugin per descriptor, ids well formed.
-    MIMIC_FUZZ_ASSERT(factory == &library, "a wild factory was accepted");
-    MIMIC_FUZZ_ASSERT(plugins.size() == fake.count, "a plugin count the factory did not give");
+    MIMIC_FUZZ_ASSERT_TRUE(factory == &library, "a wild factory was accepted");
+    MIMIC_FUZZ_ASSERT_TRUE(plugins.size() == fake.count, "a plugin count the factory did not give");
     for (const auto& p : plugins) {
-      MIMIC_FUZZ_ASSERT(!p->id.empty() && p->id.size() <= 64, "an id of a bad length");
+      MIMIC_FUZZ_ASSERT_TRUE(!p->id.empty() && p->id.size() <= 64, "an id of a bad length");
       for (const char c : p->id)
-        MIMIC_FUZZ_ASSERT((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_',
-                          "an id outside [a-z0-9_]");
+        MIMIC_FUZZ_ASSERT_TRUE((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_',
+                               "an id outside [a-z0-9_]");
     }
   }
   current = nullptr;

@@ -7,8 +7,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   const auto& file = mimic::fuzz::scratch_file(data, size, ".so");
   if (mimic::fuzz::expect_only_mimic_errors([&] { mimic::check_plugin_file(file); }))
-    MIMIC_FUZZ_ASSERT(size >= 64 && data[0] == 0x7f && data[1] == 'E' && data[2] == 'L' &&
-                          data[3] == 'F' && data[4] == 2,
-                      "check_plugin_file accepted a file that is not a 64-bit ELF file");
+    MIMIC_FUZZ_ASSERT_TRUE(size >= 64 && data[0] == 0x7f && data[1] == 'E' && data[2] == 'L' &&
+                               data[3] == 'F' && data[4] == 2,
+                           "check_plugin_file accepted a file that is not a 64-bit ELF file");
   return 0;
 }

@@ -50,15 +50,15 @@ using test::build_registry;
 
 /// A target's assertion: a property every input must keep. When it does not, `what` and where
 /// are printed and the process aborts, which libFuzzer reports as a finding and saves the input
-/// for. Called through MIMIC_FUZZ_ASSERT.
+/// for. Called through MIMIC_FUZZ_ASSERT_TRUE.
 inline void require(bool ok, const char* what, const char* file = "", int line = 0) {
   if (ok) return;
   std::fprintf(stderr, "fuzz: %s:%d: property violated: %s\n", file, line, what);
   std::abort();
 }
 
-/// MIMIC_FUZZ_ASSERT(ok, what): the property `ok` must hold (require, with the place).
-#define MIMIC_FUZZ_ASSERT(ok, what) ::mimic::fuzz::require((ok), (what), __FILE__, __LINE__)
+/// MIMIC_FUZZ_ASSERT_TRUE(ok, what): the property `ok` must hold (require, with the place).
+#define MIMIC_FUZZ_ASSERT_TRUE(ok, what) ::mimic::fuzz::require((ok), (what), __FILE__, __LINE__)
 
 /// Runs f() and says whether it returned. mimic::Error (a reader's refusal, the expected outcome
 /// of most inputs) is caught and must carry a message; any other exception escapes (a finding).

@@ -108,6 +108,13 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   }
   if (!(bounds_.max > bounds_.min))
     bounds_.min = bounds_.max - 1.0;  // degenerate: avoid a zero range
+  // A terminal state's position target is x̂_i = g + A*_i⁻¹ u in place of its GMR of x given u
+  // (the equilibrium of its anchored system, terminal_dynamics.hpp): set as its linear system in
+  // Appendix A's mixture, so a step pays nothing for it.
+  for (int i = 0; i < K_; ++i)
+    if (terminal_[static_cast<std::size_t>(i)])
+      position_given_velocity_.set_system(
+          i, terminal_systems_[static_cast<std::size_t>(i)].A_inverse, goal_);
   ws_v_ = velocity_given_position_.make_workspace();
   ws_x_ = position_given_velocity_.make_workspace();
   x_.setZero(D_);
@@ -141,16 +148,6 @@ void Retrieval::lyapunov_correction() noexcept {
   }
   const double excess = u_.dot(v_hat_) + lyapunov_rate_ * ee;  // (V̇ + ρ) / 2
   if (excess > 0) v_hat_ -= (excess / ee) * u_;
-}
-
-// x̂_i = g + A*_i⁻¹ u for the terminal states, in place of their GMR of x given u.
-void Retrieval::anchor_position_target(const Eigen::VectorXd& u) noexcept {
-  for (int i = 0; i < K_; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (!terminal_[k] || h_(i) == 0.0) continue;
-    u_.noalias() = terminal_systems_[k].A_inverse * u;
-    x_hat_ += h_(i) * (goal_ + u_ - ws_x_.conditional_means.col(i));
-  }
 }
 
 Eigen::VectorXd Retrieval::field_velocity(const Eigen::VectorXd& x) const {
@@ -202,10 +199,8 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   if (config_.target_position == TargetPosition::gmr_on_velocity) {
     position_given_velocity_.predict(v_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr,
                                      ws_x_);  // Appendix A
-    anchor_position_target(v_);
   } else if (config_.target_position == TargetPosition::gmr_on_desired_velocity) {
     position_given_velocity_.predict(v_hat_, h_, x_hat_, want_cov_x ? &cov_x_ : nullptr, ws_x_);
-    anchor_position_target(v_hat_);
   } else {
     x_hat_.noalias() = centres_ * h_;  // Σ h_i μ_i^x
     for (int i = 0; i < K_; ++i)       // a terminal state's centre is the goal

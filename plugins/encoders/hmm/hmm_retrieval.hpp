@@ -56,7 +56,6 @@ class Retrieval {
   double forward_likelihood_scale() const { return forward_likelihood_scale_; }  ///< β
 
  private:
-  void anchor_position_target(const Eigen::VectorXd& u) noexcept;
   void lyapunov_correction() noexcept;
 
   int D_, K_;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <limits>
 
 namespace mimic::math {
@@ -28,6 +29,26 @@ TEST(VectorExp, EqualsLibmAcrossTheWholeRangeAndKeepsZerosAndNaN) {
       EXPECT_EQ(out(i), e) << in(i);
     else
       EXPECT_NEAR(out(i), e, 4 * std::numeric_limits<double>::epsilon() * e) << in(i);
+  }
+}
+
+// Short vectors (the forward step of a few states) take libm's exp element by element: exactly
+// std::exp, at every length on both sides of the switch and at the clamp's edges.
+TEST(VectorExp, ShortAndLongVectorsAgreeWithLibmAtEverySize) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double values[] = {-inf, -1000.0, -745.2, -720.0, -3.5, 0.0, 1e-300, 2.25, 709.5, 800.0};
+  for (Eigen::Index n = 1; n <= 2 * kScalarExpBelow; ++n) {
+    Eigen::ArrayXd in(n), out(n);
+    for (Eigen::Index i = 0; i < n; ++i) in[i] = values[i % std::size(values)];
+    exp_into(in, out);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double e = std::exp(in[i]);
+      if (n < kScalarExpBelow || e == 0.0 || std::isinf(e))
+        EXPECT_EQ(out[i], e) << "n = " << n << ", exp(" << in[i] << ")";
+      else
+        EXPECT_NEAR(out[i], e, 4 * std::numeric_limits<double>::epsilon() * e)
+            << "n = " << n << ", exp(" << in[i] << ")";
+    }
   }
 }
 
