@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <limits>
 
 #include "core/common/error.hpp"
 #include "core/math/forward_variable.hpp"
@@ -141,6 +142,45 @@ TEST(Gmr, BadSplitsAreErrors) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::numeric);
     EXPECT_NE(std::string(e.what()).find("component 1"), std::string::npos) << e.what();
+  }
+}
+
+// set_system replaces one component's linear system in Eq. (2)'s mixture, for every kernel size
+// (here d = 3: a fixed-size kernel, and 2-in/3-out: the dynamic one); the other components,
+// the input densities and the conditional covariances stay.
+TEST(Gmr, SetSystemReplacesOneComponentsLinearSystemInTheMixture) {
+  std::mt19937_64 rng(36);
+  for (const int din : {3, 2}) {
+    const auto mix = random_mixture(3, din + 3, rng);
+    std::vector<int> in(static_cast<std::size_t>(din)), out = {din, din + 1, din + 2};
+    for (int d = 0; d < din; ++d) in[static_cast<std::size_t>(d)] = d;
+    const Gmr reference(mix, in, out);
+    Gmr gmr(mix, in, out);
+    const Eigen::MatrixXd gain = testing::random_matrix(3, din, rng);
+    const Eigen::VectorXd offset = testing::random_matrix(3, 1, rng);
+    gmr.set_system(1, gain, offset);
+    EXPECT_TRUE(gmr.A(1).isApprox(gain) && gmr.b(1).isApprox(offset));
+    GmrWorkspace ws = gmr.make_workspace(), ws_ref = reference.make_workspace();
+    const Eigen::VectorXd x = testing::random_matrix(din, 1, rng);
+    const Eigen::Vector3d h(0.2, 0.5, 0.3);
+    Eigen::Vector3d log_b, log_b_ref, predicted, expected;
+    gmr.input_log_densities(x, log_b, ws);
+    reference.input_log_densities(x, log_b_ref, ws_ref);
+    EXPECT_TRUE(log_b.isApprox(log_b_ref, 1e-14));
+    gmr.predict(x, h, predicted, nullptr, ws);
+    expected = h[0] * (reference.A(0) * x + reference.b(0)) + h[1] * (gain * x + offset) +
+               h[2] * (reference.A(2) * x + reference.b(2));
+    EXPECT_TRUE(predicted.isApprox(expected, 1e-12)) << "d_in = " << din;
+    EXPECT_TRUE(gmr.conditional_covariance(1).isApprox(reference.conditional_covariance(1)));
+    // Wrong component, sizes or values are refused, and the model is left as it was.
+    EXPECT_THROW(gmr.set_system(3, gain, offset), Error);
+    EXPECT_THROW(gmr.set_system(-1, gain, offset), Error);
+    EXPECT_THROW(gmr.set_system(0, Eigen::MatrixXd::Zero(3, din + 1), offset), Error);
+    EXPECT_THROW(gmr.set_system(0, gain, offset.head(2)), Error);
+    Eigen::MatrixXd nan_gain = gain;
+    nan_gain(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(gmr.set_system(0, nan_gain, offset), Error);
+    EXPECT_TRUE(gmr.A(0).isApprox(reference.A(0)));
   }
 }
 
