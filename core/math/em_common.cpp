@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/math/scatter_kernel.hpp"
 
 namespace mimic::math::detail {
 
@@ -59,16 +60,17 @@ Gaussian weighted_gaussian(const Eigen::MatrixXd& data,
   // Σ_n w_n (x_n - μ)(x_n - μ)ᵀ over blocks of columns: two d x N temporaries per state and
   // iteration were 11 MB each at N = 10⁵, allocated and faulted in anew every time (issue 13:
   // 70 % of a fit). A set of up to kBlock samples is one block, as before.
+  // The lower triangle only (a symmetric result), by the scatter kernel (scatter_kernel.hpp:
+  // AVX2 + FMA where present, about 1.8x Eigen's baseline product at d = 14).
   constexpr Eigen::Index kBlock = 4096;
-  const Eigen::Index N = data.cols();
-  Eigen::MatrixXd scatter = Eigen::MatrixXd::Zero(data.rows(), data.rows());
-  Eigen::MatrixXd centered, weighted;
+  static const ScatterKernel scatter_kernel = weighted_scatter_kernel();
+  const Eigen::Index N = data.cols(), d = data.rows(), stride = scatter_stride(d);
+  Eigen::MatrixXd scatter = Eigen::MatrixXd::Zero(d, d);
+  Eigen::MatrixXd centered = Eigen::MatrixXd::Zero(stride, std::min(kBlock, N));  // padded rows
   for (Eigen::Index n = 0; n < N; n += kBlock) {
     const Eigen::Index m = std::min(kBlock, N - n);
-    centered = data.middleCols(n, m).colwise() - g.mean;
-    weighted = centered.array().rowwise() * weights.segment(n, m).transpose().array();
-    // The lower triangle only (a symmetric result: half the products of a full GEMM).
-    scatter.triangularView<Eigen::Lower>() += weighted * centered.transpose();
+    centered.topLeftCorner(d, m) = data.middleCols(n, m).colwise() - g.mean;
+    scatter_kernel(centered.data(), stride, d, m, weights.data() + n, scatter.data());
   }
   scatter.triangularView<Eigen::StrictlyUpper>() = scatter.transpose();
   g.covariance = regularized(scatter / weight_sum, ridge);

@@ -1,10 +1,12 @@
-// The GMR kernels compiled for AVX2 + FMA (gmr_kernels.hpp). Only the Eigen-free kernel loops are
+// The GMR kernels and the M-step's scatter compiled for AVX2 + FMA (gmr_kernels.hpp,
+// scatter_kernel.hpp). Only the Eigen-free kernel loops are
 // compiled for that target, between push and pop (the headers are included before it), so no
 // code shared with other translation units is built for AVX2 even where a unity build batches
 // this file with others (CMakeLists.txt keeps it out of the batches too).
 #include "core/math/gmr_kernels_avx2.hpp"
 
 #include "core/math/gmr_kernels.hpp"
+#include "core/math/scatter_kernel.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 
@@ -18,6 +20,7 @@
 #define MIMIC_GMR_ISA avx2
 #define MIMIC_GMR_LANES 4
 #include "core/math/gmr_kernel_loops.hpp"
+#include "core/math/scatter_kernel_loops.hpp"
 #undef MIMIC_GMR_ISA
 #undef MIMIC_GMR_LANES
 
@@ -31,6 +34,8 @@
 
 namespace mimic::math::avx2 {
 GmrKernels select_kernels(std::ptrdiff_t, std::ptrdiff_t, bool, const char*) noexcept { return {}; }
+void weighted_scatter(const double*, std::ptrdiff_t, std::ptrdiff_t, std::ptrdiff_t, const double*,
+                      double*) noexcept {}
 }  // namespace mimic::math::avx2
 
 #endif

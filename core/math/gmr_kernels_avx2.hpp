@@ -1,4 +1,5 @@
-// The AVX2 + FMA build of the GMR kernels (gmr_kernels_avx2.cpp), and whether this CPU runs it.
+// The AVX2 + FMA build of the GMR kernels and the scatter (gmr_kernels_avx2.cpp), and whether this
+// CPU runs it.
 #pragma once
 
 #include <cstddef>
@@ -15,6 +16,10 @@ namespace avx2 {
 /// cpu_has_avx2_fma().
 GmrKernels select_kernels(std::ptrdiff_t input_dim, std::ptrdiff_t output_dim, bool fixed_size,
                           const char* isa) noexcept;
+/// The ScatterKernel of scatter_kernel_loops.hpp, compiled for AVX2 + FMA. Call only where
+/// cpu_has_avx2_fma().
+void weighted_scatter(const double* samples, std::ptrdiff_t stride, std::ptrdiff_t d,
+                      std::ptrdiff_t n, const double* weights, double* lower) noexcept;
 }  // namespace avx2
 
 }  // namespace mimic::math
