@@ -22,12 +22,18 @@ void forward_predict(const Eigen::Ref<const Eigen::VectorXd>& h,
                      const Eigen::Ref<const Eigen::MatrixXd>& transition,
                      Eigen::Ref<Eigen::VectorXd> predicted) noexcept {
   const Eigen::Index K = h.size();
-  for (Eigen::Index j = 0; j < K; ++j) {  // column j of a: the transitions into j (K is small)
-    const double* a_j = transition.col(j).data();
-    double p = 0.0;
-    for (Eigen::Index i = 0; i < K; ++i) p += a_j[i] * h[i];
-    predicted[j] = p < 0.0 ? 0.0 : p;
+  if (K >= kProductFromStates) {
+    predicted.noalias() = transition.transpose() * h;
+  } else {  // plain loops: Eigen's GEMV dispatch costs more than K² multiply-adds here
+    for (Eigen::Index j = 0; j < K; ++j) {  // column j of a: the transitions into j
+      const double* a_j = transition.col(j).data();
+      double p = 0.0;
+      for (Eigen::Index i = 0; i < K; ++i) p += a_j[i] * h[i];
+      predicted[j] = p;
+    }
   }
+  for (Eigen::Index i = 0; i < K; ++i)
+    if (predicted[i] < 0.0) predicted[i] = 0.0;
 }
 
 // h_{i,t} ∝ (Σ_j h_{j,t-1} a_ji) N(x_t; μ_i^x, Σ_i^x), Sec. II-A (forward variable [19]).

@@ -106,8 +106,9 @@ DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
 
 // stay_i = a_ii exp(-η_i(τ_i) Δt); p = h ∘ stay + eᵀ (h ∘ (1 - stay)); τ ← h ∘ stay ∘ τ / p + Δt.
 // A state without exits keeps its row a_ij whatever its dwell time: its hazard (an erfc and two
-// exps, the costliest part of a step) is not evaluated. Plain scalar loops: K is small, and
-// Eigen's dynamic-size expressions and products cost more in setup than in arithmetic here.
+// exps, the costliest part of a step) is not evaluated. Plain scalar loops (and below
+// kProductFromStates states plain products): Eigen's dynamic-size expressions cost more in
+// setup than in arithmetic at these sizes.
 void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
                                  Eigen::Ref<Eigen::VectorXd> tau,
                                  Eigen::Ref<Eigen::VectorXd> predicted) noexcept {
@@ -122,12 +123,19 @@ void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, dou
       leaving_(i) = h(i);
     }
   }
+  if (K >= kProductFromStates) {
+    predicted.noalias() = exit_to_.transpose() * leaving_.matrix();
+  } else {
+    for (Eigen::Index j = 0; j < K; ++j) {
+      const double* e_j = exit_to_.col(j).data();  // e_ij over i
+      double arriving = 0.0;
+      for (Eigen::Index i = 0; i < K; ++i) arriving += e_j[i] * leaving_(i);
+      predicted(j) = arriving;
+    }
+  }
   for (Eigen::Index j = 0; j < K; ++j) {
-    const double* e_j = exit_to_.col(j).data();  // e_ij over i
-    double arriving = 0.0;
-    for (Eigen::Index i = 0; i < K; ++i) arriving += e_j[i] * leaving_(i);
     const double stayed = h(j) * stay_(j);
-    predicted(j) = arriving + stayed;
+    predicted(j) += stayed;
     tau(j) = predicted(j) > 0 ? stayed * tau(j) / predicted(j) + dt : 0.0;
   }
 }

@@ -62,6 +62,10 @@ void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
                          const Eigen::Ref<const Eigen::MatrixXd>& step_transition, double dt,
                          Eigen::Ref<Eigen::VectorXd> tau) noexcept;
 
+/// From this many states on, a prediction's K x K product (forward_predict, DurationPrediction)
+/// goes through Eigen's GEMV; below, plain loops: the dispatch costs more than K² multiply-adds.
+inline constexpr Eigen::Index kProductFromStates = 8;
+
 /// The forward variable's prediction with explicit durations, as the control loop runs it:
 /// the same as duration_transition followed by advance_dwell_times and Σ_i h_i s_ij (the
 /// reference, which the tests compare it with), without forming the K x K matrix s. With the
