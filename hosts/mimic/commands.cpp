@@ -2,12 +2,26 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <map>
+#include <thread>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/common/error.hpp"
 #include "core/params/param_schema.hpp"
 #include "core/runtime/analyze.hpp"
+#include "core/runtime/cancellation.hpp"
+#include "core/runtime/evaluate.hpp"
+#include "core/runtime/experiment.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/pipeline_settings.hpp"
 #include "core/runtime/plugin_probe.hpp"
@@ -16,6 +30,7 @@
 #include "core/runtime/run.hpp"
 
 extern const char* const mimic_default_pipeline;
+extern char** environ;
 
 namespace mimic::host {
 
@@ -40,7 +55,160 @@ void report(const PluginRegistry& r) {
   for (const auto& f : r.failures()) spdlog::warn("skipping {}", f.message);
 }
 
+BasePipeline base_pipeline(const Experiment& e) {
+  BasePipeline b;
+  if (e.pipeline.empty()) {
+    b.origin = "<default pipeline>";
+    b.doc = parse_pipeline_text(mimic_default_pipeline, b.origin);
+    b.default_name = "default";
+  } else {
+    b.origin = e.pipeline.string();
+    b.doc = read_pipeline_file(e.pipeline);
+    b.base_dir = e.pipeline.parent_path();
+    b.default_name = e.pipeline.stem().string();
+  }
+  return b;
+}
+
+std::string about(double seconds) {
+  char s[32];
+  if (seconds < 90)
+    std::snprintf(s, sizeof s, "%.0f s", seconds);
+  else if (seconds < 5400)
+    std::snprintf(s, sizeof s, "%.1f min", seconds / 60);
+  else
+    std::snprintf(s, sizeof s, "%.1f h", seconds / 3600);
+  return s;
+}
+
+/// Starts `mimic evaluate FILE --out OUT --cell N` (this executable), its output into `log`.
+pid_t spawn_cell(const EvaluateArgs& args, const fs::path& out, int index, const fs::path& log) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  std::vector<std::string> words = {self.string(), "evaluate", args.experiment,      "--out",
+                                    out.string(),  "--cell",   std::to_string(index)};
+  for (const auto& d : args.plugin.plugin_dirs) words.insert(words.end(), {"--plugin-dir", d});
+  if (args.plugin.allow_unsafe_plugins) words.emplace_back("--allow-unsafe-plugins");
+  if (args.plugin.first_plugin_wins) words.emplace_back("--first-plugin-wins");
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0)
+    throw Error("cannot start cell " + std::to_string(index) + " (" + self.string() +
+                "): " + std::strerror(rc));
+  return pid;
+}
+
+/// Why a cell's process ended without its rows.
+std::string ended(int status) {
+  if (WIFSIGNALED(status))
+    return "the cell's process ended on signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
+  return "the cell's process ended with exit code " + std::to_string(WEXITSTATUS(status)) +
+         " without writing its rows";
+}
+
 }  // namespace
+
+int evaluate(const EvaluateArgs& args) {
+  const Experiment e = read_experiment(args.experiment);
+  const std::vector<Cell> cells = experiment_cells(e);
+  const fs::path out = args.out.empty() ? fs::path("evaluations") / e.name : fs::path(args.out);
+  if (args.list) {
+    for (const Cell& c : cells)
+      std::printf("%4d  %-4s  %s\n", c.index, cell_done(out, c.index) ? "done" : "-",
+                  c.label(e).c_str());
+    return 0;
+  }
+  if (args.cell >= 0) {
+    if (args.cell >= static_cast<int>(cells.size()))
+      throw Error(args.experiment + ": no cell " + std::to_string(args.cell) + " (it has " +
+                  std::to_string(cells.size()) + ", 0 to " + std::to_string(cells.size() - 1) +
+                  ")");
+    PluginRegistry registry = scan(args.plugin);
+    const Cell& cell = cells[static_cast<std::size_t>(args.cell)];
+    spdlog::info("cell {}: {}", cell.index, cell.label(e));
+    const bool ran = run_cell(e, cell, base_pipeline(e), out, registry);
+    report(registry);
+    std::printf("wrote %s\n", fs::absolute(cell_rows_file(out, cell.index)).string().c_str());
+    return ran ? 0 : 3;
+  }
+  if (!args.merge) {
+    (void)base_pipeline(e);  // a base pipeline that does not parse stops the sweep before it starts
+    std::vector<int> todo;
+    for (const Cell& c : cells)
+      if (!cell_done(out, c.index)) todo.push_back(c.index);
+    const std::size_t jobs = args.jobs > 0
+                                 ? static_cast<std::size_t>(args.jobs)
+                                 : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+    spdlog::info("experiment '{}': {} cells, {} done before, {} to run, {} at a time, into {}",
+                 e.name, cells.size(), cells.size() - todo.size(), todo.size(), jobs,
+                 fs::absolute(out).string());
+    fs::create_directories(out / "logs");
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    std::map<pid_t, std::pair<int, Clock::time_point>> running;
+    std::size_t next = 0, finished = 0;
+    const auto log_of = [&](int index) {
+      return out / "logs" / (cell_folder(out, index).filename().string() + ".log");
+    };
+    while (next < todo.size() || !running.empty()) {
+      while (!cancel_requested() && next < todo.size() && running.size() < jobs) {
+        const int index = todo[next++];
+        running[spawn_cell(args, out, index, log_of(index))] = {index, Clock::now()};
+      }
+      if (running.empty()) break;
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, 0);
+      if (pid < 0) {
+        if (errno == EINTR) continue;
+        throw Error(std::string("waiting for the cells: ") + std::strerror(errno));
+      }
+      const auto it = running.find(pid);
+      if (it == running.end()) continue;
+      const int index = it->second.first;
+      const double seconds =
+          std::chrono::duration<double>(Clock::now() - it->second.second).count();
+      running.erase(it);
+      if (cancel_requested() && !cell_done(out, index)) continue;  // runs again on resume
+      ++finished;
+      std::string outcome = "ok";
+      if (!cell_done(out, index)) {
+        const std::string why = ended(status) + " (log: " + log_of(index).string() + ")";
+        write_failed_cell(e, cells[static_cast<std::size_t>(index)], out, why, seconds);
+        outcome = "FAILED: " + why;
+      } else if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        outcome = "FAILED (its row says why; log: " + log_of(index).string() + ")";
+      }
+      const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+      const double left =
+          elapsed / static_cast<double>(finished) * static_cast<double>(todo.size() - finished);
+      std::fprintf(stderr, "[%zu/%zu] cell %d (%s): %s, %.1f s; about %s left\n", finished,
+                   todo.size(), index, cells[static_cast<std::size_t>(index)].label(e).c_str(),
+                   outcome.c_str(), seconds, about(left).c_str());
+    }
+    if (cancel_requested())
+      throw Error("stopped after " + std::to_string(finished) + " of " +
+                      std::to_string(todo.size()) +
+                      " cells; the same command again resumes (finished cells are kept)",
+                  ErrorKind::cancelled);
+  }
+  const MergeReport r = merge_rows(e, out);
+  for (const auto& f : {r.results, r.summary, r.table})
+    std::printf("wrote %s\n", fs::absolute(f).string().c_str());
+  if (r.missing > 0)
+    spdlog::warn("{} of {} cells have no rows yet (not run, or still running)", r.missing, r.cells);
+  if (r.failed > 0)
+    spdlog::warn("{} of {} cells failed (status \"failed\" in results.csv, with the error)",
+                 r.failed, r.cells);
+  return r.failed > 0 || r.missing > 0 ? 3 : 0;
+}
 
 int run(const RunArgs& args) {
   PluginRegistry registry = scan(args.plugin);

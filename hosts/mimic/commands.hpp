@@ -22,7 +22,19 @@ struct RunArgs {
   std::vector<std::string> overrides;  ///< section.key=value
 };
 
+/// `mimic evaluate` (core/runtime/evaluate.hpp): an experiment's cells, each in a child process.
+struct EvaluateArgs {
+  std::string experiment;  ///< the experiment TOML file
+  std::string out;         ///< empty = evaluations/<name>
+  int jobs = 0;            ///< cells at once; 0 = the machine's cores
+  bool list = false;       ///< print the cells and stop
+  int cell = -1;           ///< >= 0: run this cell alone, in this process
+  bool merge = false;      ///< only merge the rows written so far
+  PluginArgs plugin;
+};
+
 int run(const RunArgs& args);
+int evaluate(const EvaluateArgs& args);
 int plugins(const PluginArgs& args);
 int analyze(const std::filesystem::path& run_dir);
 int describe(const std::string& id, bool as_schema, const PluginArgs& args);

@@ -110,6 +110,28 @@ int main(int argc, char** argv) {
   CLI::App* plugins =
       app.add_subcommand("plugins", "List every plugin found: kind, id, version, ABI, path");
 
+  mimic::host::EvaluateArgs evaluate_args;
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate",
+      "Run an experiment: methods x datasets x swept keys, one row per attempt (results.csv, "
+      "summary.csv, results.md); a rerun resumes");
+  evaluate->add_option("experiment", evaluate_args.experiment, "Experiment TOML file")->required();
+  evaluate->add_option("--out", evaluate_args.out, "Output folder (default: evaluations/<name>)");
+  evaluate->add_option("--jobs", evaluate_args.jobs, "Cells run at once (default: the cores)")
+      ->check(CLI::Range(1, 1024));
+  CLI::Option* list = evaluate->add_flag("--list", evaluate_args.list,
+                                         "Print the cells (index, done or not, what each runs)");
+  CLI::Option* cell =
+      evaluate
+          ->add_option("--cell", evaluate_args.cell,
+                       "Run this cell alone, in this process (a scheduler's array task)")
+          ->check(CLI::NonNegativeNumber);
+  CLI::Option* merge = evaluate->add_flag(
+      "--merge", evaluate_args.merge,
+      "Only combine the rows written so far into results.csv, summary.csv and results.md");
+  list->excludes(cell)->excludes(merge);
+  cell->excludes(merge);
+
   std::string describe_id;
   CLI::App* describe =
       app.add_subcommand("describe", "Print a plugin's (or a pipeline section's) parameters");
@@ -133,9 +155,11 @@ int main(int argc, char** argv) {
   }
   if (quiet) spdlog::set_level(spdlog::level::warn);
   run_args.plugin = plugin_args;
+  evaluate_args.plugin = plugin_args;
   mimic::install_interrupt_handler();  // Ctrl-C: plugins stop their long work cleanly
   try {
     if (*run) return mimic::host::run(run_args);
+    if (*evaluate) return mimic::host::evaluate(evaluate_args);
     if (*plugins) return mimic::host::plugins(plugin_args);
     if (*analyze) return mimic::host::analyze(analyze_dir);
     if (*describe) return mimic::host::describe(describe_id, describe_schema, plugin_args);

@@ -1,0 +1,68 @@
+// `mimic evaluate` (issue 11): an experiment's cells run as pipelines, one row per attempt.
+//
+// The output folder:
+//   cells/NNNN/      the cell's run folder, as `mimic run` writes it
+//   rows/NNNN.csv    the cell's rows, written atomically when the cell ends (failed or not):
+//                    its presence is what marks the cell done, so a resumed sweep skips it and a
+//                    scheduler's array tasks (`--cell N`) can run the cells anywhere
+//   results.csv      every row, in cell order (merge_rows)
+//   summary.csv      median, mean and spread per method and swept values
+//   results.md       the summary as a Markdown table
+// A row: cell, method, dataset, one column per swept key, attempt, demo (its index, empty for a
+// start that is not a demonstration's), status (an attempt's, or "failed" for a cell that did not
+// run: then error says why), M1, M2, M3, M5 (per attempt), M4 (the cell's learning time),
+// seconds (the cell's wall time), error.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/runtime/experiment.hpp"
+#include "core/runtime/plugin_registry.hpp"
+
+namespace mimic {
+
+/// The pipeline every cell starts from, as `mimic run` reads it.
+struct BasePipeline {
+  toml::table doc;
+  std::string origin;              ///< the file, or "<default pipeline>"
+  std::filesystem::path base_dir;  ///< relative data paths are tried here first
+  std::string default_name;
+};
+
+std::filesystem::path cell_folder(const std::filesystem::path& out, int index);
+std::filesystem::path cell_rows_file(const std::filesystem::path& out, int index);
+/// Whether the cell has its rows (it ran, successfully or not).
+bool cell_done(const std::filesystem::path& out, int index);
+
+/// The columns of a row file, results.csv included.
+std::vector<std::string> row_columns(const Experiment& e);
+
+/// Runs one cell in this process: its pipeline (base + the cell's overrides) into
+/// cell_folder(out, index), then its rows into cell_rows_file. A cell whose pipeline cannot be
+/// resolved or run gets one row with status "failed" and the error. Returns whether it ran.
+/// Throws mimic::Error only if the rows cannot be written, or (cancelled) on Ctrl-C.
+bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base,
+              const std::filesystem::path& out, const PluginRegistry& registry);
+
+/// Writes a cell's failed row (for a cell whose process ended without writing its rows).
+void write_failed_cell(const Experiment& e, const Cell& cell, const std::filesystem::path& out,
+                       const std::string& error, double seconds);
+
+struct MergeReport {
+  int cells = 0;    ///< in the experiment
+  int missing = 0;  ///< without rows yet
+  int failed = 0;   ///< cells that did not run
+  int rows = 0;
+  std::filesystem::path results, summary, table;
+};
+
+/// Combines the rows of every cell into results.csv, summary.csv and results.md (each written
+/// atomically). Cells without rows are left out (and counted). Throws mimic::Error (io) naming a
+/// row file that cannot be read or does not have the experiment's columns.
+MergeReport merge_rows(const Experiment& e, const std::filesystem::path& out);
+
+}  // namespace mimic

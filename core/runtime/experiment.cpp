@@ -1,0 +1,205 @@
+#include "core/runtime/experiment.hpp"
+
+#include <set>
+#include <sstream>
+
+#include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
+#include "core/runtime/pipeline.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::uintmax_t kMaxExperimentBytes = 1 << 20;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+/// Where a table of the file is, for messages: "FILE: [[method]] 2".
+struct Place {
+  std::string file, table;
+  std::string operator()(const std::string& key = "") const {
+    return file + ": " + table + (key.empty() ? "" : " key '" + key + "'");
+  }
+};
+
+void allow_only(const toml::table& t, const std::set<std::string>& keys, const Place& where) {
+  for (const auto& [k, v] : t) {
+    (void)v;
+    if (!keys.count(std::string(k.str()))) {
+      std::string expected;
+      for (const auto& key : keys) expected += (expected.empty() ? "" : ", ") + key;
+      throw Error(where(std::string(k.str())) + ": unknown key (expected " + expected + ")");
+    }
+  }
+}
+
+std::string string_key(const toml::table& t, const char* key, const Place& where, bool required) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) {
+    if (required) throw Error(where(key) + ": missing (expected a non-empty string)");
+    return "";
+  }
+  const auto* s = n->as_string();
+  if (s == nullptr || s->get().empty()) throw Error(where(key) + ": expected a non-empty string");
+  return s->get();
+}
+
+/// "section.key=value" with the spaces around '=' and the ends dropped.
+std::string normalised_override(const std::string& s, const Place& where) {
+  const auto eq = s.find('=');
+  const std::string key = eq == std::string::npos ? "" : trim(s.substr(0, eq));
+  if (key.empty() || key.find('.') == std::string::npos)
+    throw Error(where("set") + ": '" + s + "' is not section.key=value");
+  return key + "=" + trim(s.substr(eq + 1));
+}
+
+std::vector<std::string> overrides_key(const toml::table& t, const Place& where) {
+  std::vector<std::string> out;
+  const toml::node* n = t.get("set");
+  if (n == nullptr) return out;
+  const auto* a = n->as_array();
+  if (a == nullptr) throw Error(where("set") + ": expected an array of \"section.key=value\"");
+  for (const auto& item : *a) {
+    const auto* s = item.as_string();
+    if (s == nullptr) throw Error(where("set") + ": expected strings \"section.key=value\"");
+    out.push_back(normalised_override(s->get(), where));
+  }
+  return out;
+}
+
+std::vector<NamedOverrides> named_tables(const toml::table& doc, const char* array_name,
+                                         const std::string& file) {
+  std::vector<NamedOverrides> out;
+  const toml::node* n = doc.get(array_name);
+  if (n == nullptr) return out;
+  const auto* a = n->as_array();
+  if (a == nullptr || !a->is_array_of_tables())
+    throw Error(file + ": '" + array_name + "' must be an array of tables ([[" + array_name +
+                "]])");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const Place where{file, "[[" + std::string(array_name) + "]] " + std::to_string(i + 1)};
+    const auto& t = *a->get(i)->as_table();
+    allow_only(t, {"name", "set"}, where);
+    NamedOverrides o{string_key(t, "name", where, true), overrides_key(t, where)};
+    if (!names.insert(o.name).second) throw Error(where("name") + ": '" + o.name + "' repeats");
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+std::string literal_of(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&](const auto& v) { os << v; });
+  return os.str();
+}
+
+}  // namespace
+
+Experiment read_experiment(const fs::path& file) {
+  std::error_code ec;
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw Error(file.string() + ": not an experiment file (a directory, a device or a FIFO)",
+                ErrorKind::io);
+  const toml::table doc = parse_pipeline_text(
+      read_input_file(file, kMaxExperimentBytes, "experiment file"), file.string());
+  const std::string f = file.string();
+  allow_only(doc, {"experiment", "method", "dataset", "sweep"}, Place{f, "the file"});
+
+  Experiment e;
+  e.file = file;
+  e.name = file.stem().string();
+  if (const toml::node* n = doc.get("experiment")) {
+    const Place where{f, "[experiment]"};
+    const auto* t = n->as_table();
+    if (t == nullptr) throw Error(f + ": 'experiment' must be a table ([experiment])");
+    allow_only(*t, {"name", "pipeline", "set"}, where);
+    if (t->contains("name")) e.name = string_key(*t, "name", where, true);
+    if (t->contains("pipeline")) {
+      const fs::path p = string_key(*t, "pipeline", where, true);
+      e.pipeline = p.is_absolute() ? p : file.parent_path() / p;
+      if (!fs::is_regular_file(e.pipeline, ec))
+        throw Error(where("pipeline") + ": no pipeline file " + e.pipeline.string());
+    }
+    e.set = overrides_key(*t, where);
+  }
+  e.methods = named_tables(doc, "method", f);
+  if (e.methods.empty())
+    throw Error(f + ": no [[method]] (expected at least one, each a name and its overrides)");
+  e.datasets = named_tables(doc, "dataset", f);
+  if (e.datasets.empty()) e.datasets.push_back({"base", {}});
+
+  if (const toml::node* n = doc.get("sweep")) {
+    const auto* a = n->as_array();
+    if (a == nullptr || !a->is_array_of_tables())
+      throw Error(f + ": 'sweep' must be an array of tables ([[sweep]])");
+    if (a->size() > 2) throw Error(f + ": " + std::to_string(a->size()) + " [[sweep]] (at most 2)");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const Place where{f, "[[sweep]] " + std::to_string(i + 1)};
+      const auto& t = *a->get(i)->as_table();
+      allow_only(t, {"key", "values"}, where);
+      Sweep s;
+      s.key = trim(string_key(t, "key", where, true));
+      if (s.key.find('.') == std::string::npos || s.key.find('=') != std::string::npos)
+        throw Error(where("key") + ": '" + s.key + "' is not section.key");
+      for (const auto& other : e.sweeps)
+        if (other.key == s.key) throw Error(where("key") + ": '" + s.key + "' is swept twice");
+      const auto* values = t.get("values") ? t.get("values")->as_array() : nullptr;
+      if (values == nullptr || values->empty())
+        throw Error(where("values") + ": expected a non-empty array of values");
+      for (const auto& v : *values) {
+        if (v.is_table()) throw Error(where("values") + ": a table is not a value of a key");
+        s.literals.push_back(literal_of(v));
+        s.shown.push_back(v.is_string() ? v.as_string()->get() : literal_of(v));
+      }
+      e.sweeps.push_back(std::move(s));
+    }
+  }
+  double cells = static_cast<double>(e.methods.size() * e.datasets.size());
+  for (const auto& s : e.sweeps) cells *= static_cast<double>(s.literals.size());
+  if (cells > kMaxCells)
+    throw Error(f + ": " + std::to_string(static_cast<long long>(cells)) + " cells (at most " +
+                std::to_string(kMaxCells) + ")");
+  return e;
+}
+
+std::vector<Cell> experiment_cells(const Experiment& e) {
+  std::vector<Cell> cells;
+  const std::size_t v1 = e.sweeps.empty() ? 1 : e.sweeps[0].literals.size();
+  const std::size_t v2 = e.sweeps.size() < 2 ? 1 : e.sweeps[1].literals.size();
+  for (const auto& m : e.methods)
+    for (const auto& d : e.datasets)
+      for (std::size_t i = 0; i < v1; ++i)
+        for (std::size_t j = 0; j < v2; ++j) {
+          Cell c;
+          c.index = static_cast<int>(cells.size());
+          c.method = m.name;
+          c.dataset = d.name;
+          c.overrides = e.set;
+          c.overrides.insert(c.overrides.end(), m.set.begin(), m.set.end());
+          c.overrides.insert(c.overrides.end(), d.set.begin(), d.set.end());
+          const std::size_t at[2] = {i, j};
+          for (std::size_t s = 0; s < e.sweeps.size(); ++s) {
+            c.values.push_back(e.sweeps[s].shown[at[s]]);
+            c.overrides.push_back(e.sweeps[s].key + "=" + e.sweeps[s].literals[at[s]]);
+          }
+          cells.push_back(std::move(c));
+        }
+  return cells;
+}
+
+std::string Cell::label(const Experiment& e) const {
+  std::string s = method + " on " + dataset;
+  for (std::size_t k = 0; k < values.size() && k < e.sweeps.size(); ++k)
+    s += ", " + e.sweeps[k].key + " = " + values[k];
+  return s;
+}
+
+}  // namespace mimic

@@ -1,0 +1,236 @@
+// End-to-end: `mimic evaluate` on a tiny experiment (issue 11's first tests): every cell's rows,
+// a failing cell recorded while the others complete, a resumed sweep that skips finished cells,
+// `--cell` rows merged equal to the whole run, and bad experiment files refused by name.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "host_support.hpp"
+
+using namespace mimic::test;
+
+namespace {
+
+/// Two methods x two seeds on the default pipeline (2-D VITE data, 4 attempts a cell), no plots.
+const char* const kTiny = R"(
+[experiment]
+name = "tiny"
+set = ["output.plots = false", "output.save_model = false"]
+
+[[method]]
+name = "hmm"
+set = ["encoder.plugin = \"hmm\"", "encoder.num_states = 3"]
+
+[[method]]
+name = "dmp"
+set = ["encoder.plugin = \"dmp\"", "controller.gain = \"fixed\"", "controller.kp = 156.25",
+       "controller.kv = 25.0"]
+
+[[sweep]]
+key = "data.seed"
+values = [3, 5]
+)";
+
+fs::path write_experiment(const fs::path& dir, const std::string& text) {
+  fs::create_directories(dir);
+  const fs::path file = dir / "experiment.toml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+/// results.csv as rows of named fields (the writer quotes only the error column's text, which
+/// these experiments leave empty or free of commas where compared).
+std::vector<std::map<std::string, std::string>> read_results(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> f(1);
+    bool quoted = false;
+    for (const char c : l) {
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        f.emplace_back();
+      else
+        f.back() += c;
+    }
+    return f;
+  };
+  if (!std::getline(in, line)) return rows;
+  header = split(line);
+  while (std::getline(in, line)) {
+    const auto f = split(line);
+    std::map<std::string, std::string> r;
+    for (std::size_t i = 0; i < header.size() && i < f.size(); ++i) r[header[i]] = f[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+/// A row without the columns that are times (M4, M5, seconds).
+std::map<std::string, std::string> without_times(std::map<std::string, std::string> r) {
+  for (const char* k : {"M4", "M5", "seconds"}) r.erase(k);
+  return r;
+}
+
+}  // namespace
+
+TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoingAny) {
+  const fs::path dir = scratch("evaluate_tiny");
+  const fs::path file = write_experiment(dir, kTiny), out = dir / "out";
+
+  const Result list = host("evaluate " + file.string() + " --list --out " + out.string());
+  ASSERT_EQ(list.code, 0) << list.output;
+  EXPECT_NE(list.output.find("hmm on base, data.seed = 3"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("dmp on base, data.seed = 5"), std::string::npos) << list.output;
+
+  const Result r = host("evaluate " + file.string() + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("[4/4]"), std::string::npos) << r.output;  // progress, all four cells
+  EXPECT_NE(r.output.find("left"), std::string::npos) << r.output;   // and a time-left estimate
+  const auto rows = read_results(out / "results.csv");
+  ASSERT_EQ(rows.size(), 16u) << r.output;  // 4 cells x 4 attempts (3 demonstrations + 1 start)
+  std::map<std::string, int> per_cell;
+  for (const auto& row : rows) {
+    ++per_cell[row.at("cell")];
+    EXPECT_EQ(row.at("status"), "completed") << row.at("error");
+    for (const char* m : {"M1", "M2", "M3", "M5", "M4", "seconds"})
+      EXPECT_FALSE(row.at(m).empty()) << m << " of cell " << row.at("cell");
+  }
+  EXPECT_EQ(per_cell, (std::map<std::string, int>{{"0", 4}, {"1", 4}, {"2", 4}, {"3", 4}}));
+  EXPECT_EQ(rows[0].at("method"), "hmm");
+  EXPECT_EQ(rows[0].at("data.seed"), "3");
+  EXPECT_EQ(rows[15].at("method"), "dmp");
+  EXPECT_EQ(rows[15].at("data.seed"), "5");
+  // The summary: one line per method and seed, over the 4 attempts.
+  std::ifstream summary(out / "summary.csv");
+  std::string header, line;
+  std::getline(summary, header);
+  EXPECT_EQ(header.rfind("method,data.seed,attempts,failed_cells,M1_median,M1_mean,M1_spread", 0),
+            0u)
+      << header;
+  int groups = 0;
+  while (std::getline(summary, line)) groups += line.empty() ? 0 : 1;
+  EXPECT_EQ(groups, 4);
+  EXPECT_NE(slurp(out / "results.md").find("| hmm | 3 | 4 | 0 |"), std::string::npos)
+      << slurp(out / "results.md");
+  EXPECT_TRUE(fs::exists(out / "cells" / "0000" / "metrics.json"));
+
+  // Resumed: nothing left to run, and no row file is rewritten.
+  const auto written = fs::last_write_time(out / "rows" / "0002.csv");
+  const Result again = host("evaluate " + file.string() + " --out " + out.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 to run"), std::string::npos) << again.output;
+  EXPECT_EQ(fs::last_write_time(out / "rows" / "0002.csv"), written);
+  // One cell's rows removed (as after an interrupted sweep): only that cell runs again, and
+  // its results are the same (fixed seeds).
+  fs::remove(out / "rows" / "0001.csv");
+  const Result resumed = host("evaluate " + file.string() + " --out " + out.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("1 to run"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("[1/1] cell 1 "), std::string::npos) << resumed.output;
+  EXPECT_EQ(fs::last_write_time(out / "rows" / "0002.csv"), written);
+  const auto rows_again = read_results(out / "results.csv");
+  ASSERT_EQ(rows_again.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    EXPECT_EQ(without_times(rows_again[i]), without_times(rows[i])) << "row " << i;
+
+  // The cells run one by one with --cell (as a scheduler's array tasks), then merged: the same
+  // rows as the whole run.
+  const fs::path cells_out = dir / "by_cell";
+  for (int c = 0; c < 4; ++c) {
+    const Result one = host("evaluate " + file.string() + " --cell " + std::to_string(c) +
+                            " --out " + cells_out.string());
+    ASSERT_EQ(one.code, 0) << one.output;
+  }
+  const Result partial = host("evaluate " + file.string() + " --merge --out " + cells_out.string());
+  ASSERT_EQ(partial.code, 0) << partial.output;
+  const auto merged = read_results(cells_out / "results.csv");
+  ASSERT_EQ(merged.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    EXPECT_EQ(without_times(merged[i]), without_times(rows[i])) << "row " << i;
+  fs::remove_all(dir);
+}
+
+TEST(MimicEvaluate, AFailingCellIsRecordedWithItsErrorAndTheOthersComplete) {
+  const fs::path dir = scratch("evaluate_failing");
+  // The swept key is one dmp does not have: its cells fail at resolution, hmm's run.
+  const fs::path file = write_experiment(dir, R"(
+[experiment]
+set = ["output.plots = false"]
+[[method]]
+name = "hmm"
+set = ["encoder.plugin = \"hmm\""]
+[[method]]
+name = "dmp"
+set = ["encoder.plugin = \"dmp\""]
+[[sweep]]
+key = "encoder.num_states"
+values = [2, 3]
+)");
+  const fs::path out = dir / "out";
+  const Result r = host("evaluate " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 3) << r.output;  // some cells failed
+  EXPECT_NE(r.output.find("2 of 4 cells failed"), std::string::npos) << r.output;
+  const auto rows = read_results(out / "results.csv");
+  int completed = 0, failed = 0;
+  for (const auto& row : rows) {
+    if (row.at("method") == "hmm") {
+      EXPECT_EQ(row.at("status"), "completed");
+      ++completed;
+    } else {
+      EXPECT_EQ(row.at("status"), "failed");
+      EXPECT_NE(row.at("error").find("num_states"), std::string::npos) << row.at("error");
+      ++failed;
+    }
+  }
+  EXPECT_EQ(completed, 8);  // 2 cells x 4 attempts
+  EXPECT_EQ(failed, 2);     // one row per failed cell
+  // A failed cell is done: a rerun does not retry it (remove its row to run it again).
+  const Result again = host("evaluate " + file.string() + " --out " + out.string());
+  EXPECT_NE(again.output.find("0 to run"), std::string::npos) << again.output;
+  fs::remove_all(dir);
+}
+
+TEST(MimicEvaluate, BadExperimentFilesAreRefusedNamingTheFileTheTableAndTheKey) {
+  const fs::path dir = scratch("evaluate_bad");
+  const struct {
+    const char* text;
+    const char* expected;
+  } cases[] = {
+      {"[experiment]\nname = \"x\"\n", "no [[method]]"},
+      {"[[method]]\nname = \"a\"\nsett = []\n", "[[method]] 1 key 'sett': unknown key"},
+      {"[[method]]\nname = \"a\"\n[[method]]\nname = \"a\"\n", "'a' repeats"},
+      {"[[method]]\nname = \"a\"\nset = [\"noequals\"]\n", "is not section.key=value"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"encoder.k\"\nvalues = []\n",
+       "[[sweep]] 1 key 'values'"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"k\"\nvalues = [1]\n", "is not section.key"},
+      {"[[method]]\nname = \"a\"\n[experiment]\npipeline = \"nowhere.toml\"\n", "no pipeline file"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"a.b\"\nvalues = [1]\n[[sweep]]\nkey = "
+       "\"a.c\"\nvalues = [1]\n[[sweep]]\nkey = \"a.d\"\nvalues = [1]\n",
+       "(at most 2)"},
+      {"[[method]\nname = 1\n", "invalid TOML"},
+  };
+  for (const auto& c : cases) {
+    const fs::path file = write_experiment(dir, c.text);
+    const Result r = host("evaluate " + file.string() + " --list");
+    EXPECT_EQ(r.code, 1) << c.text << "\n" << r.output;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.expected << "\n" << r.output;
+  }
+  const Result missing = host("evaluate " + (dir / "none.toml").string());
+  EXPECT_EQ(missing.code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("none.toml"), std::string::npos) << missing.output;
+  const Result cell = host("evaluate " + write_experiment(dir, kTiny).string() + " --cell 9");
+  EXPECT_EQ(cell.code, 1) << cell.output;
+  EXPECT_NE(cell.output.find("no cell 9 (it has 4, 0 to 3)"), std::string::npos) << cell.output;
+  fs::remove_all(dir);
+}
