@@ -55,17 +55,18 @@ void report(const PluginRegistry& r) {
   for (const auto& f : r.failures()) spdlog::warn("skipping {}", f.message);
 }
 
-BasePipeline base_pipeline(const Experiment& e) {
+/// The pipeline a run starts from: the file, or the embedded default when `file` is empty.
+BasePipeline load_pipeline(const fs::path& file) {
   BasePipeline b;
-  if (e.pipeline.empty()) {
+  if (file.empty()) {
     b.origin = "<default pipeline>";
     b.doc = parse_pipeline_text(mimic_default_pipeline, b.origin);
     b.default_name = "default";
   } else {
-    b.origin = e.pipeline.string();
-    b.doc = read_pipeline_file(e.pipeline);
-    b.base_dir = e.pipeline.parent_path();
-    b.default_name = e.pipeline.stem().string();
+    b.origin = file.string();
+    b.doc = read_pipeline_file(file);
+    b.base_dir = file.parent_path();
+    b.default_name = file.stem().string();
   }
   return b;
 }
@@ -134,13 +135,14 @@ int evaluate(const EvaluateArgs& args) {
     PluginRegistry registry = scan(args.plugin);
     const Cell& cell = cells[static_cast<std::size_t>(args.cell)];
     spdlog::info("cell {}: {}", cell.index, cell.label(e));
-    const bool ran = run_cell(e, cell, base_pipeline(e), out, registry);
+    const bool ran = run_cell(e, cell, load_pipeline(e.pipeline), out, registry);
     report(registry);
     std::printf("wrote %s\n", fs::absolute(cell_rows_file(out, cell.index)).string().c_str());
     return ran ? 0 : 3;
   }
   if (!args.merge) {
-    (void)base_pipeline(e);  // a base pipeline that does not parse stops the sweep before it starts
+    // A base pipeline that does not parse stops the sweep before it starts.
+    (void)load_pipeline(e.pipeline);
     std::vector<int> todo;
     for (const Cell& c : cells)
       if (!cell_done(out, c.index)) todo.push_back(c.index);
@@ -213,25 +215,14 @@ int evaluate(const EvaluateArgs& args) {
 int run(const RunArgs& args) {
   PluginRegistry registry = scan(args.plugin);
 
-  toml::table doc;
-  std::string origin;
-  fs::path base_dir;
-  std::string default_name;
-  if (args.pipeline.empty()) {
-    origin = "<default pipeline>";
-    doc = parse_pipeline_text(mimic_default_pipeline, origin);
-    default_name = "default";
+  BasePipeline base = load_pipeline(args.pipeline);
+  if (args.pipeline.empty())
     spdlog::info(
         "no pipeline given: running the embedded default pipeline "
         "(configs/pipelines/default.toml)");
-  } else {
-    origin = args.pipeline;
-    doc = read_pipeline_file(args.pipeline);
-    base_dir = fs::path(args.pipeline).parent_path();
-    default_name = fs::path(args.pipeline).stem().string();
-  }
-  for (const auto& notice : apply_overrides(doc, args.overrides)) spdlog::info("{}", notice);
-  const Pipeline pipeline = resolve_pipeline(doc, origin, base_dir, default_name, registry);
+  for (const auto& notice : apply_overrides(base.doc, args.overrides)) spdlog::info("{}", notice);
+  const Pipeline pipeline =
+      resolve_pipeline(base.doc, base.origin, base.base_dir, base.default_name, registry);
   report(registry);
   for (const auto& w : pipeline.warnings) spdlog::warn("{}", w);
 
