@@ -59,9 +59,9 @@ Gaussian weighted_gaussian(const Eigen::MatrixXd& data,
   g.mean = data * weights / weight_sum;
   // Σ_n w_n (x_n - μ)(x_n - μ)ᵀ over blocks of columns: two d x N temporaries per state and
   // iteration were 11 MB each at N = 10⁵, allocated and faulted in anew every time (issue 13:
-  // 70 % of a fit). A set of up to kBlock samples is one block, as before.
-  // The lower triangle only (a symmetric result), by the scatter kernel (scatter_kernel.hpp:
-  // AVX2 + FMA where present, about 1.8x Eigen's baseline product at d = 14).
+  // 70 % of a fit). A set of up to kBlock samples is one block, its rows padded for the scatter
+  // kernel (scatter_kernel.hpp: the lower triangle only, AVX2 + FMA where present, about 1.8x
+  // Eigen's baseline product at d = 14).
   constexpr Eigen::Index kBlock = 4096;
   static const ScatterKernel scatter_kernel = weighted_scatter_kernel();
   const Eigen::Index N = data.cols(), d = data.rows(), stride = scatter_stride(d);

@@ -1,8 +1,8 @@
 // The GMR kernels and the M-step's scatter compiled for AVX2 + FMA (gmr_kernels.hpp,
-// scatter_kernel.hpp). Only the Eigen-free kernel loops are
-// compiled for that target, between push and pop (the headers are included before it), so no
-// code shared with other translation units is built for AVX2 even where a unity build batches
-// this file with others (CMakeLists.txt keeps it out of the batches too).
+// scatter_kernel.hpp). Only the Eigen-free kernel loops are compiled for that target, between
+// push and pop (the headers are included before it), so no code shared with other translation
+// units is built for AVX2 even where a unity build batches this file with others
+// (CMakeLists.txt keeps it out of the batches too).
 #include "core/math/gmr_kernels_avx2.hpp"
 
 #include "core/math/gmr_kernels.hpp"

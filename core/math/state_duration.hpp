@@ -71,7 +71,7 @@ inline constexpr Eigen::Index kProductFromStates = 8;
 /// reference, which the tests compare it with), without forming the K x K matrix s. With the
 /// exit distribution e_ij = a_ij / (1 - a_ii) precomputed,
 ///   p_j = h_j stay_j + Σ_i h_i (1 - stay_i) e_ij,   τ_j ← h_j stay_j τ_j / p_j + Δt,
-/// the hazards of the states that can be left at once (vectorised exp, vector_exp.hpp).
+/// the hazards only of the states that can be left (a state without exits keeps its row a_ij).
 /// Construction allocates; predict() does not.
 class DurationPrediction {
  public:

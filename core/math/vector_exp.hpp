@@ -11,6 +11,7 @@
 
 namespace mimic::math {
 
+/// Vectors shorter than this take libm's exp element by element.
 inline constexpr Eigen::Index kScalarExpBelow = 8;
 
 /// out = exp(in), elementwise. in, out: the same size; they may not alias.
