@@ -14,6 +14,7 @@
 #include "core/common/error.hpp"
 #include "core/runtime/pipeline.hpp"
 #include "core/runtime/run.hpp"
+#include "core/runtime/sweep_figures.hpp"
 
 namespace mimic {
 
@@ -21,13 +22,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The per-attempt metrics of a row, in column order.
-const char* const kAttemptMetrics[] = {"M1", "M2", "M3", "M5"};
-
 std::string cell_name(int index) {
   char name[16];
   std::snprintf(name, sizeof name, "%04d", index);
   return name;
+}
+
+void make_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir.string() + ": cannot create the folder: " + ec.message(), ErrorKind::io);
 }
 
 /// A CSV field: quoted (quotes doubled) where it holds a comma, a quote or a line end; line ends
@@ -86,18 +90,56 @@ std::vector<std::string> cell_fields(const Cell& cell) {
   return f;
 }
 
+/// rows (with the header `columns`) as CSV, one line each.
+void write_csv(std::ostream& os, const std::vector<std::string>& columns,
+               const std::vector<std::vector<std::string>>& rows) {
+  for (std::size_t c = 0; c < columns.size(); ++c) os << (c ? "," : "") << csv_field(columns[c]);
+  os << "\n";
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_field(r[c]);
+    os << "\n";
+  }
+}
+
 void write_rows(const Experiment& e, const fs::path& out, int index,
                 const std::vector<std::vector<std::string>>& rows) {
-  fs::create_directories(out / "rows");
-  write_file_atomically(cell_rows_file(out, index), [&](std::ostream& os) {
-    const auto columns = row_columns(e);
-    for (std::size_t c = 0; c < columns.size(); ++c) os << (c ? "," : "") << columns[c];
-    os << "\n";
-    for (const auto& r : rows) {
-      for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_field(r[c]);
-      os << "\n";
-    }
-  });
+  make_folder(out / "rows");
+  write_file_atomically(cell_rows_file(out, index),
+                        [&](std::ostream& os) { write_csv(os, row_columns(e), rows); });
+}
+
+/// The rows of a row file, checked against the experiment's columns. Throws mimic::Error (io).
+std::vector<std::vector<std::string>> read_rows(const Experiment& e, const fs::path& file) {
+  const auto columns = row_columns(e);
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line))
+    throw Error(file.string() + ": cannot be read (a row file of this experiment)", ErrorKind::io);
+  if (csv_split(line, file.string()) != columns)
+    throw Error(file.string() +
+                    ": its columns are not this experiment's (another experiment's rows in the "
+                    "same folder?)",
+                ErrorKind::io);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    auto r = csv_split(line, file.string());
+    if (r.size() != columns.size())
+      throw Error(file.string() + ": a row of " + std::to_string(r.size()) + " fields (expected " +
+                      std::to_string(columns.size()) + ")",
+                  ErrorKind::io);
+    rows.push_back(std::move(r));
+  }
+  if (rows.empty()) throw Error(file.string() + ": no rows", ErrorKind::io);
+  return rows;
+}
+
+/// Whether every row is this cell's: its index, method, dataset and swept values.
+bool rows_are_cells(const std::vector<std::vector<std::string>>& rows, const Cell& cell) {
+  const auto fields = cell_fields(cell);
+  for (const auto& r : rows)
+    if (!std::equal(fields.begin(), fields.end(), r.begin())) return false;
+  return true;
 }
 
 std::vector<std::string> failed_row(const Cell& cell, const std::string& error, double seconds) {
@@ -108,27 +150,11 @@ std::vector<std::string> failed_row(const Cell& cell, const std::string& error, 
   return r;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return NAN;
-  double s = 0.0;
-  for (const double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-/// The sample standard deviation (n - 1), NaN below two values.
-double spread(const std::vector<double>& v) {
-  if (v.size() < 2) return NAN;
-  const double m = mean(v);
-  double s = 0.0;
-  for (const double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
+/// Text for a Markdown table cell: '|' escaped.
+std::string markdown(const std::string& s) {
+  std::string out;
+  for (const char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
 }
 
 /// A metric field of a row file (cell `cell`): a number, or mimic::Error (io).
@@ -147,15 +173,43 @@ double metric_value(const std::string& field, const std::string& cell) {
 
 }  // namespace
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean_of(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+double spread_of(const std::vector<double>& v) {
+  if (v.size() < 2) return NAN;
+  const double m = mean_of(v);
+  double s = 0.0;
+  for (const double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
 fs::path cell_folder(const fs::path& out, int index) { return out / "cells" / cell_name(index); }
 
 fs::path cell_rows_file(const fs::path& out, int index) {
   return out / "rows" / (cell_name(index) + ".csv");
 }
 
-bool cell_done(const fs::path& out, int index) {
+CellState cell_state(const Experiment& e, const Cell& cell, const fs::path& out) {
+  const fs::path file = cell_rows_file(out, cell.index);
   std::error_code ec;
-  return fs::is_regular_file(cell_rows_file(out, index), ec);
+  if (!fs::exists(file, ec)) return CellState::to_run;
+  try {
+    return rows_are_cells(read_rows(e, file), cell) ? CellState::done : CellState::stale;
+  } catch (const Error&) {
+    return CellState::stale;
+  }
 }
 
 std::vector<std::string> row_columns(const Experiment& e) {
@@ -218,28 +272,20 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   std::vector<std::vector<std::string>> rows;
   for (const Cell& cell : cells) {
     const fs::path file = cell_rows_file(out, cell.index);
-    if (!cell_done(out, cell.index)) {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) {
       ++report.missing;
       continue;
     }
-    std::ifstream in(file);
-    std::string line;
-    if (!in || !std::getline(in, line))
-      throw Error(file.string() + ": cannot be read (a row file of this experiment)",
-                  ErrorKind::io);
-    if (csv_split(line, file.string()) != columns)
-      throw Error(file.string() +
-                      ": its columns are not this experiment's (another experiment's "
-                      "rows in the same folder?)",
+    auto cell_rows = read_rows(e, file);
+    if (!rows_are_cells(cell_rows, cell))
+      throw Error(file.string() + ": rows of another cell than " + std::to_string(cell.index) +
+                      " (" + cell.label(e) +
+                      "): the experiment changed since they were written; run it again "
+                      "(without --merge) to redo such cells",
                   ErrorKind::io);
     bool failed = false;
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
-      auto r = csv_split(line, file.string());
-      if (r.size() != columns.size())
-        throw Error(file.string() + ": a row of " + std::to_string(r.size()) +
-                        " fields (expected " + std::to_string(columns.size()) + ")",
-                    ErrorKind::io);
+    for (auto& r : cell_rows) {
       failed = failed || r[status_at] == "failed";
       rows.push_back(std::move(r));
     }
@@ -248,28 +294,17 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   report.rows = static_cast<int>(rows.size());
 
   report.results = out / "results.csv";
-  write_file_atomically(report.results, [&](std::ostream& os) {
-    for (std::size_t c = 0; c < columns.size(); ++c) os << (c ? "," : "") << columns[c];
-    os << "\n";
-    for (const auto& r : rows) {
-      for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_field(r[c]);
-      os << "\n";
-    }
-  });
+  write_file_atomically(report.results, [&](std::ostream& os) { write_csv(os, columns, rows); });
 
   // Per method and swept values (over datasets and attempts): the attempts that completed.
-  struct Group {
-    std::vector<std::string> key;  // method, then the swept values
-    std::map<std::string, std::vector<double>> values;
-    int attempts = 0, failed_cells = 0;
-  };
-  std::vector<Group> groups;
+  std::vector<SummaryGroup> groups;
   for (const auto& r : rows) {
-    std::vector<std::string> key = {r[1]};
-    for (std::size_t s = 0; s < e.sweeps.size(); ++s) key.push_back(r[3 + s]);
-    auto g =
-        std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.key == key; });
-    if (g == groups.end()) g = groups.insert(groups.end(), Group{key, {}, 0, 0});
+    const std::vector<std::string> values(
+        r.begin() + 3, r.begin() + 3 + static_cast<std::ptrdiff_t>(e.sweeps.size()));
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const SummaryGroup& x) {
+      return x.method == r[1] && x.values == values;
+    });
+    if (g == groups.end()) g = groups.insert(groups.end(), SummaryGroup{r[1], values, 0, 0, {}});
     if (r[status_at] == "failed") {
       ++g->failed_cells;
       continue;
@@ -278,23 +313,25 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
     ++g->attempts;
     for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m)
       if (!r[metrics_at + m].empty())
-        g->values[kAttemptMetrics[m]].push_back(metric_value(r[metrics_at + m], r[0]));
+        g->metrics[kAttemptMetrics[m]].push_back(metric_value(r[metrics_at + m], r[0]));
   }
   report.summary = out / "summary.csv";
   write_file_atomically(report.summary, [&](std::ostream& os) {
     os << "method";
-    for (const auto& s : e.sweeps) os << "," << csv_field(s.key);
+    for (const auto& sweep : e.sweeps) os << "," << csv_field(sweep.key);
     os << ",attempts,failed_cells";
     for (const char* m : kAttemptMetrics)
       os << "," << m << "_median," << m << "_mean," << m << "_spread";
     os << "\n";
     for (const auto& g : groups) {
-      for (std::size_t k = 0; k < g.key.size(); ++k) os << (k ? "," : "") << csv_field(g.key[k]);
+      os << csv_field(g.method);
+      for (const auto& v : g.values) os << "," << csv_field(v);
       os << "," << g.attempts << "," << g.failed_cells;
       for (const char* m : kAttemptMetrics) {
-        const auto it = g.values.find(m);
-        const std::vector<double> v = it == g.values.end() ? std::vector<double>{} : it->second;
-        os << "," << number(median(v)) << "," << number(mean(v)) << "," << number(spread(v));
+        const auto it = g.metrics.find(m);
+        const std::vector<double> v = it == g.metrics.end() ? std::vector<double>{} : it->second;
+        os << "," << number(median_of(v)) << "," << number(mean_of(v)) << ","
+           << number(spread_of(v));
       }
       os << "\n";
     }
@@ -302,7 +339,7 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   report.table = out / "results.md";
   write_file_atomically(report.table, [&](std::ostream& os) {
     os << "| method |";
-    for (const auto& s : e.sweeps) os << " " << s.key << " |";
+    for (const auto& sweep : e.sweeps) os << " " << markdown(sweep.key) << " |";
     os << " attempts | failed cells |";
     for (const char* m : kAttemptMetrics) os << " " << m << " (median ± spread) |";
     os << "\n|---|";
@@ -311,26 +348,27 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
     for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m) os << "---|";
     os << "\n";
     for (const auto& g : groups) {
-      os << "|";
-      for (const auto& k : g.key) os << " " << k << " |";
+      os << "| " << markdown(g.method) << " |";
+      for (const auto& v : g.values) os << " " << markdown(v) << " |";
       os << " " << g.attempts << " | " << g.failed_cells << " |";
       for (const char* m : kAttemptMetrics) {
-        const auto it = g.values.find(m);
-        if (it == g.values.end()) {
+        const auto it = g.metrics.find(m);
+        if (it == g.metrics.end()) {
           os << " - |";
           continue;
         }
         char cell[64];
-        const double sd = spread(it->second);
+        const double sd = spread_of(it->second);
         if (std::isfinite(sd))
-          std::snprintf(cell, sizeof cell, " %.4g ± %.2g |", median(it->second), sd);
+          std::snprintf(cell, sizeof cell, " %.4g ± %.2g |", median_of(it->second), sd);
         else
-          std::snprintf(cell, sizeof cell, " %.4g |", median(it->second));
+          std::snprintf(cell, sizeof cell, " %.4g |", median_of(it->second));
         os << cell;
       }
       os << "\n";
     }
   });
+  report.figures = write_sweep_figures(e, groups, out / "figures");
   return report;
 }
 

@@ -8,6 +8,7 @@
 //   results.csv      every row, in cell order (merge_rows)
 //   summary.csv      median, mean and spread per method and swept values
 //   results.md       the summary as a Markdown table
+//   figures/         each metric against the first swept key, a line per method (PNG and SVG)
 // A row: cell, method, dataset, one column per swept key, attempt, demo (its index, empty for a
 // start that is not a demonstration's), status (an attempt's, or "failed" for a cell that did not
 // run: then error says why), M1, M2, M3, M5 (per attempt), M4 (the cell's learning time),
@@ -15,6 +16,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,8 +37,11 @@ struct BasePipeline {
 
 std::filesystem::path cell_folder(const std::filesystem::path& out, int index);
 std::filesystem::path cell_rows_file(const std::filesystem::path& out, int index);
-/// Whether the cell has its rows (it ran, successfully or not).
-bool cell_done(const std::filesystem::path& out, int index);
+/// A cell's rows in the output folder: none yet (to run), this cell's (done, successfully or
+/// not), or another cell's at that index (stale: the experiment changed since they were written;
+/// the cell runs again).
+enum class CellState { to_run, done, stale };
+CellState cell_state(const Experiment& e, const Cell& cell, const std::filesystem::path& out);
 
 /// The columns of a row file, results.csv included.
 std::vector<std::string> row_columns(const Experiment& e);
@@ -52,17 +57,35 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base,
 void write_failed_cell(const Experiment& e, const Cell& cell, const std::filesystem::path& out,
                        const std::string& error, double seconds);
 
+/// The per-attempt metrics of a row, in column order.
+inline constexpr const char* kAttemptMetrics[] = {"M1", "M2", "M3", "M5"};
+
+/// One line of summary.csv: a method at one value of each swept key, over the datasets and the
+/// attempts that completed.
+struct SummaryGroup {
+  std::string method;
+  std::vector<std::string> values;  ///< one per sweep, as shown
+  int attempts = 0, failed_cells = 0;
+  std::map<std::string, std::vector<double>> metrics;  ///< metric -> one value per attempt
+};
+
+double median_of(std::vector<double> v);  ///< NaN for none
+double mean_of(const std::vector<double>& v);
+double spread_of(const std::vector<double>& v);  ///< the sample standard deviation (n - 1)
+
 struct MergeReport {
   int cells = 0;    ///< in the experiment
   int missing = 0;  ///< without rows yet
   int failed = 0;   ///< cells that did not run
   int rows = 0;
   std::filesystem::path results, summary, table;
+  std::vector<std::filesystem::path> figures;  ///< the PNG of each metric (sweep_figures.hpp)
 };
 
-/// Combines the rows of every cell into results.csv, summary.csv and results.md (each written
-/// atomically). Cells without rows are left out (and counted). Throws mimic::Error (io) naming a
-/// row file that cannot be read or does not have the experiment's columns.
+/// Combines the rows of every cell into results.csv, summary.csv, results.md and the figures of
+/// sweep_figures.hpp (each file written atomically). Cells without rows are left out (and
+/// counted). Throws mimic::Error (io) naming a row file that cannot be read, does not have the
+/// experiment's columns or holds another cell's rows.
 MergeReport merge_rows(const Experiment& e, const std::filesystem::path& out);
 
 }  // namespace mimic

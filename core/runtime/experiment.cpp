@@ -122,6 +122,11 @@ Experiment read_experiment(const fs::path& file) {
     if (t == nullptr) throw Error(f + ": 'experiment' must be a table ([experiment])");
     allow_only(*t, {"name", "pipeline", "set"}, where);
     if (t->contains("name")) e.name = string_key(*t, "name", where, true);
+    // The name is the default output folder's (evaluations/<name>): one plain component.
+    if (e.name == "." || e.name == ".." || e.name.find('/') != std::string::npos ||
+        e.name.find('\0') != std::string::npos)
+      throw Error(where("name") + ": '" + e.name +
+                  "' is not a folder name (no '/', not '.' or '..')");
     if (t->contains("pipeline")) {
       const fs::path p = string_key(*t, "pipeline", where, true);
       e.pipeline = p.is_absolute() ? p : file.parent_path() / p;
@@ -156,8 +161,11 @@ Experiment read_experiment(const fs::path& file) {
         throw Error(where("values") + ": expected a non-empty array of values");
       for (const auto& v : *values) {
         if (v.is_table()) throw Error(where("values") + ": a table is not a value of a key");
+        const std::string shown = v.is_string() ? v.as_string()->get() : literal_of(v);
+        for (const auto& other : s.shown)
+          if (other == shown) throw Error(where("values") + ": '" + shown + "' repeats");
         s.literals.push_back(literal_of(v));
-        s.shown.push_back(v.is_string() ? v.as_string()->get() : literal_of(v));
+        s.shown.push_back(shown);
       }
       e.sweeps.push_back(std::move(s));
     }

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -82,9 +83,10 @@ std::string about(double seconds) {
   return s;
 }
 
-/// Starts `mimic evaluate FILE --out OUT --cell N` (this executable), its output into `log`.
-pid_t spawn_cell(const EvaluateArgs& args, const fs::path& out, int index, const fs::path& log) {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
+/// Starts `mimic evaluate FILE --out OUT --cell N` (`self`: this executable), its output into
+/// `log`.
+pid_t spawn_cell(const fs::path& self, const EvaluateArgs& args, const fs::path& out, int index,
+                 const fs::path& log) {
   std::vector<std::string> words = {self.string(), "evaluate", args.experiment,      "--out",
                                     out.string(),  "--cell",   std::to_string(index)};
   for (const auto& d : args.plugin.plugin_dirs) words.insert(words.end(), {"--plugin-dir", d});
@@ -106,6 +108,49 @@ pid_t spawn_cell(const EvaluateArgs& args, const fs::path& out, int index, const
   return pid;
 }
 
+/// The cells' processes. Unwinding (an error in the loop) interrupts and reaps those still
+/// running, so none writes rows after the sweep has stopped.
+struct CellProcesses {
+  struct Running {
+    int index;
+    std::chrono::steady_clock::time_point started;
+  };
+  std::map<pid_t, Running> running;
+  bool interrupted = false;
+
+  /// SIGINT to every cell still running, once (a Ctrl-C that reached the parent alone).
+  void interrupt() {
+    if (interrupted) return;
+    interrupted = true;
+    for (const auto& [pid, r] : running) kill(pid, SIGINT);
+  }
+  ~CellProcesses() {
+    if (running.empty()) return;
+    interrupt();
+    for (const auto& [pid, r] : running) {
+      int status = 0;
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
+};
+
+/// Whether a cell's process was stopped by Ctrl-C (its cell is not a result: it runs again).
+bool interrupted_by_user(int status) {
+  return (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) ||
+         (WIFEXITED(status) && WEXITSTATUS(status) == 130);
+}
+
+const char* state_name(CellState s) {
+  return s == CellState::done ? "done" : s == CellState::stale ? "stale" : "-";
+}
+
+void make_log_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir.string() + ": cannot create the folder: " + ec.message(), ErrorKind::io);
+}
+
 /// Why a cell's process ended without its rows.
 std::string ended(int status) {
   if (WIFSIGNALED(status))
@@ -123,7 +168,7 @@ int evaluate(const EvaluateArgs& args) {
   const fs::path out = args.out.empty() ? fs::path("evaluations") / e.name : fs::path(args.out);
   if (args.list) {
     for (const Cell& c : cells)
-      std::printf("%4d  %-4s  %s\n", c.index, cell_done(out, c.index) ? "done" : "-",
+      std::printf("%4d  %-5s  %s\n", c.index, state_name(cell_state(e, c, out)),
                   c.label(e).c_str());
     return 0;
   }
@@ -144,46 +189,68 @@ int evaluate(const EvaluateArgs& args) {
     // A base pipeline that does not parse stops the sweep before it starts.
     (void)load_pipeline(e.pipeline);
     std::vector<int> todo;
-    for (const Cell& c : cells)
-      if (!cell_done(out, c.index)) todo.push_back(c.index);
+    int stale = 0;
+    for (const Cell& c : cells) {
+      const CellState state = cell_state(e, c, out);
+      if (state != CellState::done) todo.push_back(c.index);
+      stale += state == CellState::stale ? 1 : 0;
+    }
+    if (stale > 0)
+      spdlog::warn(
+          "{} cells have rows of another cell at their index (the experiment changed since "
+          "they ran): they run again",
+          stale);
     const std::size_t jobs = args.jobs > 0
                                  ? static_cast<std::size_t>(args.jobs)
                                  : std::max<std::size_t>(1, std::thread::hardware_concurrency());
     spdlog::info("experiment '{}': {} cells, {} done before, {} to run, {} at a time, into {}",
                  e.name, cells.size(), cells.size() - todo.size(), todo.size(), jobs,
                  fs::absolute(out).string());
-    fs::create_directories(out / "logs");
+    make_log_folder(out / "logs");
+    const fs::path self = fs::read_symlink("/proc/self/exe");
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
-    std::map<pid_t, std::pair<int, Clock::time_point>> running;
+    CellProcesses cells_running;
+    auto& running = cells_running.running;
     std::size_t next = 0, finished = 0;
     const auto log_of = [&](int index) {
       return out / "logs" / (cell_folder(out, index).filename().string() + ".log");
     };
     while (next < todo.size() || !running.empty()) {
+      if (cancel_requested()) cells_running.interrupt();
       while (!cancel_requested() && next < todo.size() && running.size() < jobs) {
         const int index = todo[next++];
-        running[spawn_cell(args, out, index, log_of(index))] = {index, Clock::now()};
+        running[spawn_cell(self, args, out, index, log_of(index))] = {index, Clock::now()};
       }
       if (running.empty()) break;
       int status = 0;
-      const pid_t pid = waitpid(-1, &status, 0);
+      const pid_t pid = waitpid(-1, &status, WNOHANG);  // polled: a Ctrl-C is seen within 20 ms
+      if (pid == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        continue;
+      }
       if (pid < 0) {
         if (errno == EINTR) continue;
         throw Error(std::string("waiting for the cells: ") + std::strerror(errno));
       }
       const auto it = running.find(pid);
       if (it == running.end()) continue;
-      const int index = it->second.first;
+      const int index = it->second.index;
+      const Cell& cell = cells[static_cast<std::size_t>(index)];
       const double seconds =
-          std::chrono::duration<double>(Clock::now() - it->second.second).count();
+          std::chrono::duration<double>(Clock::now() - it->second.started).count();
       running.erase(it);
-      if (cancel_requested() && !cell_done(out, index)) continue;  // runs again on resume
+      const bool done = cell_state(e, cell, out) == CellState::done;
+      if (!done && (cancel_requested() || interrupted_by_user(status))) {
+        std::fprintf(stderr, "cell %d (%s): interrupted; it runs again on resume\n", index,
+                     cell.label(e).c_str());
+        continue;
+      }
       ++finished;
       std::string outcome = "ok";
-      if (!cell_done(out, index)) {
+      if (!done) {
         const std::string why = ended(status) + " (log: " + log_of(index).string() + ")";
-        write_failed_cell(e, cells[static_cast<std::size_t>(index)], out, why, seconds);
+        write_failed_cell(e, cell, out, why, seconds);
         outcome = "FAILED: " + why;
       } else if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
         outcome = "FAILED (its row says why; log: " + log_of(index).string() + ")";
@@ -192,8 +259,8 @@ int evaluate(const EvaluateArgs& args) {
       const double left =
           elapsed / static_cast<double>(finished) * static_cast<double>(todo.size() - finished);
       std::fprintf(stderr, "[%zu/%zu] cell %d (%s): %s, %.1f s; about %s left\n", finished,
-                   todo.size(), index, cells[static_cast<std::size_t>(index)].label(e).c_str(),
-                   outcome.c_str(), seconds, about(left).c_str());
+                   todo.size(), index, cell.label(e).c_str(), outcome.c_str(), seconds,
+                   about(left).c_str());
     }
     if (cancel_requested())
       throw Error("stopped after " + std::to_string(finished) + " of " +
@@ -204,6 +271,9 @@ int evaluate(const EvaluateArgs& args) {
   const MergeReport r = merge_rows(e, out);
   for (const auto& f : {r.results, r.summary, r.table})
     std::printf("wrote %s\n", fs::absolute(f).string().c_str());
+  if (!r.figures.empty())
+    std::printf("wrote %zu figures in %s\n", r.figures.size(),
+                fs::absolute(out / "figures").string().c_str());
   if (r.missing > 0)
     spdlog::warn("{} of {} cells have no rows yet (not run, or still running)", r.missing, r.cells);
   if (r.failed > 0)

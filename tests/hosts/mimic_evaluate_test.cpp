@@ -3,6 +3,8 @@
 // `--cell` rows merged equal to the whole run, and bad experiment files refused by name.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -123,6 +125,32 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   EXPECT_NE(slurp(out / "results.md").find("| hmm | 3 | 4 | 0 |"), std::string::npos)
       << slurp(out / "results.md");
   EXPECT_TRUE(fs::exists(out / "cells" / "0000" / "metrics.json"));
+  // The figures: each metric against the swept key, a line per method with error bars, as PNG
+  // and SVG beside their data and script.
+  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  if (!gnuplot) std::printf("gnuplot absent: the figures' data and scripts only are checked\n");
+  for (const std::string m : {"M1", "M2", "M3", "M5"}) {
+    const fs::path figures = out / "figures";
+    const std::string gp = slurp(figures / (m + ".gp"));
+    EXPECT_NE(gp.find("set title 'experiment tiny: " + m + " against data.seed'"),
+              std::string::npos)
+        << gp;
+    EXPECT_NE(gp.find("set xtics ('3' 0, '5' 1)"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("with yerrorlines lw 2 pt 7 title 'hmm'"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("title 'dmp'"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("set ylabel '" + m + ": "), std::string::npos) << gp;
+    if (gnuplot) {
+      EXPECT_EQ(slurp(figures / (m + ".png")).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8))
+          << m << ".png is not a PNG";
+      EXPECT_NE(slurp(figures / (m + ".svg")).find("<svg"), std::string::npos) << m << ".svg";
+    }
+    // Two lines (hmm, dmp) of two points each (seeds 3 and 5), in the data file.
+    std::istringstream data(slurp(figures / (m + ".dat")));
+    std::string line;
+    int points = 0;
+    while (std::getline(data, line)) points += !line.empty() && line[0] != '#' ? 1 : 0;
+    EXPECT_EQ(points, 4) << m;
+  }
 
   // Resumed: nothing left to run, and no row file is rewritten.
   const auto written = fs::last_write_time(out / "rows" / "0002.csv");
@@ -157,6 +185,24 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   ASSERT_EQ(merged.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i)
     EXPECT_EQ(without_times(merged[i]), without_times(rows[i])) << "row " << i;
+
+  // The experiment edited (seed 5 -> 7): cells 1 and 3 now hold another cell's rows. A merge
+  // refuses them by name; a run redoes exactly those two.
+  std::string edited = kTiny;
+  edited.replace(edited.find("values = [3, 5]"), 15, "values = [3, 7]");
+  write_experiment(dir, edited);
+  const Result stale = host("evaluate " + file.string() + " --merge --out " + out.string());
+  EXPECT_EQ(stale.code, 1) << stale.output;
+  EXPECT_NE(stale.output.find("0001.csv: rows of another cell than 1 (hmm on base, data.seed = 7)"),
+            std::string::npos)
+      << stale.output;
+  const Result redo = host("evaluate " + file.string() + " --out " + out.string());
+  ASSERT_EQ(redo.code, 0) << redo.output;
+  EXPECT_NE(redo.output.find("2 cells have rows of another cell"), std::string::npos)
+      << redo.output;
+  EXPECT_NE(redo.output.find("2 to run"), std::string::npos) << redo.output;
+  EXPECT_EQ(fs::last_write_time(out / "rows" / "0002.csv"), written);
+  for (const auto& row : read_results(out / "results.csv")) EXPECT_NE(row.at("data.seed"), "5");
   fs::remove_all(dir);
 }
 
@@ -218,6 +264,8 @@ TEST(MimicEvaluate, BadExperimentFilesAreRefusedNamingTheFileTheTableAndTheKey) 
        "\"a.c\"\nvalues = [1]\n[[sweep]]\nkey = \"a.d\"\nvalues = [1]\n",
        "(at most 2)"},
       {"[[method]\nname = 1\n", "invalid TOML"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"a.b\"\nvalues = [2, 2]\n", "'2' repeats"},
+      {"[experiment]\nname = \"../up\"\n[[method]]\nname = \"a\"\n", "is not a folder name"},
   };
   for (const auto& c : cases) {
     const fs::path file = write_experiment(dir, c.text);

@@ -1,0 +1,24 @@
+// The figures of an experiment (`mimic evaluate`, issue 11): one per metric, the metric's median
+// over the completed attempts against the first swept key's values, a line per method (and per
+// value of the second swept key, when there is one), error bars of one spread (the sample
+// standard deviation) each way. For each metric in <out>/figures/: the data (<metric>.dat), the
+// gnuplot script (<metric>.gp) and the figure as PNG and SVG. Without a swept key the methods
+// stand side by side at one point each.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "core/runtime/evaluate.hpp"
+#include "core/runtime/experiment.hpp"
+
+namespace mimic {
+
+/// Writes the figures of `groups` (merge_rows' summary) into `dir`; returns the PNGs rendered
+/// (none where gnuplot is absent or fails: the data and scripts are written all the same, with a
+/// warning; a metric without any point has its data and script but no figure).
+std::vector<std::filesystem::path> write_sweep_figures(const Experiment& e,
+                                                       const std::vector<SummaryGroup>& groups,
+                                                       const std::filesystem::path& dir);
+
+}  // namespace mimic
