@@ -28,12 +28,6 @@ std::string cell_name(int index) {
   return name;
 }
 
-void make_folder(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(dir.string() + ": cannot create the folder: " + ec.message(), ErrorKind::io);
-}
-
 /// A CSV field: quoted (quotes doubled) where it holds a comma, a quote or a line end; line ends
 /// become spaces, so a row is one line.
 std::string csv_field(std::string s) {
@@ -193,6 +187,12 @@ double spread_of(const std::vector<double>& v) {
   double s = 0.0;
   for (const double x : v) s += (x - m) * (x - m);
   return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+void make_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir.string() + ": cannot create the folder: " + ec.message(), ErrorKind::io);
 }
 
 fs::path cell_folder(const fs::path& out, int index) { return out / "cells" / cell_name(index); }

@@ -35,6 +35,9 @@ struct BasePipeline {
   std::string default_name;
 };
 
+/// Creates `dir` and its parents; throws mimic::Error (io) naming it when that fails.
+void make_folder(const std::filesystem::path& dir);
+
 std::filesystem::path cell_folder(const std::filesystem::path& out, int index);
 std::filesystem::path cell_rows_file(const std::filesystem::path& out, int index);
 /// A cell's rows in the output folder: none yet (to run), this cell's (done, successfully or

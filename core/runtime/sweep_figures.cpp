@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "core/common/atomic_file.hpp"
-#include "core/common/error.hpp"
 #include "core/runtime/plots.hpp"
 
 namespace mimic {
@@ -65,10 +64,7 @@ std::vector<Series> series_of(const Experiment& e, const std::vector<SummaryGrou
 std::vector<fs::path> write_sweep_figures(const Experiment& e,
                                           const std::vector<SummaryGroup>& groups,
                                           const fs::path& dir) {
-  std::error_code made;
-  fs::create_directories(dir, made);
-  if (made)
-    throw Error(dir.string() + ": cannot create the folder: " + made.message(), ErrorKind::io);
+  make_folder(dir);
   const bool swept = !e.sweeps.empty();
   std::vector<std::string> names;  // the metrics with at least one point
   for (const char* metric : kAttemptMetrics) {

@@ -145,12 +145,6 @@ const char* state_name(CellState s) {
   return s == CellState::done ? "done" : s == CellState::stale ? "stale" : "-";
 }
 
-void make_log_folder(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(dir.string() + ": cannot create the folder: " + ec.message(), ErrorKind::io);
-}
-
 /// Why a cell's process ended without its rows.
 std::string ended(int status) {
   if (WIFSIGNALED(status))
@@ -206,7 +200,7 @@ int evaluate(const EvaluateArgs& args) {
     spdlog::info("experiment '{}': {} cells, {} done before, {} to run, {} at a time, into {}",
                  e.name, cells.size(), cells.size() - todo.size(), todo.size(), jobs,
                  fs::absolute(out).string());
-    make_log_folder(out / "logs");
+    make_folder(out / "logs");
     const fs::path self = fs::read_symlink("/proc/self/exe");
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
