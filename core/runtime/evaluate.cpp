@@ -136,9 +136,22 @@ bool rows_are_cells(const std::vector<std::vector<std::string>>& rows, const Cel
   return true;
 }
 
+/// A metric of an attempt of metrics.json as a row field (kAttemptMetrics): "" where it has none.
+std::string attempt_metric(const nlohmann::json& a, const std::string& name) {
+  if (name == "reached")
+    return a.contains("reached") && a["reached"].is_boolean()
+               ? (a["reached"].get<bool>() ? "1" : "0")
+               : "";
+  const bool own = name.rfind("demo_", 0) == 0 || name == "velocity_rmse" ||
+                   name == "direction_error" || name == "DTWD" || name == "SEA";
+  if (!own) return number_of(a, name.c_str());
+  if (!a.contains("own") || !a["own"].is_object()) return "";
+  return number_of(a["own"], (name.rfind("demo_", 0) == 0 ? name.substr(5) : name).c_str());
+}
+
 std::vector<std::string> failed_row(const Cell& cell, const std::string& error, double seconds) {
   auto r = cell_fields(cell);
-  r.insert(r.end(), {"", "", "failed"});
+  r.insert(r.end(), {"", "", "", "failed"});
   for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m) r.emplace_back();
   r.insert(r.end(), {"", number(seconds), error});
   return r;
@@ -215,7 +228,7 @@ CellState cell_state(const Experiment& e, const Cell& cell, const fs::path& out)
 std::vector<std::string> row_columns(const Experiment& e) {
   std::vector<std::string> c = {"cell", "method", "dataset"};
   for (const auto& s : e.sweeps) c.push_back(s.key);
-  c.insert(c.end(), {"attempt", "demo", "status"});
+  c.insert(c.end(), {"attempt", "split", "demo", "status"});
   for (const char* m : kAttemptMetrics) c.emplace_back(m);
   c.insert(c.end(), {"M4", "seconds", "error"});
   return c;
@@ -245,11 +258,13 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base, c
     for (const auto& a : m.at("attempts")) {
       auto r = cell_fields(cell);
       r.push_back(std::to_string(++attempt));
+      r.push_back(a.contains("split") && a["split"].is_string() ? a["split"].get<std::string>()
+                                                                : "");
       r.push_back(a.contains("demo") && a["demo"].is_number_integer()
                       ? std::to_string(a["demo"].get<int>())
                       : "");
       r.push_back(a.value("status", ""));
-      for (const char* metric : kAttemptMetrics) r.push_back(number_of(a, metric));
+      for (const char* metric : kAttemptMetrics) r.push_back(attempt_metric(a, metric));
       r.insert(r.end(), {M4, wall, a.value("error", "")});
       rows.push_back(std::move(r));
     }
@@ -260,13 +275,14 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base, c
     rows = {failed_row(cell, ex.what(), seconds())};
   }
   write_rows(e, out, cell.index, rows);
-  return rows.empty() || rows.front()[cell_fields(cell).size() + 2] != "failed";
+  return rows.empty() || rows.front()[cell_fields(cell).size() + 3] != "failed";
 }
 
 MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   const std::vector<Cell> cells = experiment_cells(e);
   const auto columns = row_columns(e);
-  const std::size_t status_at = 3 + e.sweeps.size() + 2, metrics_at = status_at + 1;
+  const std::size_t split_at = 3 + e.sweeps.size() + 1, status_at = split_at + 2,
+                    metrics_at = status_at + 1;
   MergeReport report;
   report.cells = static_cast<int>(cells.size());
   std::vector<std::vector<std::string>> rows;
@@ -302,9 +318,10 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
     const std::vector<std::string> values(
         r.begin() + 3, r.begin() + 3 + static_cast<std::ptrdiff_t>(e.sweeps.size()));
     auto g = std::find_if(groups.begin(), groups.end(), [&](const SummaryGroup& x) {
-      return x.method == r[1] && x.values == values;
+      return x.method == r[1] && x.split == r[split_at] && x.values == values;
     });
-    if (g == groups.end()) g = groups.insert(groups.end(), SummaryGroup{r[1], values, 0, 0, {}});
+    if (g == groups.end())
+      g = groups.insert(groups.end(), SummaryGroup{r[1], r[split_at], values, 0, 0, {}});
     if (r[status_at] == "failed") {
       ++g->failed_cells;
       continue;
@@ -317,14 +334,14 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   }
   report.summary = out / "summary.csv";
   write_file_atomically(report.summary, [&](std::ostream& os) {
-    os << "method";
+    os << "method,split";
     for (const auto& sweep : e.sweeps) os << "," << csv_field(sweep.key);
     os << ",attempts,failed_cells";
     for (const char* m : kAttemptMetrics)
       os << "," << m << "_median," << m << "_mean," << m << "_spread";
     os << "\n";
     for (const auto& g : groups) {
-      os << csv_field(g.method);
+      os << csv_field(g.method) << "," << csv_field(g.split);
       for (const auto& v : g.values) os << "," << csv_field(v);
       os << "," << g.attempts << "," << g.failed_cells;
       for (const char* m : kAttemptMetrics) {
@@ -338,17 +355,17 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   });
   report.table = out / "results.md";
   write_file_atomically(report.table, [&](std::ostream& os) {
-    os << "| method |";
+    os << "| method | split |";
     for (const auto& sweep : e.sweeps) os << " " << markdown(sweep.key) << " |";
     os << " attempts | failed cells |";
     for (const char* m : kAttemptMetrics) os << " " << m << " (median ± spread) |";
-    os << "\n|---|";
+    os << "\n|---|---|";
     for (std::size_t s = 0; s < e.sweeps.size(); ++s) os << "---|";
     os << "---|---|";
     for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m) os << "---|";
     os << "\n";
     for (const auto& g : groups) {
-      os << "| " << markdown(g.method) << " |";
+      os << "| " << markdown(g.method) << " | " << (g.split.empty() ? "-" : g.split) << " |";
       for (const auto& v : g.values) os << " " << markdown(v) << " |";
       os << " " << g.attempts << " | " << g.failed_cells << " |";
       for (const char* m : kAttemptMetrics) {

@@ -60,13 +60,31 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base,
 void write_failed_cell(const Experiment& e, const Cell& cell, const std::filesystem::path& out,
                        const std::string& error, double seconds);
 
-/// The per-attempt metrics of a row, in column order.
-inline constexpr const char* kAttemptMetrics[] = {"M1", "M2", "M3", "M5"};
+/// The per-attempt metrics of a row, in column order: the paper's M1-M3 and M5 (against all
+/// training demonstrations, metrics.hpp); for an attempt from a demonstration's start, M1-M3,
+/// velocity RMSE, ė, DTWD and SEA against that demonstration alone (demo_comparison.hpp,
+/// split_metrics.hpp); for every completed attempt its final distance to the goal, final speed
+/// and whether it reached the goal at rest (1 or 0: its mean is the fraction that reached).
+inline constexpr const char* kAttemptMetrics[] = {"M1",
+                                                  "M2",
+                                                  "M3",
+                                                  "M5",
+                                                  "demo_M1",
+                                                  "demo_M2",
+                                                  "demo_M3",
+                                                  "velocity_rmse",
+                                                  "direction_error",
+                                                  "DTWD",
+                                                  "SEA",
+                                                  "final_distance",
+                                                  "final_speed",
+                                                  "reached"};
 
 /// One line of summary.csv: a method at one value of each swept key, over the datasets and the
 /// attempts that completed.
 struct SummaryGroup {
   std::string method;
+  std::string split;                ///< "train", "test", or "" (attempts from explicit starts)
   std::vector<std::string> values;  ///< one per sweep, as shown
   int attempts = 0, failed_cells = 0;
   std::map<std::string, std::vector<double>> metrics;  ///< metric -> one value per attempt

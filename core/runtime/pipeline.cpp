@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::set<std::string> kSections = {"data",         "encoder",      "controller", "robot",
-                                         "reproduction", "perturbation", "output"};
+                                         "reproduction", "perturbation", "metrics",    "output"};
 
 const toml::table* section_of(const toml::table& doc, const std::string& name,
                               const std::string& origin) {
@@ -172,7 +172,8 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
     if (node.is_table())
       throw Error(
           where(node, origin, k, &key) + ": unknown section [" + k +
-          "] (known: data, encoder, controller, robot, reproduction, perturbation, output)");
+          "] (known: data, encoder, controller, robot, reproduction, perturbation, metrics, "
+          "output)");
     top.insert_or_assign(k, node);
   }
   // Each host section: checked and defaulted against its table, kept as resolved for the run
@@ -217,6 +218,10 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
       host_section(perturbation_table(), section_of(doc, "perturbation", origin), "perturbation");
   p.perturbation = per_settings;
   p.resolved_host.insert_or_assign("perturbation", std::move(per_resolved));
+  auto [met_resolved, met_settings] =
+      host_section(metrics_table(), section_of(doc, "metrics", origin), "metrics");
+  p.metrics = met_settings;
+  p.resolved_host.insert_or_assign("metrics", std::move(met_resolved));
   auto [out_resolved, out_settings] =
       host_section(output_table(), section_of(doc, "output", origin), "output");
   p.output = std::move(out_settings);

@@ -26,6 +26,7 @@ struct Pipeline {
   DataSettings data;
   ReproductionSettings reproduction;
   PerturbationSettings perturbation;
+  MetricsSettings metrics;
   OutputSettings output;
   /// The plugins' parameters, resolved against their schemas: the plugins' to read (handed
   /// over the ABI as TOML).

@@ -66,28 +66,76 @@ const ParamTable<DataSettings>& data_table() {
         .doc(
             "File to read (csv, lasa, letters). Relative paths are tried against the pipeline "
             "file's folder, then the working directory");
+    // demos and train: one selection (the training demonstrations), two names.
+    const auto read_selection = [](S& s, const toml::node& n, const std::string& key,
+                                   const std::string& name) {
+      s.demos_where = located(n, key) + ": [data] " + name;
+      if (n.is_string()) return;  // "all"
+      s.demo_count.reset();
+      s.demo_list.clear();
+      if (auto count = n.value_exact<int64_t>()) {
+        if (*count > 1000000) throw Error(s.demos_where + ": at most 1000000");
+        s.demo_count = static_cast<int>(*count);
+        return;
+      }
+      for (const toml::node& e : *n.as_array()) {
+        auto v = e.value_exact<int64_t>();
+        if (!v || *v < 1 || *v > 1000000)
+          throw Error(located(e, key) + ": [data] " + name +
+                      ": expected 1-based demonstration numbers");
+        s.demo_list.push_back(static_cast<int>(*v));
+      }
+    };
     t.custom("demos", {"integer", "array"}, toml::value<std::string>("all"),
-             [](S& s, const toml::node& n, const std::string& key) {
-               s.demos_where = located(n, key) + ": [data] demos";
-               if (n.is_string()) return;  // "all"
-               if (auto count = n.value_exact<int64_t>()) {
-                 if (*count > 1000000) throw Error(s.demos_where + ": at most 1000000");
-                 s.demo_count = static_cast<int>(*count);
-                 return;
-               }
-               for (const toml::node& e : *n.as_array()) {
-                 auto v = e.value_exact<int64_t>();
-                 if (!v || *v < 1 || *v > 1000000)
-                   throw Error(located(e, key) +
-                               ": [data] demos: expected 1-based demonstration numbers");
-                 s.demo_list.push_back(static_cast<int>(*v));
-               }
+             [read_selection](S& s, const toml::node& n, const std::string& key) {
+               read_selection(s, n, key, "demos");  // read before train (declaration order)
              })
         .min(1)
         .keyword("all")
         .doc(
             "vite: number of demonstrations (\"all\" = the paper's 3); files: a 1-based "
             "selection [1,2,3,4], or N for the first N, or \"all\"");
+    t.custom("train", {"integer", "array"}, toml::value<std::string>("demos"),
+             [read_selection](S& s, const toml::node& n, const std::string& key) {
+               if (n.is_string()) return;  // "demos": the demos key says
+               if (s.demo_count || !s.demo_list.empty())
+                 throw Error(located(n, key) +
+                             ": [data] train and [data] demos name the same selection (the "
+                             "training demonstrations): give one of them");
+               s.train_given = true;
+               read_selection(s, n, key, "train");
+             })
+        .min(1)
+        .keyword("demos")
+        .doc(
+            "The training demonstrations, as demos (the same selection under the name that "
+            "pairs with test); \"demos\" = the demos key says");
+    t.custom("test", {"integer", "array"}, toml::value<std::string>("none"),
+             [](S& s, const toml::node& n, const std::string& key) {
+               s.test_where = located(n, key) + ": [data] test";
+               if (n.is_string()) return;  // "none"
+               if (auto count = n.value_exact<int64_t>()) {
+                 if (*count > 100000) throw Error(s.test_where + ": at most 100000");
+                 s.test_count = static_cast<int>(*count);
+                 return;
+               }
+               for (const toml::node& e : *n.as_array()) {
+                 auto v = e.value_exact<int64_t>();
+                 if (!v || *v < 1 || *v > 1000000)
+                   throw Error(located(e, key) +
+                               ": [data] test: expected 1-based demonstration numbers");
+                 s.test_list.push_back(static_cast<int>(*v));
+               }
+               if (s.test_list.empty()) throw Error(s.test_where + ": an empty list (\"none\"?)");
+             })
+        .min(1)
+        .keyword("none")
+        .doc(
+            "Held-out demonstrations, never learned from: reproduced from their starts after "
+            "the training ones and scored in metrics.json's \"test\" block (the training ones "
+            "in \"train\"). \"none\"; N = the N after the training ones (vite: N more "
+            "generated with the same seed; files: those numbered after the last training "
+            "one); or a 1-based list [5,6,7] (files)");
     t.number("subsample", &S::subsample, 1)
         .min(1)
         .max(1000000)
@@ -233,6 +281,30 @@ const ParamTable<PerturbationSettings>& perturbation_table() {
     t.number("seed", &S::seed, 1)
         .min(0)
         .doc("Random seed of the perturbation (attempt a uses seed + a)");
+    return t;
+  }();
+  return t;
+}
+
+const ParamTable<MetricsSettings>& metrics_table() {
+  static const ParamTable<MetricsSettings> t = [] {
+    using S = MetricsSettings;
+    ParamTable<S> t;
+    t.number("goal_tolerance", &S::goal_tolerance, 0.01)
+        .min(0)
+        .doc(
+            "A rollout reached the goal (the training demonstrations' mean end point) when it "
+            "ends this close to it and slower than rest_speed; relative: a fraction of the "
+            "demonstrations' extent (the diagonal of their bounding box)");
+    t.number("rest_speed", &S::rest_speed, 0.001)
+        .min(0)
+        .doc(
+            "At rest below this speed (the goal test, and where a rollout's motion ends for "
+            "DTWD); relative: a fraction of the demonstrations' mean peak speed");
+    t.choice("tolerances", &S::absolute, "relative", {{"relative", false}, {"absolute", true}})
+        .doc(
+            "relative: goal_tolerance and rest_speed scale with the data (one default for "
+            "metres and millimetres); absolute: both in the data's own units (mm, mm/s)");
     return t;
   }();
   return t;

@@ -28,6 +28,16 @@ struct DataSettings {
   std::optional<int> demo_count;
   std::vector<int> demo_list;
   std::string demos_where;  ///< where demos was given, for messages
+  /// train: the same selection as demos, under the name that pairs with test (give one of them).
+  bool train_given = false;
+  /// test: held-out demonstrations, loaded from the same source and never learned from; their
+  /// starts are reproduced after the training ones and metrics.json scores them in its "test"
+  /// block. "none" (both empty); N: the N demonstrations after the training ones (vite: N more
+  /// generated with the same seed; files: those numbered after the last training one); a list:
+  /// 1-based numbers in the file, none of them a training one.
+  std::optional<int> test_count;
+  std::vector<int> test_list;
+  std::string test_where;
   int subsample{};
   bool central_differences{};  ///< velocity = "central_differences"
   // The VITE generator (Sec. III-A).
@@ -71,6 +81,14 @@ struct PerturbationSettings {
   uint64_t seed{};
 };
 
+/// How the held-out metrics decide that a rollout reached the goal, at rest (goal_reaching.hpp),
+/// and where a rollout's motion ends for DTWD (demo_comparison.hpp).
+struct MetricsSettings {
+  double goal_tolerance{};  ///< relative: a fraction of the demonstrations' extent
+  double rest_speed{};      ///< relative: a fraction of their mean peak speed
+  bool absolute{};          ///< tolerances = "absolute": both in the data's own units
+};
+
 struct OutputSettings {
   std::string dir;  ///< empty: runs/<name>
   bool plots{};
@@ -81,6 +99,7 @@ const ParamTable<TopSettings>& top_level_table();
 const ParamTable<DataSettings>& data_table();
 const ParamTable<ReproductionSettings>& reproduction_table();
 const ParamTable<PerturbationSettings>& perturbation_table();
+const ParamTable<MetricsSettings>& metrics_table();
 const ParamTable<OutputSettings>& output_table();
 
 }  // namespace mimic

@@ -50,7 +50,9 @@ void keep_steps(Attempt& a, int64_t steps) {
 }
 
 std::string start_name(const ReproductionStart& start) {
-  if (start.demo >= 0) return "from the start of demonstration " + std::to_string(start.demo + 1);
+  if (start.demo >= 0)
+    return std::string("from the start of ") + (start.held_out ? "held-out " : "") +
+           "demonstration " + std::to_string(start.demo + 1);
   std::string s = "from [";
   for (Eigen::Index d = 0; d < start.position.size(); ++d)
     s += (d ? ", " : "") + std::to_string(start.position(d));

@@ -25,6 +25,7 @@ struct ReproductionStart {
   Eigen::VectorXd position;
   Eigen::VectorXd velocity;  ///< empty = at rest
   int demo = -1;             ///< 0-based demonstration it was taken from, -1 for an explicit start
+  bool held_out = false;     ///< demo indexes the held-out demonstrations ([data] test)
 };
 
 struct ReproductionOptions {

@@ -23,6 +23,7 @@
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/robot_terms.hpp"
 #include "core/runtime/run_folder.hpp"
+#include "core/runtime/split_metrics.hpp"
 #include "core/runtime/step_files.hpp"
 #include "core/runtime/task_record.hpp"
 
@@ -42,14 +43,10 @@ std::string read_file(const fs::path& path) {
   return read_input_file(path, kMaxModelBytes, "model file");
 }
 
-/// NaN is not JSON: write null instead.
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
 }  // namespace
 
-ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos) {
+ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos,
+                                         const DemoSet& held_out) {
   ReproductionOptions o;
   const ReproductionSettings& r = p.reproduction;
   o.dt = r.dt ? *r.dt : median_sample_interval(demos);
@@ -58,8 +55,9 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   if (r.steps) {
     o.steps = *r.steps;
   } else {
-    Eigen::Index longest = 0;
-    for (const auto& d : demos.demos) longest = std::max(longest, d.length());
+    Eigen::Index longest = 0;  // held-out ones included: each rollout covers its demonstration
+    for (const DemoSet* set : {&demos, &held_out})
+      for (const auto& d : set->demos) longest = std::max(longest, d.length());
     // As long as the longest demonstration, in time: T samples at the data's rate
     // become duration / dt steps at the control rate.
     const double duration = static_cast<double>(longest - 1) * median_sample_interval(demos);
@@ -74,6 +72,16 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
       s.demo = static_cast<int>(m);
       o.starts.push_back(std::move(s));
     }
+  }
+  // The held-out demonstrations' starts, whatever the starts key says: the test block scores
+  // them.
+  for (std::size_t m = 0; m < held_out.size(); ++m) {
+    ReproductionStart s;
+    s.position = held_out.demos[m].position.col(0);
+    if (r.start_velocity_from_demos) s.velocity = held_out.demos[m].velocity.col(0);
+    s.demo = static_cast<int>(m);
+    s.held_out = true;
+    o.starts.push_back(std::move(s));
   }
   // Explicit points: [reproduction] starts (when a list) and extra_starts, at rest.
   auto add_points = [&](const std::vector<StartPoint>& points) {
@@ -111,11 +119,20 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   check_compatible(encoder, controller);
 
   std::vector<std::string> columns;
-  result.demos = in_robot_terms(load_demonstrations(p, &columns), columns, p.data, robot,
-                                p.origin + ": [data]");
+  DemoSplit split = load_demonstration_split(p, &columns);
+  result.demos =
+      in_robot_terms(std::move(split.train), columns, p.data, robot, p.origin + ": [data]");
+  if (!split.test.empty())
+    result.held_out =
+        in_robot_terms(std::move(split.test), columns, p.data, robot, p.origin + ": [data] test");
+  split.train = result.demos;
+  split.test = result.held_out;
   const DemoSet& demos = result.demos;
   spdlog::info("data: {} demonstration(s) of D = {} from {}", demos.size(), demos.dim(),
-               demos.source.empty() ? p.data.source_name : demos.source);
+               demos.source);
+  if (!result.held_out.empty())
+    spdlog::info("data: {} held-out demonstration(s) ([data] test), never learned from",
+                 result.held_out.size());
 
   // Everything that depends on the data's dimension is checked before the fit: the plugins'
   // per-dimension parameters (a workspace box, joint limits), the robot's command space, the
@@ -133,7 +150,7 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
     throw Error(p.robot_lib->describe() + ": command space has dimension " +
                 std::to_string(robot_info.dim) +
                 " but the data has D = " + std::to_string(demos.dim()));
-  const ReproductionOptions options = reproduction_options(p, demos);
+  const ReproductionOptions options = reproduction_options(p, demos, result.held_out);
 
   if (p.encoder_model.empty()) {
     auto last_report = std::chrono::steady_clock::now();
@@ -267,6 +284,8 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
                {"M2", number_or_null(s2 / n)},
                {"M3", number_or_null(s3 / n)},
                {"M5", number_or_null(s5 / n)}};
+  // Each rollout against its own demonstration, the training ones and the held-out ones.
+  add_split_metrics(m, encoder, result.attempts, split, p.metrics);
   result.metrics_json = m.dump(2) + "\n";
 
   // The run folder.
@@ -275,6 +294,7 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
       "# Fully resolved pipeline written by mimic (every default filled in).\n# Origin: " +
           p.origin + "\n\n" + p.to_toml());
   write_csv(out_dir / "demos.csv", demos);
+  if (!result.held_out.empty()) write_csv(out_dir / "held_out.csv", result.held_out);
   // Where the robot's joints were.
   const bool joint_record =
       joints && !result.attempts.empty() &&

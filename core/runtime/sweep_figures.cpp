@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <sstream>
@@ -21,10 +22,21 @@ const char* metric_label(const std::string& m) {
   if (m == "M2") return "M2: mean distance to the demonstrations after DTW (data units)";
   if (m == "M3") return "M3: mean jerk (data units / s^3)";
   if (m == "M5") return "M5: time per encoder + controller step (s)";
+  if (m == "demo_M1") return "M1 against its own demonstration, over its duration (data units)";
+  if (m == "demo_M2") return "M2 against its own demonstration, over its duration (data units)";
+  if (m == "demo_M3") return "M3 over its demonstration's duration (data units / s^3)";
+  if (m == "velocity_rmse") return "velocity RMSE on the demonstrations' points (data units / s)";
+  if (m == "direction_error") return "direction error on the demonstrations' points (0-2)";
+  if (m == "DTWD") return "DTW distance to its demonstration, summed along the path (data units)";
+  if (m == "SEA") return "swept error area (data units^2)";
+  if (m == "final_distance") return "final distance to the goal (data units)";
+  if (m == "final_speed") return "final speed (data units / s)";
+  if (m == "reached") return "fraction of rollouts that reached the goal at rest";
   return "";
 }
 
-/// One line of a figure: a method, at one value of the second swept key when there is one.
+/// One line of a figure: a method on one split (train, test, other starts) where there are
+/// several, at one value of the second swept key when there is one.
 struct Series {
   std::string title;
   std::vector<double> x, median, spread;
@@ -36,26 +48,31 @@ std::vector<Series> series_of(const Experiment& e, const std::vector<SummaryGrou
   const bool swept = !e.sweeps.empty();
   const std::vector<std::string> second =
       e.sweeps.size() > 1 ? e.sweeps[1].shown : std::vector<std::string>{""};
+  std::vector<std::string> splits;  // in the order they first appear
+  for (const auto& g : groups)
+    if (std::find(splits.begin(), splits.end(), g.split) == splits.end()) splits.push_back(g.split);
   for (std::size_t m = 0; m < e.methods.size(); ++m)
-    for (const auto& v2 : second) {
-      Series s;
-      s.title =
-          e.methods[m].name + (e.sweeps.size() > 1 ? ", " + e.sweeps[1].key + " = " + v2 : "");
-      const std::size_t points = swept ? e.sweeps[0].shown.size() : 1;
-      for (std::size_t i = 0; i < points; ++i)
-        for (const auto& g : groups) {
-          if (g.method != e.methods[m].name) continue;
-          if (swept && g.values[0] != e.sweeps[0].shown[i]) continue;
-          if (e.sweeps.size() > 1 && g.values[1] != v2) continue;
-          const auto it = g.metrics.find(metric);
-          if (it == g.metrics.end() || it->second.empty()) continue;
-          const double sd = spread_of(it->second);
-          s.x.push_back(static_cast<double>(swept ? i : m));
-          s.median.push_back(median_of(it->second));
-          s.spread.push_back(std::isfinite(sd) ? sd : 0.0);
-        }
-      out.push_back(std::move(s));
-    }
+    for (const auto& split : splits)
+      for (const auto& v2 : second) {
+        Series s;
+        s.title =
+            e.methods[m].name + (e.sweeps.size() > 1 ? ", " + e.sweeps[1].key + " = " + v2 : "");
+        if (splits.size() > 1) s.title += split.empty() ? " (other starts)" : " (" + split + ")";
+        const std::size_t points = swept ? e.sweeps[0].shown.size() : 1;
+        for (std::size_t i = 0; i < points; ++i)
+          for (const auto& g : groups) {
+            if (g.method != e.methods[m].name || g.split != split) continue;
+            if (swept && g.values[0] != e.sweeps[0].shown[i]) continue;
+            if (e.sweeps.size() > 1 && g.values[1] != v2) continue;
+            const auto it = g.metrics.find(metric);
+            if (it == g.metrics.end() || it->second.empty()) continue;
+            const double sd = spread_of(it->second);
+            s.x.push_back(static_cast<double>(swept ? i : m));
+            s.median.push_back(median_of(it->second));
+            s.spread.push_back(std::isfinite(sd) ? sd : 0.0);
+          }
+        out.push_back(std::move(s));
+      }
   return out;
 }
 

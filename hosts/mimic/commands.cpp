@@ -351,6 +351,7 @@ int describe(const std::string& id, bool as_schema, const PluginArgs& args) {
   const HostSection host_sections[] = {{"data", data_table().schema()},
                                        {"reproduction", reproduction_table().schema()},
                                        {"perturbation", perturbation_table().schema()},
+                                       {"metrics", metrics_table().schema()},
                                        {"output", output_table().schema()}};
   for (const auto& s : host_sections)
     if (id == s.name) {
@@ -387,8 +388,9 @@ int describe(const std::string& id, bool as_schema, const PluginArgs& args) {
   }
   report(registry);
   if (!found)
-    throw Error("no plugin or pipeline section '" + id +
-                "' (try `mimic plugins`, or one of: data, reproduction, perturbation, output)");
+    throw Error(
+        "no plugin or pipeline section '" + id +
+        "' (try `mimic plugins`, or one of: data, reproduction, perturbation, metrics, output)");
   return 0;
 }
 

@@ -104,8 +104,17 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   for (const auto& row : rows) {
     ++per_cell[row.at("cell")];
     EXPECT_EQ(row.at("status"), "completed") << row.at("error");
-    for (const char* m : {"M1", "M2", "M3", "M5", "M4", "seconds"})
+    for (const char* m :
+         {"M1", "M2", "M3", "M5", "M4", "seconds", "final_distance", "final_speed", "reached"})
       EXPECT_FALSE(row.at(m).empty()) << m << " of cell " << row.at("cell");
+    // Attempts from a demonstration's start are scored against it; the extra start is not.
+    const bool from_demo = !row.at("demo").empty();
+    EXPECT_EQ(row.at("split"), from_demo ? "train" : "");
+    for (const char* m : {"demo_M1", "demo_M2", "DTWD", "SEA"})
+      EXPECT_EQ(row.at(m).empty(), !from_demo) << m << " of cell " << row.at("cell");
+    // The dmp encoder's ẋ̂ = 0 is no velocity field (split_metrics.hpp): no velocity RMSE.
+    EXPECT_EQ(row.at("velocity_rmse").empty(), !from_demo || row.at("method") == "dmp")
+        << "cell " << row.at("cell");
   }
   EXPECT_EQ(per_cell, (std::map<std::string, int>{{"0", 4}, {"1", 4}, {"2", 4}, {"3", 4}}));
   EXPECT_EQ(rows[0].at("method"), "hmm");
@@ -116,14 +125,16 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   std::ifstream summary(out / "summary.csv");
   std::string header, line;
   std::getline(summary, header);
-  EXPECT_EQ(header.rfind("method,data.seed,attempts,failed_cells,M1_median,M1_mean,M1_spread", 0),
-            0u)
+  EXPECT_EQ(
+      header.rfind("method,split,data.seed,attempts,failed_cells,M1_median,M1_mean,M1_spread", 0),
+      0u)
       << header;
-  int groups = 0;
+  int groups = 0;  // per method, split (the demonstrations' starts, the extra start) and seed
   while (std::getline(summary, line)) groups += line.empty() ? 0 : 1;
-  EXPECT_EQ(groups, 4);
-  EXPECT_NE(slurp(out / "results.md").find("| hmm | 3 | 4 | 0 |"), std::string::npos)
-      << slurp(out / "results.md");
+  EXPECT_EQ(groups, 8);
+  const std::string table = slurp(out / "results.md");
+  EXPECT_NE(table.find("| hmm | train | 3 | 3 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| hmm | - | 3 | 1 | 0 |"), std::string::npos) << table;
   EXPECT_TRUE(fs::exists(out / "cells" / "0000" / "metrics.json"));
   // The figures: each metric against the swept key, a line per method with error bars, as PNG
   // and SVG beside their data and script.
@@ -136,20 +147,21 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
               std::string::npos)
         << gp;
     EXPECT_NE(gp.find("set xtics ('3' 0, '5' 1)"), std::string::npos) << gp;
-    EXPECT_NE(gp.find("with yerrorlines lw 2 pt 7 title 'hmm'"), std::string::npos) << gp;
-    EXPECT_NE(gp.find("title 'dmp'"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("with yerrorlines lw 2 pt 7 title 'hmm (train)'"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("title 'dmp (other starts)'"), std::string::npos) << gp;
     EXPECT_NE(gp.find("set ylabel '" + m + ": "), std::string::npos) << gp;
     if (gnuplot) {
       EXPECT_EQ(slurp(figures / (m + ".png")).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8))
           << m << ".png is not a PNG";
       EXPECT_NE(slurp(figures / (m + ".svg")).find("<svg"), std::string::npos) << m << ".svg";
     }
-    // Two lines (hmm, dmp) of two points each (seeds 3 and 5), in the data file.
+    // Four lines (hmm, dmp; from the demonstrations' starts and from the extra start) of two
+    // points each (seeds 3 and 5), in the data file.
     std::istringstream data(slurp(figures / (m + ".dat")));
     std::string line;
     int points = 0;
     while (std::getline(data, line)) points += !line.empty() && line[0] != '#' ? 1 : 0;
-    EXPECT_EQ(points, 4) << m;
+    EXPECT_EQ(points, 8) << m;
   }
 
   // Resumed: nothing left to run, and no row file is rewritten.

@@ -94,6 +94,58 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   fs::remove_all(out);
 }
 
+// Issue 11: [data] test names held-out demonstrations. They are reproduced from their starts
+// and scored in metrics.json's "test" block, against themselves over their own duration, but
+// never learned from; a rollout run longer than the demonstrations scores the same M1-M3.
+TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
+  const fs::path plain = scratch("train_only"), split = scratch("held_out"),
+                 longer = scratch("held_out_longer");
+  ASSERT_EQ(host("run -q --set data.demos=3 --out " + plain.string()).code, 0);
+  Result r = host("run -q --set data.demos=3 --set data.test=2 --out " + split.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(slurp(plain / "model.json"), slurp(split / "model.json"));
+  EXPECT_TRUE(fs::exists(split / "held_out.csv"));
+  const auto m = nlohmann::json::parse(slurp(split / "metrics.json"));
+  ASSERT_EQ(m["attempts"].size(), 6u);  // 3 training starts, 2 held-out ones, the extra start
+  for (int a = 0; a < 5; ++a) {
+    const auto& at = m["attempts"][a];
+    EXPECT_EQ(at["split"], a < 3 ? "train" : "test") << a;
+    EXPECT_EQ(at["demo"], a + 1) << a;
+    for (const char* key : {"M1", "M2", "M3", "DTWD", "SEA", "velocity_rmse", "direction_error"})
+      EXPECT_TRUE(at["own"][key].is_number()) << key << " of attempt " << a + 1;
+  }
+  EXPECT_FALSE(m["attempts"][5].contains("split"));
+  EXPECT_TRUE(m["attempts"][5]["final_distance"].is_number());
+  EXPECT_TRUE(m["attempts"][5]["reached"].is_boolean());
+  for (const char* block : {"train", "test"}) {
+    for (const char* key : {"M1", "M2", "M3", "velocity_rmse", "direction_error", "DTWD", "SEA",
+                            "final_distance", "final_speed", "goal_tolerance", "rest_speed"})
+      EXPECT_TRUE(m[block][key].is_number()) << block << "." << key;
+    EXPECT_TRUE(m[block]["reached"].is_number_integer()) << block;
+  }
+  EXPECT_EQ(m["train"]["demos"], nlohmann::json::array({1, 2, 3}));
+  EXPECT_EQ(m["test"]["demos"], nlohmann::json::array({4, 5}));
+  EXPECT_EQ(m["test"]["attempts"], 2);
+
+  // Three times as long: each rollout is compared over its demonstration's duration, so its
+  // M1-M3 and SEA do not change (the rollout's first steps are the same).
+  const int64_t steps = m["steps"].get<int64_t>();
+  r = host("run -q --set data.demos=3 --set data.test=2 --set reproduction.steps=" +
+           std::to_string(3 * steps) + " --out " + longer.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto l = nlohmann::json::parse(slurp(longer / "metrics.json"));
+  for (int a = 0; a < 5; ++a)
+    for (const char* key : {"M1", "M2", "M3", "SEA"})
+      EXPECT_NEAR(l["attempts"][a]["own"][key].get<double>(),
+                  m["attempts"][a]["own"][key].get<double>(),
+                  1e-9 * std::max(1.0, m["attempts"][a]["own"][key].get<double>()))
+          << key << " of attempt " << a + 1;
+  // The paper's M1 stretches the demonstrations to the rollout's length: it does change.
+  EXPECT_GT(std::abs(l["attempts"][3]["M1"].get<double>() - m["attempts"][3]["M1"].get<double>()),
+            1e-6);
+  for (const auto& f : {plain, split, longer}) fs::remove_all(f);
+}
+
 TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
   const fs::path a = scratch("fit"), b = scratch("replay");
   ASSERT_EQ(host("run -q --out " + a.string()).code, 0);
