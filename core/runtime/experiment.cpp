@@ -1,5 +1,9 @@
 #include "core/runtime/experiment.hpp"
 
+#include <fnmatch.h>
+#include <glob.h>
+
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -74,6 +78,59 @@ std::vector<std::string> overrides_key(const toml::table& t, const Place& where)
   return out;
 }
 
+/// A method's `keys = { K = "encoder.num_states" }`: named sweeps onto pipeline keys.
+std::map<std::string, std::string> method_keys(const toml::table& t, const Place& where) {
+  std::map<std::string, std::string> out;
+  const toml::node* n = t.get("keys");
+  if (n == nullptr) return out;
+  const auto* keys = n->as_table();
+  if (keys == nullptr)
+    throw Error(where("keys") + ": expected a table { NAME = \"section.key\" } (or \"\")");
+  for (const auto& [name, key] : *keys) {
+    const auto* k = key.as_string();
+    if (k == nullptr || (!k->get().empty() && (k->get().find('.') == std::string::npos ||
+                                               k->get().find('=') != std::string::npos)))
+      throw Error(where("keys") + ": " + std::string(name.str()) +
+                  ": expected \"section.key\", or \"\" where the sweep does not apply");
+    out[std::string(name.str())] = trim(k->get());
+  }
+  return out;
+}
+
+/// The files of a glob pattern (relative to the experiment's folder), sorted; those whose stem
+/// matches one of `exclude` left out.
+std::vector<fs::path> glob_files(const std::string& pattern, const fs::path& base,
+                                 const std::vector<std::string>& exclude, const Place& where) {
+  const fs::path full = fs::path(pattern).is_absolute() ? fs::path(pattern) : base / pattern;
+  glob_t g{};
+  const int rc = glob(full.c_str(), 0, nullptr, &g);
+  std::vector<fs::path> out;
+  if (rc == 0)
+    for (std::size_t i = 0; i < g.gl_pathc; ++i) out.emplace_back(g.gl_pathv[i]);
+  globfree(&g);
+  if (rc != 0 && rc != GLOB_NOMATCH)
+    throw Error(where("files") + ": cannot read '" + full.string() + "'", ErrorKind::io);
+  std::erase_if(out, [&](const fs::path& f) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) return true;
+    return std::any_of(exclude.begin(), exclude.end(), [&](const std::string& x) {
+      return fnmatch(x.c_str(), f.stem().c_str(), 0) == 0;
+    });
+  });
+  std::sort(out.begin(), out.end());
+  if (out.empty())
+    throw Error(where("files") + ": no file matches '" + full.string() + "'" +
+                (exclude.empty() ? "" : " (after exclude)"));
+  return out;
+}
+
+/// A TOML string literal of a path ("..." with its quotes and backslashes escaped).
+std::string toml_string(const std::string& s) {
+  std::ostringstream os;
+  os << toml::value<std::string>(s);
+  return os.str();
+}
+
 std::vector<NamedOverrides> named_tables(const toml::table& doc, const char* array_name,
                                          const std::string& file) {
   std::vector<NamedOverrides> out;
@@ -84,11 +141,42 @@ std::vector<NamedOverrides> named_tables(const toml::table& doc, const char* arr
     throw Error(file + ": '" + array_name + "' must be an array of tables ([[" + array_name +
                 "]])");
   std::set<std::string> names;
+  const bool method = std::string(array_name) == "method";
   for (std::size_t i = 0; i < a->size(); ++i) {
     const Place where{file, "[[" + std::string(array_name) + "]] " + std::to_string(i + 1)};
     const auto& t = *a->get(i)->as_table();
-    allow_only(t, {"name", "set"}, where);
-    NamedOverrides o{string_key(t, "name", where, true), overrides_key(t, where)};
+    if (method) {
+      allow_only(t, {"name", "set", "keys"}, where);
+    } else {
+      allow_only(t, {"name", "set", "files", "exclude"}, where);
+      if (t.contains("files")) {  // one dataset per file
+        std::vector<std::string> exclude;
+        if (const toml::node* x = t.get("exclude")) {
+          const auto* list = x->as_array();
+          if (list == nullptr) throw Error(where("exclude") + ": expected an array of names");
+          for (const auto& item : *list) {
+            const auto* name = item.as_string();
+            if (name == nullptr) throw Error(where("exclude") + ": expected strings (names)");
+            exclude.push_back(name->get());
+          }
+        }
+        const std::string prefix =
+            t.contains("name") ? string_key(t, "name", where, true) + " " : "";
+        const std::vector<std::string> set = overrides_key(t, where);
+        for (const fs::path& f : glob_files(string_key(t, "files", where, true),
+                                            fs::path(file).parent_path(), exclude, where)) {
+          NamedOverrides o{prefix + f.stem().string(), set, {}};
+          o.set.push_back("data.path=" + toml_string(fs::absolute(f).lexically_normal().string()));
+          if (!names.insert(o.name).second)
+            throw Error(where("files") + ": dataset '" + o.name + "' repeats");
+          out.push_back(std::move(o));
+        }
+        continue;
+      }
+      if (t.contains("exclude")) throw Error(where("exclude") + ": applies with files");
+    }
+    NamedOverrides o{string_key(t, "name", where, true), overrides_key(t, where), {}};
+    if (method) o.keys = method_keys(t, where);
     if (!names.insert(o.name).second) throw Error(where("name") + ": '" + o.name + "' repeats");
     out.push_back(std::move(o));
   }
@@ -139,7 +227,7 @@ Experiment read_experiment(const fs::path& file) {
   if (e.methods.empty())
     throw Error(f + ": no [[method]] (expected at least one, each a name and its overrides)");
   e.datasets = named_tables(doc, "dataset", f);
-  if (e.datasets.empty()) e.datasets.push_back({"base", {}});
+  if (e.datasets.empty()) e.datasets.push_back({"base", {}, {}});
 
   if (const toml::node* n = doc.get("sweep")) {
     const auto* a = n->as_array();
@@ -152,8 +240,16 @@ Experiment read_experiment(const fs::path& file) {
       allow_only(t, {"key", "values"}, where);
       Sweep s;
       s.key = trim(string_key(t, "key", where, true));
-      if (s.key.find('.') == std::string::npos || s.key.find('=') != std::string::npos)
-        throw Error(where("key") + ": '" + s.key + "' is not section.key");
+      s.named = s.key.find('.') == std::string::npos;
+      if (s.key.find('=') != std::string::npos || s.key.find(' ') != std::string::npos)
+        throw Error(where("key") + ": '" + s.key +
+                    "' is not section.key (or a name the methods map with keys)");
+      if (s.named)
+        for (const auto& m : e.methods)
+          if (!m.keys.count(s.key))
+            throw Error(f + ": [[method]] '" + m.name + "' does not map the swept name '" + s.key +
+                        "' (expected keys = { " + s.key +
+                        " = \"section.key\" }, or \"\" where it does not apply)");
       for (const auto& other : e.sweeps)
         if (other.key == s.key) throw Error(where("key") + ": '" + s.key + "' is swept twice");
       const auto* values = t.get("values") ? t.get("values")->as_array() : nullptr;
@@ -170,6 +266,14 @@ Experiment read_experiment(const fs::path& file) {
       e.sweeps.push_back(std::move(s));
     }
   }
+  for (const auto& m : e.methods)
+    for (const auto& mapping : m.keys) {
+      const std::string& name = mapping.first;
+      if (std::none_of(e.sweeps.begin(), e.sweeps.end(),
+                       [&](const Sweep& s) { return s.named && s.key == name; }))
+        throw Error(f + ": [[method]] '" + m.name + "' keys: '" + name +
+                    "' is not the key of a [[sweep]] (a swept name without a dot)");
+    }
   double cells = static_cast<double>(e.methods.size() * e.datasets.size());
   for (const auto& s : e.sweeps) cells *= static_cast<double>(s.literals.size());
   if (cells > kMaxCells)
@@ -195,8 +299,13 @@ std::vector<Cell> experiment_cells(const Experiment& e) {
           c.overrides.insert(c.overrides.end(), d.set.begin(), d.set.end());
           const std::size_t at[2] = {i, j};
           for (std::size_t s = 0; s < e.sweeps.size(); ++s) {
-            c.values.push_back(e.sweeps[s].shown[at[s]]);
-            c.overrides.push_back(e.sweeps[s].key + "=" + e.sweeps[s].literals[at[s]]);
+            const Sweep& sweep = e.sweeps[s];
+            c.values.push_back(sweep.shown[at[s]]);
+            const auto mapped = m.keys.find(sweep.key);
+            const std::string key = !sweep.named             ? sweep.key
+                                    : mapped != m.keys.end() ? mapped->second
+                                                             : std::string();
+            if (!key.empty()) c.overrides.push_back(key + "=" + sweep.literals[at[s]]);
           }
           cells.push_back(std::move(c));
         }

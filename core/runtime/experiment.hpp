@@ -16,14 +16,24 @@
 //   name = "seed 1"
 //   set = ["data.seed = 1"]
 //
+//   [[dataset]]                              # or one dataset per file of a glob (relative to
+//   files = "../../../shared/data/lasa/*.mat"  # this file), named by its stem, its path given
+//   exclude = ["Multi_Models_*"]             # as data.path; names (stems) to leave out
+//   set = ["data.source = \"lasa\""]
+//
 //   [[sweep]]                                # optional, at most two
 //   key = "encoder.num_states"
 //   values = [2, 4, 8]
+//
+// A sweep's key may also be a name without a dot (`key = "K"`): a parameter each method maps
+// onto its own pipeline key (`[[method]] keys = { K = "encoder.num_basis" }`, or "" where it does
+// not apply: that method then runs the same at every value). Every method must map it.
 //
 // An override is what `mimic run --set` takes (section.key=value, the value as TOML).
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,12 +43,15 @@ namespace mimic {
 struct NamedOverrides {
   std::string name;
   std::vector<std::string> set;
+  /// A method's pipeline key for each named sweep ("" where it does not apply).
+  std::map<std::string, std::string> keys;
 };
 
-/// A swept pipeline key and its values, as TOML literals (`4`, `0.5`, `"bic"`) and as shown
-/// (`4`, `0.5`, `bic`).
+/// A swept pipeline key (or a named parameter the methods map, `named`) and its values, as
+/// TOML literals (`4`, `0.5`, `"bic"`) and as shown (`4`, `0.5`, `bic`).
 struct Sweep {
   std::string key;
+  bool named = false;
   std::vector<std::string> literals, shown;
 };
 

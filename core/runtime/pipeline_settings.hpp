@@ -67,6 +67,7 @@ struct StartPoint {
 struct ReproductionSettings {
   std::optional<double> dt;      ///< empty: "data", the demonstrations' median sample interval
   std::optional<int64_t> steps;  ///< empty: "demos", as long as the longest demonstration
+  double demo_durations{};       ///< steps = "demos": this many times its duration
   std::optional<std::vector<StartPoint>> starts;  ///< empty: "demos", each one's first sample
   std::string starts_where;
   std::vector<StartPoint> extra_starts;

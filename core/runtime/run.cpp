@@ -55,12 +55,12 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   if (r.steps) {
     o.steps = *r.steps;
   } else {
-    Eigen::Index longest = 0;  // held-out ones included: each rollout covers its demonstration
+    // As long as the longest demonstration, in time (held-out ones included: each rollout
+    // covers its demonstration): its duration at the control rate.
+    double longest = 0.0;
     for (const DemoSet* set : {&demos, &held_out})
-      for (const auto& d : set->demos) longest = std::max(longest, d.length());
-    // As long as the longest demonstration, in time: T samples at the data's rate
-    // become duration / dt steps at the control rate.
-    const double duration = static_cast<double>(longest - 1) * median_sample_interval(demos);
+      for (const auto& d : set->demos) longest = std::max(longest, d.t(d.length() - 1) - d.t(0));
+    const double duration = r.demo_durations * longest;
     o.steps = std::max<int64_t>(2, static_cast<int64_t>(std::llround(duration / o.dt)) + 1);
   }
   const int D = demos.dim();

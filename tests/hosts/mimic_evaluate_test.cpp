@@ -258,6 +258,62 @@ values = [2, 3]
   fs::remove_all(dir);
 }
 
+// A swept name each method maps onto its own key (K: hmm's states, dmp's kernels), and one
+// dataset per file of a glob, named by its stem, its path given to the cell.
+TEST(MimicEvaluate, NamedSweepsMapOntoEachMethodsKeyAndFileGlobsGiveOneDatasetPerFile) {
+  const fs::path dir = scratch("evaluate_named");
+  const fs::path source = dir / "source";
+  ASSERT_EQ(host("run -q --set output.plots=false --out " + source.string()).code, 0);
+  fs::create_directories(dir / "data");
+  for (const char* name : {"first.csv", "second.csv", "skipped.csv"})
+    fs::copy_file(source / "demos.csv", dir / "data" / name);
+  const fs::path file = write_experiment(dir, R"(
+[experiment]
+name = "named"
+set = ["output.plots = false", "output.save_model = false", "data.source = \"csv\""]
+[[method]]
+name = "hmm"
+set = ["encoder.plugin = \"hmm\""]
+keys = { K = "encoder.num_states" }
+[[method]]
+name = "dmp"
+set = ["encoder.plugin = \"dmp\"", "controller.gain = \"fixed\"", "controller.kp = 156.25"]
+keys = { K = "encoder.num_basis" }
+[[method]]
+name = "lwr"
+set = ["encoder.plugin = \"lwr\""]
+keys = { K = "" }
+[[dataset]]
+files = "data/*.csv"
+exclude = ["skip*"]
+[[sweep]]
+key = "K"
+values = [2, 5]
+)");
+  const Result list = host("evaluate " + file.string() + " --list");
+  ASSERT_EQ(list.code, 0) << list.output;
+  EXPECT_NE(list.output.find("hmm on first, K = 2"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("dmp on second, K = 5"), std::string::npos) << list.output;
+  EXPECT_EQ(list.output.find("skipped"), std::string::npos) << list.output;
+  const fs::path out = dir / "out";
+  // Cells 1 (hmm on first, K = 5), 7 (dmp on second, K = 5) and 9 (lwr on first, K = 5).
+  for (const int cell : {1, 7, 9})
+    ASSERT_EQ(host("evaluate " + file.string() + " --out " + out.string() + " --cell " +
+                   std::to_string(cell))
+                  .code,
+              0)
+        << cell;
+  const std::string hmm = slurp(out / "cells" / "0001" / "pipeline.toml");
+  EXPECT_NE(hmm.find("num_states = 5"), std::string::npos) << hmm;
+  EXPECT_NE(hmm.find((dir / "data" / "first.csv").lexically_normal().string()), std::string::npos)
+      << hmm;
+  const std::string dmp = slurp(out / "cells" / "0007" / "pipeline.toml");
+  EXPECT_NE(dmp.find("num_basis = 5"), std::string::npos) << dmp;
+  EXPECT_NE(dmp.find("second.csv"), std::string::npos) << dmp;
+  EXPECT_TRUE(fs::exists(out / "cells" / "0009" / "metrics.json"));  // lwr: K does not apply
+  fs::remove_all(dir);
+}
+
 TEST(MimicEvaluate, BadExperimentFilesAreRefusedNamingTheFileTheTableAndTheKey) {
   const fs::path dir = scratch("evaluate_bad");
   const struct {
@@ -270,7 +326,16 @@ TEST(MimicEvaluate, BadExperimentFilesAreRefusedNamingTheFileTheTableAndTheKey) 
       {"[[method]]\nname = \"a\"\nset = [\"noequals\"]\n", "is not section.key=value"},
       {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"encoder.k\"\nvalues = []\n",
        "[[sweep]] 1 key 'values'"},
-      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"k\"\nvalues = [1]\n", "is not section.key"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"k\"\nvalues = [1]\n",
+       "[[method]] 'a' does not map the swept name 'k'"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"k = 1\"\nvalues = [1]\n",
+       "is not section.key"},
+      {"[[method]]\nname = \"a\"\nkeys = { K = \"encoder.num_states\" }\n",
+       "'K' is not the key of a [[sweep]]"},
+      {"[[method]]\nname = \"a\"\nkeys = { K = \"nodot\" }\n", "expected \"section.key\""},
+      {"[[method]]\nname = \"a\"\n[[dataset]]\nfiles = \"nothing/*.mat\"\n", "no file matches"},
+      {"[[method]]\nname = \"a\"\n[[dataset]]\nname = \"d\"\nexclude = [\"x\"]\n",
+       "applies with files"},
       {"[[method]]\nname = \"a\"\n[experiment]\npipeline = \"nowhere.toml\"\n", "no pipeline file"},
       {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"a.b\"\nvalues = [1]\n[[sweep]]\nkey = "
        "\"a.c\"\nvalues = [1]\n[[sweep]]\nkey = \"a.d\"\nvalues = [1]\n",

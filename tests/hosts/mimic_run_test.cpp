@@ -127,13 +127,16 @@ TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
   EXPECT_EQ(m["test"]["demos"], nlohmann::json::array({4, 5}));
   EXPECT_EQ(m["test"]["attempts"], 2);
 
-  // Three times as long: each rollout is compared over its demonstration's duration, so its
-  // M1-M3 and SEA do not change (the rollout's first steps are the same).
+  // Three times as long ([reproduction] demo_durations = 3): each rollout is compared over its
+  // demonstration's duration, so its M1-M3 and SEA do not change (its first steps are the same).
   const int64_t steps = m["steps"].get<int64_t>();
-  r = host("run -q --set data.demos=3 --set data.test=2 --set reproduction.steps=" +
-           std::to_string(3 * steps) + " --out " + longer.string());
+  r = host(
+      "run -q --set data.demos=3 --set data.test=2 --set reproduction.demo_durations=3 "
+      "--out " +
+      longer.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto l = nlohmann::json::parse(slurp(longer / "metrics.json"));
+  EXPECT_EQ(l["steps"].get<int64_t>(), 3 * (steps - 1) + 1);  // three times the duration
   for (int a = 0; a < 5; ++a)
     for (const char* key : {"M1", "M2", "M3", "SEA"})
       EXPECT_NEAR(l["attempts"][a]["own"][key].get<double>(),
