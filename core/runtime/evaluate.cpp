@@ -13,6 +13,7 @@
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/runtime/pipeline.hpp"
+#include "core/runtime/ranking.hpp"
 #include "core/runtime/run.hpp"
 #include "core/runtime/sweep_figures.hpp"
 
@@ -153,7 +154,7 @@ std::vector<std::string> failed_row(const Cell& cell, const std::string& error, 
   auto r = cell_fields(cell);
   r.insert(r.end(), {"", "", "", "failed"});
   for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m) r.emplace_back();
-  r.insert(r.end(), {"", number(seconds), error});
+  r.insert(r.end(), {number(seconds), error});
   return r;
 }
 
@@ -185,6 +186,15 @@ double median_of(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double quantile_of(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double at = std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, v.size() - 1);
+  return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
 }
 
 double mean_of(const std::vector<double>& v) {
@@ -230,7 +240,7 @@ std::vector<std::string> row_columns(const Experiment& e) {
   for (const auto& s : e.sweeps) c.push_back(s.key);
   c.insert(c.end(), {"attempt", "split", "demo", "status"});
   for (const char* m : kAttemptMetrics) c.emplace_back(m);
-  c.insert(c.end(), {"M4", "seconds", "error"});
+  c.insert(c.end(), {"seconds", "error"});
   return c;
 }
 
@@ -253,7 +263,7 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base, c
         resolve_pipeline(doc, base.origin, base.base_dir, base.default_name, registry);
     const RunResult result = run_pipeline(pipeline, cell_folder(out, cell.index));
     const auto m = nlohmann::json::parse(result.metrics_json);
-    const std::string M4 = number_of(m, "M4"), wall = number(seconds());
+    const std::string wall = number(seconds());
     int attempt = 0;
     for (const auto& a : m.at("attempts")) {
       auto r = cell_fields(cell);
@@ -264,8 +274,9 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base, c
                       ? std::to_string(a["demo"].get<int>())
                       : "");
       r.push_back(a.value("status", ""));
-      for (const char* metric : kAttemptMetrics) r.push_back(attempt_metric(a, metric));
-      r.insert(r.end(), {M4, wall, a.value("error", "")});
+      for (const char* metric : kAttemptMetrics)  // M4 is the cell's learning time
+        r.push_back(std::string(metric) == "M4" ? number_of(m, "M4") : attempt_metric(a, metric));
+      r.insert(r.end(), {wall, a.value("error", "")});
       rows.push_back(std::move(r));
     }
   } catch (const Error& ex) {
@@ -314,6 +325,7 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
 
   // Per method and swept values (over datasets and attempts): the attempts that completed.
   std::vector<SummaryGroup> groups;
+  std::vector<AttemptScores> completed;  // for the ranking
   for (const auto& r : rows) {
     const std::vector<std::string> values(
         r.begin() + 3, r.begin() + 3 + static_cast<std::ptrdiff_t>(e.sweeps.size()));
@@ -328,10 +340,17 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
     }
     if (r[status_at] != "completed") continue;
     ++g->attempts;
+    AttemptScores scores{r[1], r[split_at], r[2], values, {}};
     for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m)
-      if (!r[metrics_at + m].empty())
-        g->metrics[kAttemptMetrics[m]].push_back(metric_value(r[metrics_at + m], r[0]));
+      if (!r[metrics_at + m].empty()) {
+        const double v = metric_value(r[metrics_at + m], r[0]);
+        g->metrics[kAttemptMetrics[m]].push_back(v);
+        scores.metrics[kAttemptMetrics[m]] = v;
+      }
+    completed.push_back(std::move(scores));
   }
+  const RankingFiles ranking = write_ranking(e, completed, out);
+  report.ranking = ranking.markdown;
   report.summary = out / "summary.csv";
   write_file_atomically(report.summary, [&](std::ostream& os) {
     os << "method,split";

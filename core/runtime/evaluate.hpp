@@ -8,11 +8,13 @@
 //   results.csv      every row, in cell order (merge_rows)
 //   summary.csv      median, mean and spread per method and swept values
 //   results.md       the summary as a Markdown table
+//   ranking.csv/.md  the methods ranked per dataset and overall, per split (ranking.hpp)
 //   figures/         each metric against the first swept key, a line per method (PNG and SVG)
-// A row: cell, method, dataset, one column per swept key, attempt, demo (its index, empty for a
-// start that is not a demonstration's), status (an attempt's, or "failed" for a cell that did not
-// run: then error says why), M1, M2, M3, M5 (per attempt), M4 (the cell's learning time),
-// seconds (the cell's wall time), error.
+// A row: cell, method, dataset, one column per swept key, attempt, split ("train", "test", or
+// empty for an explicit start), demo (its number in the source, empty for a start that is not a
+// demonstration's), status (an attempt's, or "failed" for a cell that did not run: then error
+// says why), the per-attempt metrics (kAttemptMetrics, M4 the cell's learning time), seconds
+// (the cell's wall time), error.
 #pragma once
 
 #include <filesystem>
@@ -61,24 +63,17 @@ void write_failed_cell(const Experiment& e, const Cell& cell, const std::filesys
                        const std::string& error, double seconds);
 
 /// The per-attempt metrics of a row, in column order: the paper's M1-M3 and M5 (against all
-/// training demonstrations, metrics.hpp); for an attempt from a demonstration's start, M1-M3,
-/// velocity RMSE, ė, DTWD and SEA against that demonstration alone (demo_comparison.hpp,
-/// split_metrics.hpp); for every completed attempt its final distance to the goal, final speed
-/// and whether it reached the goal at rest (1 or 0: its mean is the fraction that reached).
-inline constexpr const char* kAttemptMetrics[] = {"M1",
-                                                  "M2",
-                                                  "M3",
-                                                  "M5",
-                                                  "demo_M1",
-                                                  "demo_M2",
-                                                  "demo_M3",
-                                                  "velocity_rmse",
-                                                  "direction_error",
-                                                  "DTWD",
-                                                  "SEA",
-                                                  "final_distance",
-                                                  "final_speed",
-                                                  "reached"};
+/// training demonstrations, metrics.hpp) and M4 (the cell's learning time, on each of its rows);
+/// for an attempt from a demonstration's start, M1-M3, velocity RMSE, ė, DTWD and SEA against
+/// that demonstration alone (demo_comparison.hpp, split_metrics.hpp); for every completed
+/// attempt its final distance to the goal, final speed and whether it reached the goal at rest
+/// (1 or 0: its mean is the fraction that reached).
+// clang-format off
+inline constexpr const char* kAttemptMetrics[] = {
+    "M1", "M2", "M3", "M4", "M5",
+    "demo_M1", "demo_M2", "demo_M3", "velocity_rmse", "direction_error", "DTWD", "SEA",
+    "final_distance", "final_speed", "reached"};
+// clang-format on
 
 /// One line of summary.csv: a method at one value of each swept key, over the datasets and the
 /// attempts that completed.
@@ -91,6 +86,8 @@ struct SummaryGroup {
 };
 
 double median_of(std::vector<double> v);  ///< NaN for none
+/// The q-quantile (0 <= q <= 1), linear between the order statistics (NaN for none).
+double quantile_of(std::vector<double> v, double q);
 double mean_of(const std::vector<double>& v);
 double spread_of(const std::vector<double>& v);  ///< the sample standard deviation (n - 1)
 
@@ -100,6 +97,7 @@ struct MergeReport {
   int failed = 0;   ///< cells that did not run
   int rows = 0;
   std::filesystem::path results, summary, table;
+  std::filesystem::path ranking;  ///< ranking.md (ranking.hpp), empty with a single method
   std::vector<std::filesystem::path> figures;  ///< the PNG of each metric (sweep_figures.hpp)
 };
 

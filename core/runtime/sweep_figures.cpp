@@ -21,6 +21,7 @@ const char* metric_label(const std::string& m) {
   if (m == "M1") return "M1: mean distance to the demonstrations, time-aligned (data units)";
   if (m == "M2") return "M2: mean distance to the demonstrations after DTW (data units)";
   if (m == "M3") return "M3: mean jerk (data units / s^3)";
+  if (m == "M4") return "M4: learning time (s)";
   if (m == "M5") return "M5: time per encoder + controller step (s)";
   if (m == "demo_M1") return "M1 against its own demonstration, over its duration (data units)";
   if (m == "demo_M2") return "M2 against its own demonstration, over its duration (data units)";
@@ -39,8 +40,15 @@ const char* metric_label(const std::string& m) {
 /// several, at one value of the second swept key when there is one.
 struct Series {
   std::string title;
-  std::vector<double> x, median, spread;
+  std::size_t method = 0, split = 0, second = 0;  ///< indices: its colour, point and dash
+  std::vector<double> x, median, low, high;       ///< the median and its interquartile range
 };
+
+/// A colour per method (colour-blind safe, Wong 2011), a point type per split, a dash type per
+/// value of the second swept key.
+constexpr const char* kMethodColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                          "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+constexpr int kSplitPoints[] = {7, 5, 9, 13, 11};
 
 std::vector<Series> series_of(const Experiment& e, const std::vector<SummaryGroup>& groups,
                               const std::string& metric) {
@@ -52,9 +60,17 @@ std::vector<Series> series_of(const Experiment& e, const std::vector<SummaryGrou
   for (const auto& g : groups)
     if (std::find(splits.begin(), splits.end(), g.split) == splits.end()) splits.push_back(g.split);
   for (std::size_t m = 0; m < e.methods.size(); ++m)
-    for (const auto& split : splits)
-      for (const auto& v2 : second) {
+    for (std::size_t k = 0; k < splits.size(); ++k)
+      for (std::size_t j = 0; j < second.size(); ++j) {
+        const std::string& split = splits[k];
+        const std::string& v2 = second[j];
         Series s;
+        s.method = m;
+        s.split = k;
+        s.second = j;
+        // The splits side by side around each value, so their error bars do not hide each other.
+        const double shift =
+            0.12 * (static_cast<double>(k) - 0.5 * static_cast<double>(splits.size() - 1));
         s.title =
             e.methods[m].name + (e.sweeps.size() > 1 ? ", " + e.sweeps[1].key + " = " + v2 : "");
         if (splits.size() > 1) s.title += split.empty() ? " (other starts)" : " (" + split + ")";
@@ -66,10 +82,10 @@ std::vector<Series> series_of(const Experiment& e, const std::vector<SummaryGrou
             if (e.sweeps.size() > 1 && g.values[1] != v2) continue;
             const auto it = g.metrics.find(metric);
             if (it == g.metrics.end() || it->second.empty()) continue;
-            const double sd = spread_of(it->second);
-            s.x.push_back(static_cast<double>(swept ? i : m));
+            s.x.push_back(static_cast<double>(swept ? i : m) + shift);
             s.median.push_back(median_of(it->second));
-            s.spread.push_back(std::isfinite(sd) ? sd : 0.0);
+            s.low.push_back(quantile_of(it->second, 0.25));
+            s.high.push_back(quantile_of(it->second, 0.75));
           }
         out.push_back(std::move(s));
       }
@@ -90,25 +106,36 @@ std::vector<fs::path> write_sweep_figures(const Experiment& e,
     std::error_code ec;
     for (const char* ext : {".png", ".svg"}) fs::remove(dir / (name + ext), ec);  // no stale one
     write_file_atomically(dir / (name + ".dat"), [&](std::ostream& os) {
-      os << "# x (index of the value) median spread, one block per line of the figure\n";
+      os << "# x (index of the value) median, first and third quartiles; one block per line of "
+            "the figure\n";
       for (const auto& s : series) {
         os << "# " << s.title << "\n";
         for (std::size_t k = 0; k < s.x.size(); ++k)
-          os << s.x[k] << ' ' << s.median[k] << ' ' << s.spread[k] << '\n';
-        if (s.x.empty()) os << "nan nan nan\n";  // keeps the block, and its index, in the file
+          os << s.x[k] << ' ' << s.median[k] << ' ' << s.low[k] << ' ' << s.high[k] << '\n';
+        if (s.x.empty()) os << "nan nan nan nan\n";  // keeps the block, and its index, in the file
         os << "\n\n";
       }
     });
     std::ostringstream gp;
     const std::string axis = swept ? e.sweeps[0].key : "method";
+    // A metric whose medians and quartiles are all positive and span more than two decades
+    // (jerk, times, DTW distances with a diverging method) is drawn on a log scale.
+    double smallest = INFINITY, largest = 0.0;
+    for (const auto& line : series)
+      for (std::size_t k = 0; k < line.x.size(); ++k) {
+        smallest = std::min({smallest, line.low[k], line.median[k]});
+        largest = std::max({largest, line.high[k], line.median[k]});
+      }
+    const bool log_scale = smallest > 0.0 && largest > 100.0 * smallest;
     gp << "# " << name << " of experiment '" << e.name << "': the median over the completed "
-       << "attempts (all datasets), error bars one sample standard deviation each way.\n"
+       << "attempts (all datasets), error bars from the first to the third quartile"
+       << (log_scale ? "; log scale (the values span more than two decades)" : "") << ".\n"
        << "set terminal pngcairo size 900,600 noenhanced\nset output '" << name << ".png.tmp'\n"
        << "set title '" << gnuplot_text("experiment " + e.name + ": " + name + " against " + axis)
        << "'\nset xlabel '" << gnuplot_text(axis) << "'\nset ylabel '"
        << gnuplot_text(metric_label(name)) << "'\n"
        << "set key outside right top vertical\nset grid\nset offsets 0.3, 0.3, 0, 0\n"
-       << "set xtics (";
+       << (log_scale ? "set logscale y\n" : "") << "set xtics (";
     const std::vector<std::string> ticks = [&] {
       std::vector<std::string> t;
       if (swept) return e.sweeps[0].shown;
@@ -120,8 +147,10 @@ std::vector<fs::path> write_sweep_figures(const Experiment& e,
     gp << ")\nplot ";
     for (std::size_t k = 0; k < series.size(); ++k)
       gp << (k ? ", \\\n     " : "") << "'" << name << ".dat' index " << k
-         << " using 1:2:3 with yerrorlines lw 2 pt 7 title '" << gnuplot_text(series[k].title)
-         << "'";
+         << " using 1:2:3:4 with yerrorlines lw 2 lc rgb '"
+         << kMethodColours[series[k].method % std::size(kMethodColours)] << "' pt "
+         << kSplitPoints[series[k].split % std::size(kSplitPoints)] << " dt "
+         << series[k].second % 5 + 1 << " title '" << gnuplot_text(series[k].title) << "'";
     gp << "\nset terminal svg size 900,600 noenhanced\nset output '" << name << ".svg.tmp'\n"
        << "replot\nset output\n";
     write_file_atomically(dir / (name + ".gp"), gp.str());

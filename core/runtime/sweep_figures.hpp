@@ -1,7 +1,9 @@
 // The figures of an experiment (`mimic evaluate`, issue 11): one per metric, the metric's median
 // over the completed attempts against the first swept key's values, a line per method (and per
-// value of the second swept key, when there is one), error bars of one spread (the sample
-// standard deviation) each way. For each metric in <out>/figures/: the data (<metric>.dat), the
+// value of the second swept key, and per split, when there are several), error bars from the
+// first to the third quartile (a standard deviation would reach below zero on a positive metric
+// with one diverging attempt), a log scale where the values span more than two decades. For
+// each metric in <out>/figures/: the data (<metric>.dat), the
 // gnuplot script (<metric>.gp) and the figure as PNG and SVG. Without a swept key the methods
 // stand side by side at one point each.
 #pragma once

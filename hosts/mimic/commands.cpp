@@ -263,8 +263,8 @@ int evaluate(const EvaluateArgs& args) {
                   ErrorKind::cancelled);
   }
   const MergeReport r = merge_rows(e, out);
-  for (const auto& f : {r.results, r.summary, r.table})
-    std::printf("wrote %s\n", fs::absolute(f).string().c_str());
+  for (const auto& f : {r.results, r.summary, r.table, r.ranking})
+    if (!f.empty()) std::printf("wrote %s\n", fs::absolute(f).string().c_str());
   if (!r.figures.empty())
     std::printf("wrote %zu figures in %s\n", r.figures.size(),
                 fs::absolute(out / "figures").string().c_str());

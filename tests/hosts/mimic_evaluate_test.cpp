@@ -140,14 +140,20 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   // and SVG beside their data and script.
   const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
   if (!gnuplot) std::printf("gnuplot absent: the figures' data and scripts only are checked\n");
-  for (const std::string m : {"M1", "M2", "M3", "M5"}) {
+  for (const std::string m : {"M1", "M2", "M3", "M4", "M5"}) {
     const fs::path figures = out / "figures";
     const std::string gp = slurp(figures / (m + ".gp"));
     EXPECT_NE(gp.find("set title 'experiment tiny: " + m + " against data.seed'"),
               std::string::npos)
         << gp;
     EXPECT_NE(gp.find("set xtics ('3' 0, '5' 1)"), std::string::npos) << gp;
-    EXPECT_NE(gp.find("with yerrorlines lw 2 pt 7 title 'hmm (train)'"), std::string::npos) << gp;
+    // A colour per method, a point type per split, the quartiles as error bars.
+    EXPECT_NE(gp.find("using 1:2:3:4 with yerrorlines lw 2 lc rgb '#0072b2' pt 7 dt 1 title "
+                      "'hmm (train)'"),
+              std::string::npos)
+        << gp;
+    EXPECT_NE(gp.find("lc rgb '#d55e00' pt 5 dt 1 title 'dmp (other starts)'"), std::string::npos)
+        << gp;
     EXPECT_NE(gp.find("title 'dmp (other starts)'"), std::string::npos) << gp;
     EXPECT_NE(gp.find("set ylabel '" + m + ": "), std::string::npos) << gp;
     if (gnuplot) {
