@@ -29,6 +29,7 @@
 #include "core/runtime/plugin_registry.hpp"
 #include "core/runtime/robot_joints.hpp"
 #include "core/runtime/run.hpp"
+#include "core/runtime/slurm_job.hpp"
 
 extern const char* const mimic_default_pipeline;
 extern char** environ;
@@ -83,15 +84,67 @@ std::string about(double seconds) {
   return s;
 }
 
+/// The arguments every cell of `mimic evaluate` is given besides its own: where the plugins are.
+std::vector<std::string> cell_host_arguments(const EvaluateArgs& args) {
+  std::vector<std::string> words;
+  for (const auto& d : args.plugin.plugin_dirs) words.insert(words.end(), {"--plugin-dir", d});
+  if (args.plugin.allow_unsafe_plugins) words.emplace_back("--allow-unsafe-plugins");
+  if (args.plugin.first_plugin_wins) words.emplace_back("--first-plugin-wins");
+  return words;
+}
+
+/// `mimic evaluate --slurm [--submit]`: the job array of the cells not done, and its merge job.
+int write_slurm(const Experiment& e, const std::vector<Cell>& cells, const fs::path& out,
+                const EvaluateArgs& args) {
+  (void)load_pipeline(e.pipeline);  // a base pipeline that does not parse stops it here
+  std::vector<int> todo;
+  for (const Cell& c : cells)
+    if (cell_state(e, c, out) != CellState::done) todo.push_back(c.index);
+  if (todo.empty()) {
+    std::printf(
+        "experiment '%s': all %zu cells are done; nothing to submit (--merge combines "
+        "them)\n",
+        e.name.c_str(), cells.size());
+    return 0;
+  }
+  SlurmSettings settings;
+  settings.mimic = fs::read_symlink("/proc/self/exe");
+  settings.experiment = args.experiment;
+  settings.out = out;
+  settings.host_arguments = cell_host_arguments(args);
+  settings.sbatch_options = args.sbatch;
+  const SlurmJob job = write_slurm_job(e, settings, todo);
+  std::printf("experiment '%s': %zu of %zu cells to run as %zu job array(s)\nwrote %s\nwrote %s\n",
+              e.name.c_str(), todo.size(), cells.size(), job.arrays.size(),
+              job.cells_script.string().c_str(), job.merge_script.string().c_str());
+  if (!args.submit) {
+    std::printf(
+        "submit with: mimic evaluate %s --out %s --slurm --submit\n"
+        "(or by hand: jobid=$(sbatch --parsable %s) && sbatch "
+        "--dependency=afterany:$jobid %s)\n",
+        args.experiment.c_str(), out.string().c_str(), job.cells_script.string().c_str(),
+        job.merge_script.string().c_str());
+    return 0;
+  }
+  const SlurmSubmission s = submit_slurm_job(job);
+  std::string arrays;
+  for (const auto& id : s.array_jobs) arrays += (arrays.empty() ? "" : ",") + id;
+  std::printf(
+      "submitted: the cells as job %s, the merge as job %s (after them); logs in %s\n"
+      "watch with: squeue -j %s,%s\n",
+      arrays.c_str(), s.merge_job.c_str(), job.logs.string().c_str(), arrays.c_str(),
+      s.merge_job.c_str());
+  return 0;
+}
+
 /// Starts `mimic evaluate FILE --out OUT --cell N` (`self`: this executable), its output into
 /// `log`.
 pid_t spawn_cell(const fs::path& self, const EvaluateArgs& args, const fs::path& out, int index,
                  const fs::path& log) {
   std::vector<std::string> words = {self.string(), "evaluate", args.experiment,      "--out",
                                     out.string(),  "--cell",   std::to_string(index)};
-  for (const auto& d : args.plugin.plugin_dirs) words.insert(words.end(), {"--plugin-dir", d});
-  if (args.plugin.allow_unsafe_plugins) words.emplace_back("--allow-unsafe-plugins");
-  if (args.plugin.first_plugin_wins) words.emplace_back("--first-plugin-wins");
+  const std::vector<std::string> host_words = cell_host_arguments(args);
+  words.insert(words.end(), host_words.begin(), host_words.end());
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -179,6 +232,7 @@ int evaluate(const EvaluateArgs& args) {
     std::printf("wrote %s\n", fs::absolute(cell_rows_file(out, cell.index)).string().c_str());
     return ran ? 0 : 3;
   }
+  if (args.slurm) return write_slurm(e, cells, out, args);
   if (!args.merge) {
     // A base pipeline that does not parse stops the sweep before it starts.
     (void)load_pipeline(e.pipeline);

@@ -30,6 +30,9 @@ struct EvaluateArgs {
   bool list = false;       ///< print the cells and stop
   int cell = -1;           ///< >= 0: run this cell alone, in this process
   bool merge = false;      ///< only merge the rows written so far
+  bool slurm = false;      ///< write the Slurm job array of the cells to run (slurm_job.hpp)
+  bool submit = false;     ///< and submit it with sbatch
+  std::vector<std::string> sbatch;  ///< more #SBATCH options
   PluginArgs plugin;
 };
 

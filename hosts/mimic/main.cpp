@@ -129,8 +129,21 @@ int main(int argc, char** argv) {
   CLI::Option* merge = evaluate->add_flag(
       "--merge", evaluate_args.merge,
       "Only combine the rows written so far into results.csv, summary.csv and results.md");
-  list->excludes(cell)->excludes(merge);
-  cell->excludes(merge);
+  CLI::Option* slurm = evaluate->add_flag(
+      "--slurm", evaluate_args.slurm,
+      "Write a Slurm job array of the cells not done (one cell per task) and a merge job after "
+      "them, into <out>/slurm/");
+  evaluate->add_flag("--submit", evaluate_args.submit, "With --slurm: submit both with sbatch")
+      ->needs(slurm);
+  evaluate
+      ->add_option("--sbatch", evaluate_args.sbatch,
+                   "With --slurm: one more #SBATCH option, e.g. --sbatch=--partition=short "
+                   "(repeatable)")
+      ->needs(slurm)
+      ->allow_extra_args(false);
+  list->excludes(cell)->excludes(merge)->excludes(slurm);
+  cell->excludes(merge)->excludes(slurm);
+  merge->excludes(slurm);
 
   std::string describe_id;
   CLI::App* describe =
