@@ -56,14 +56,19 @@ void write_stability(const fs::path& run_dir, const nlohmann::json& report, bool
   });
   std::ostringstream gp;
   gp << "# Poles of each state's linear system (Figs. 1-2): left the basic model, right the "
-        "extended one.\n"
-     << "set terminal pngcairo size 1100,500 noenhanced\nset output 'poles.png.tmp'\n"
-     << "set multiplot layout 1,2\nset grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
-     << "set xlabel 'Re'\nset ylabel 'Im'\nset title 'basic model: eig(A_i)'\n"
-     << "plot 'poles.dat' index 0 using 1:2:3 with points pt 7 ps 1.5 lc variable notitle\n"
-     << "set title 'extended: kP = 0 (o), kP = kP_max (x)'\n"
-     << "plot 'poles.dat' index 1 using 1:2:3 with points pt 6 ps 1.5 lc variable notitle, \\\n"
-     << "     '' index 2 using 1:2:3 with points pt 2 ps 1.5 lc variable notitle\n"
+        "extended one; a colour per state.\n"
+     << gnuplot_terminal("poles", 1300, 600)
+     << "set multiplot layout 1,2 margins 0.07,0.98,0.16,0.88 spacing 0.08 title 'poles of each "
+        "state (1/s, continuous time; a colour per state i)'\n"
+     << "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
+     << "set key outside bottom center horizontal\n"
+     << "set xlabel 'Re (1/s)'\nset ylabel 'Im (1/s)'\nset title 'basic model: eig(A_i), Eq. 2'\n"
+     << "plot 'poles.dat' index 0 using 1:2:3 with points pt 7 ps 1.5 lc variable title "
+        "'eig(A_i)'\n"
+     << "set title 'extended model, Appendix A'\n"
+     << "plot 'poles.dat' index 1 using 1:2:3 with points pt 6 ps 1.5 lc variable title "
+        "'kP = 0', \\\n"
+     << "     '' index 2 using 1:2:3 with points pt 2 ps 1.5 lc variable title 'kP = kP_max'\n"
      << "unset multiplot\n";
   write_file_atomically(dir / "poles.gp", gp.str());
   if (gnuplot_available()) render_gnuplot(dir, "poles");

@@ -30,9 +30,8 @@ void write_joint_plots(const fs::path& run_dir, const std::vector<Attempt>& atte
   const int rows = (n + cols - 1) / cols;
   std::ostringstream gp;
   gp << "# Each joint's angle over time (one line per attempt) against its limits (dashed).\n"
-     << "set terminal pngcairo size " << 300 * cols << ',' << 220 * rows + 60
-     << " noenhanced font ',9'\nset output 'joints.png.tmp'\n"
-     << "set multiplot layout " << rows << ',' << cols << " title '" << gnuplot_text(title)
+     << gnuplot_terminal("joints", 300 * cols, 220 * rows + 60, ",9") << "set multiplot layout "
+     << rows << ',' << cols << " title '" << gnuplot_text(title)
      << ": joints against their limits (dashed), one line per attempt'\n"
      << "set grid\nset key off\nset xlabel 't (s)'\n";
   for (int j = 0; j < n; ++j) {

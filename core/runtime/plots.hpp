@@ -1,5 +1,6 @@
 // Plots of a run, with gnuplot: for each figure the data (.dat), the script
-// (.gp) that made it and the PNG, in <run>/plots/, so a user can restyle it.
+// (.gp) that made it, the PNG and the SVG, in <run>/plots/, so a user can restyle it. Every
+// figure has a title naming the pipeline and its plugins, a legend, and labelled axes.
 #pragma once
 
 #include <filesystem>
@@ -15,8 +16,14 @@ namespace mimic {
 /// Is gnuplot on the PATH?
 bool gnuplot_available();
 
-/// Runs `gnuplot script` in `dir`; the script writes <name>.png.tmp, renamed to
-/// <name>.png on success. Returns false (with a warning) when gnuplot fails or is absent.
+/// The first lines of every script the host writes: a PNG (pngcairo) by default, an SVG when the
+/// script is run with `gnuplot -e 'vector=1'`, each into <name>.<ext>.tmp.
+std::string gnuplot_terminal(const std::string& name, int width, int height,
+                             const std::string& font = "");
+
+/// Runs <name>.gp in `dir` twice (gnuplot_terminal: PNG, then SVG); the files it writes are
+/// renamed to <name>.png and <name>.svg on success. Returns false (with a warning) when gnuplot
+/// fails or is absent.
 bool render_gnuplot(const std::filesystem::path& dir, const std::string& name);
 
 /// Text for a gnuplot single-quoted string: quotes doubled, line breaks as spaces.

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "core/common/error.hpp"
 #include "core/eval/demo_comparison.hpp"
 #include "core/eval/goal_reaching.hpp"
 #include "core/eval/velocity_error.hpp"
@@ -62,7 +63,11 @@ std::optional<Eigen::MatrixXd> velocity_along(EncoderHandle& encoder, const Demo
   const Eigen::Index T = demo.length();
   if (T < 1) return std::nullopt;
   const double first_dt = T > 1 ? demo.t(1) - demo.t(0) : 0.01;
-  encoder.reset(demo.position.col(0), demo.velocity.col(0), first_dt);
+  try {  // an encoder that refuses this start has no velocities here; the run goes on
+    encoder.reset(demo.position.col(0), demo.velocity.col(0), first_dt);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
   Eigen::MatrixXd field = Eigen::MatrixXd::Constant(D, T, kUnknown);
   Eigen::VectorXd x(D), v(D), x_hat(D), v_hat(D);
   mimic_target target = target_over(D, x_hat.data(), v_hat.data(), nullptr, 0);

@@ -28,7 +28,8 @@
 namespace mimic {
 
 /// The encoder's target velocity at each sample of `demo` (D x T), stepped as above; nullopt
-/// when it gave a velocity target at none of them, zero at all of them, or a step failed.
+/// when it gave a velocity target at none of them, zero at all of them, or refused the start or
+/// a step.
 std::optional<Eigen::MatrixXd> velocity_along(EncoderHandle& encoder, const Demonstration& demo);
 
 /// Adds to metrics.json's attempts (in the order of `attempts`): "split" and the

@@ -130,8 +130,8 @@ std::vector<fs::path> write_sweep_figures(const Experiment& e,
     gp << "# " << name << " of experiment '" << e.name << "': the median over the completed "
        << "attempts (all datasets), error bars from the first to the third quartile"
        << (log_scale ? "; log scale (the values span more than two decades)" : "") << ".\n"
-       << "set terminal pngcairo size 900,600 noenhanced\nset output '" << name << ".png.tmp'\n"
-       << "set title '" << gnuplot_text("experiment " + e.name + ": " + name + " against " + axis)
+       << gnuplot_terminal(name, 900, 600) << "set title '"
+       << gnuplot_text("experiment " + e.name + ": " + name + " against " + axis)
        << "'\nset xlabel '" << gnuplot_text(axis) << "'\nset ylabel '"
        << gnuplot_text(metric_label(name)) << "'\n"
        << "set key outside right top vertical\nset grid\nset offsets 0.3, 0.3, 0, 0\n"
@@ -151,8 +151,7 @@ std::vector<fs::path> write_sweep_figures(const Experiment& e,
          << kMethodColours[series[k].method % std::size(kMethodColours)] << "' pt "
          << kSplitPoints[series[k].split % std::size(kSplitPoints)] << " dt "
          << series[k].second % 5 + 1 << " title '" << gnuplot_text(series[k].title) << "'";
-    gp << "\nset terminal svg size 900,600 noenhanced\nset output '" << name << ".svg.tmp'\n"
-       << "replot\nset output\n";
+    gp << "\n";
     write_file_atomically(dir / (name + ".gp"), gp.str());
     bool any = false;
     for (const auto& line : series) any = any || !line.x.empty();
@@ -164,14 +163,8 @@ std::vector<fs::path> write_sweep_figures(const Experiment& e,
                  dir.string());
     return rendered;
   }
-  for (const auto& name : names) {
-    std::error_code ec;
-    if (render_gnuplot(dir, name)) {
-      fs::rename(dir / (name + ".svg.tmp"), dir / (name + ".svg"), ec);
-      rendered.push_back(dir / (name + ".png"));
-    }
-    fs::remove(dir / (name + ".svg.tmp"), ec);
-  }
+  for (const auto& name : names)
+    if (render_gnuplot(dir, name)) rendered.push_back(dir / (name + ".png"));
   return rendered;
 }
 

@@ -159,7 +159,7 @@ void write_task_plots(const fs::path& run_dir, const TaskPaths& paths, const std
   gp << "# The path of frame " << gnuplot_text(paths.frame)
      << " in three projections and in 3-D: demonstrations grey, reproductions in colour, the\n"
      << "# robot's posture in attempt 1 as sticks from each frame to the one it hangs from.\n"
-     << "set terminal pngcairo size 1200,1000 noenhanced font ',9'\nset output 'task.png.tmp'\n"
+     << gnuplot_terminal("task", 1200, 1000, ",9")
      << "set multiplot layout 2,2 margins 0.07,0.97,0.1,0.92 spacing 0.1,0.1 title '"
      << gnuplot_text(title) << ": frame " << gnuplot_text(paths.frame) << " (m, base frame)"
      << (np > 0 ? "; posture of attempt 1 at t = " + instants.str() + " s" : std::string())

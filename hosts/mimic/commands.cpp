@@ -21,6 +21,7 @@
 #include "core/params/param_schema.hpp"
 #include "core/runtime/analyze.hpp"
 #include "core/runtime/cancellation.hpp"
+#include "core/runtime/compare.hpp"
 #include "core/runtime/evaluate.hpp"
 #include "core/runtime/experiment.hpp"
 #include "core/runtime/pipeline.hpp"
@@ -445,6 +446,15 @@ int describe(const std::string& id, bool as_schema, const PluginArgs& args) {
     throw Error(
         "no plugin or pipeline section '" + id +
         "' (try `mimic plugins`, or one of: data, reproduction, perturbation, metrics, output)");
+  return 0;
+}
+
+int compare(const std::vector<std::string>& runs, const std::string& out) {
+  std::vector<fs::path> dirs(runs.begin(), runs.end());
+  const ComparisonFiles f =
+      compare_runs(dirs, out.empty() ? fs::path("comparison") : fs::path(out));
+  for (const auto& file : {f.csv, f.markdown, f.figure})
+    if (!file.empty()) std::printf("wrote %s\n", fs::absolute(file).string().c_str());
   return 0;
 }
 

@@ -40,6 +40,8 @@ int run(const RunArgs& args);
 int evaluate(const EvaluateArgs& args);
 int plugins(const PluginArgs& args);
 int analyze(const std::filesystem::path& run_dir);
+/// `mimic compare RUN_DIR... [--out DIR]`: the runs' metrics side by side and one figure.
+int compare(const std::vector<std::string>& runs, const std::string& out);
 int describe(const std::string& id, bool as_schema, const PluginArgs& args);
 
 }  // namespace mimic::host

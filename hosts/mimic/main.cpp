@@ -145,6 +145,14 @@ int main(int argc, char** argv) {
   cell->excludes(merge)->excludes(slurm);
   merge->excludes(slurm);
 
+  std::vector<std::string> compare_runs;
+  std::string compare_out;
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "Runs side by side: their metrics in a table and their trajectories in one figure");
+  compare->add_option("runs", compare_runs, "Run folders (as mimic run writes them)")->required();
+  compare->add_option("--out", compare_out, "Output folder (default: comparison)");
+
   std::string describe_id;
   CLI::App* describe =
       app.add_subcommand("describe", "Print a plugin's (or a pipeline section's) parameters");
@@ -173,6 +181,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return mimic::host::run(run_args);
     if (*evaluate) return mimic::host::evaluate(evaluate_args);
+    if (*compare) return mimic::host::compare(compare_runs, compare_out);
     if (*plugins) return mimic::host::plugins(plugin_args);
     if (*analyze) return mimic::host::analyze(analyze_dir);
     if (*describe) return mimic::host::describe(describe_id, describe_schema, plugin_args);

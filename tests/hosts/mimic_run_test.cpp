@@ -79,10 +79,28 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   for (const char* key : {"M1", "M2", "M3", "M5"}) EXPECT_TRUE(m["mean"][key].is_number()) << key;
   // The trajectories plot says what it shows: a title naming the pipeline, a legend.
   const std::string gp = slurp(out / "plots" / "trajectories.gp");
-  EXPECT_NE(gp.find("set title 'default: hmm + adaptive_pd"), std::string::npos) << gp;
-  for (const char* entry : {"title 'demonstrations'", "title 'states, 1-sigma'",
+  EXPECT_NE(gp.find("title 'default: hmm + adaptive_pd"), std::string::npos) << gp;
+  for (const char* entry : {"title 'demonstrations'", "title 'states, 1-sigma (numbered)'",
                             "title 'from another start'", "title 'starts'"})
     EXPECT_NE(gp.find(entry), std::string::npos) << entry;
+  // Every figure comes as PNG and SVG, titled (issue 11); gains.png has every attempt, the
+  // uncovered start's among them, and that start's weights.
+  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  for (const char* figure : {"trajectories", "gains", "field", "poles"}) {
+    const std::string script = slurp(out / "plots" / (std::string(figure) + ".gp"));
+    EXPECT_NE(script.find("title '"), std::string::npos) << figure;
+    EXPECT_NE(script.find("set terminal svg"), std::string::npos) << figure;
+    if (!gnuplot) continue;
+    EXPECT_EQ(slurp(out / "plots" / (std::string(figure) + ".png")).substr(0, 8),
+              std::string("\x89PNG\r\n\x1a\n", 8))
+        << figure;
+    EXPECT_NE(slurp(out / "plots" / (std::string(figure) + ".svg")).find("<svg"), std::string::npos)
+        << figure;
+  }
+  const std::string gains = slurp(out / "plots" / "gains.gp");
+  for (const char* entry : {"title 'attempt 1, demo 1'", "title 'attempt 3, demo 3'",
+                            "title 'attempt 4, another start'", "set ylabel 'h_i, attempt 4"})
+    EXPECT_NE(gains.find(entry), std::string::npos) << entry << "\n" << gains;
   // No temporary file is left behind.
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
@@ -147,6 +165,94 @@ TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
   EXPECT_GT(std::abs(l["attempts"][3]["M1"].get<double>() - m["attempts"][3]["M1"].get<double>()),
             1e-6);
   for (const auto& f : {plain, split, longer}) fs::remove_all(f);
+}
+
+// Issue 11: a controller whose κP is NaN (not meaningful) still gets gains.png, saying so; 7-D
+// data are drawn as pairs of their first four dimensions, each with the states' ellipses.
+TEST(MimicRun, PlotsSurviveANaNGainAndShowPairsOfDimensionsAboveTwo) {
+  const fs::path out = scratch("no_gain"), seven = scratch("pairs");
+  const std::string fixture = std::string(MIMIC_FIXTURE_DIR) + "/mimic_controller_no_gain.so";
+  Result r = host("run -q --set controller.plugin=" + fixture + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string gains = slurp(out / "plots" / "gains.gp");
+  EXPECT_NE(gains.find("no kP from this controller"), std::string::npos) << gains;
+  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  if (gnuplot) {
+    EXPECT_TRUE(fs::exists(out / "plots" / "gains.png"));
+  }
+  r = host("run -q --set data.dims=7 --set reproduction.extra_starts=[] --out " + seven.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string pairs = slurp(seven / "plots" / "trajectories.gp");
+  EXPECT_NE(pairs.find("pairs of x1..x4 of 7 dimensions"), std::string::npos) << pairs;
+  EXPECT_NE(pairs.find("set multiplot layout 2,3"), std::string::npos) << pairs;
+  for (const char* panel : {"set xlabel 'x1'\nset ylabel 'x2'", "set xlabel 'x3'\nset ylabel 'x4'",
+                            "'ellipses.dat' index 5"})
+    EXPECT_NE(pairs.find(panel), std::string::npos) << panel;
+  // Every ellipse block holds points (the 4 states in each of the 6 pairs).
+  std::istringstream ellipses(slurp(seven / "plots" / "ellipses.dat"));
+  std::string line;
+  int nan_blocks = 0;
+  while (std::getline(ellipses, line)) nan_blocks += line == "nan nan" ? 1 : 0;
+  EXPECT_EQ(nan_blocks, 0);
+  if (gnuplot) {
+    EXPECT_TRUE(fs::exists(seven / "plots" / "trajectories.svg"));
+  }
+  fs::remove_all(out);
+  fs::remove_all(seven);
+}
+
+// Issue 11: `mimic compare` sets runs side by side: their metrics in a table, their
+// trajectories in one figure on common axes, and says when they are not on the same data.
+TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
+  const fs::path dir = scratch("compare");
+  const fs::path hmm = dir / "hmm_run", dmp = dir / "dmp_run", other = dir / "other_seed",
+                 out = dir / "out";
+  ASSERT_EQ(host("run -q --set output.plots=false --out " + hmm.string()).code, 0);
+  ASSERT_EQ(host("run -q --set output.plots=false --set encoder.plugin=dmp --set "
+                 "controller.gain=fixed --set controller.kp=156.25 --out " +
+                 dmp.string())
+                .code,
+            0);
+  ASSERT_EQ(host("run -q --set output.plots=false --set data.seed=9 --out " + other.string()).code,
+            0);
+  Result r = host("compare " + hmm.string() + " " + dmp.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream csv(slurp(out / "comparison.csv"));
+  std::string header, first, second, extra;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  EXPECT_FALSE(std::getline(csv, extra) && !extra.empty());
+  EXPECT_EQ(header.rfind("run,encoder,controller,M4,M1 (mean)", 0), 0u) << header;
+  EXPECT_EQ(first.rfind("hmm_run,hmm,adaptive_pd,", 0), 0u) << first;
+  EXPECT_EQ(second.rfind("dmp_run,dmp,adaptive_pd,", 0), 0u) << second;
+  // The M1 shown is the run's own mean M1.
+  const auto m = nlohmann::json::parse(slurp(hmm / "metrics.json"));
+  char m1[32];
+  std::snprintf(m1, sizeof m1, "%.4g", m["mean"]["M1"].get<double>());
+  EXPECT_NE(first.find(std::string(",") + m1 + ","), std::string::npos) << first << " " << m1;
+  const std::string md = slurp(out / "comparison.md");
+  EXPECT_EQ(md.find("Not the same demonstrations"), std::string::npos) << md;
+  const std::string gp = slurp(out / "comparison.gp");
+  EXPECT_NE(gp.find("set multiplot layout 1,2"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set title 'hmm_run: hmm + adaptive_pd, M1 = "), std::string::npos) << gp;
+  EXPECT_NE(gp.find("title 'reproductions'"), std::string::npos) << gp;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(slurp(out / "comparison.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_NE(slurp(out / "comparison.svg").find("<svg"), std::string::npos);
+  }
+  // Another dataset: compared, but said.
+  r = host("compare " + hmm.string() + " " + other.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("not run on the same demonstrations"), std::string::npos) << r.output;
+  EXPECT_NE(slurp(out / "comparison.md").find("**Not the same demonstrations**"),
+            std::string::npos);
+  // A folder that is not a run is refused by name.
+  r = host("compare " + (dir / "nothing").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find((dir / "nothing").string() + ": not a run folder"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
 }
 
 TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {

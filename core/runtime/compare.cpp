@@ -1,0 +1,290 @@
+// Runs side by side (compare.hpp).
+#include "core/runtime/compare.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/common/atomic_file.hpp"
+#include "core/common/error.hpp"
+#include "core/common/input_file.hpp"
+#include "core/data/csv_loader.hpp"
+#include "core/runtime/plots.hpp"
+
+namespace mimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The metrics shown for each run: the paper's means, then each block's.
+constexpr const char* kMeanMetrics[] = {"M1", "M2", "M3", "M5"};
+constexpr const char* kBlockMetrics[] = {
+    "M1", "DTWD", "SEA", "velocity_rmse", "direction_error", "final_distance"};
+
+struct Run {
+  fs::path dir;
+  std::string name, encoder, controller, demos_text;
+  nlohmann::json metrics;
+  int dim = 0;
+  /// Per attempt, its kept rows: t x1 x2 (x2 = 0 for D = 1).
+  std::vector<std::vector<std::array<double, 3>>> paths;
+};
+
+std::string shown(const nlohmann::json& v) {
+  if (!v.is_number()) return "-";
+  char s[32];
+  std::snprintf(s, sizeof s, "%.4g", v.get<double>());
+  return s;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> f(1);
+  for (const char c : line) {
+    if (c == ',')
+      f.emplace_back();
+    else if (c != '\r')
+      f.back() += c;
+  }
+  return f;
+}
+
+/// reproductions.csv's rows per attempt (attempt,step,t,x1..xD,...), thinned to at most
+/// kMaxComparedRows per attempt.
+void read_paths(Run& run) {
+  const fs::path file = run.dir / "reproductions.csv";
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line))
+    throw Error(file.string() + ": cannot read it (a run folder of mimic run?)", ErrorKind::io);
+  const auto header = split_csv(line);
+  if (header.size() < 4 || header[0] != "attempt" || header[2] != "t" || header[3] != "x1")
+    throw Error(file.string() + ": expected the header attempt,step,t,x1,...", ErrorKind::io);
+  run.dim = static_cast<int>(std::count_if(header.begin(), header.end(), [](const std::string& h) {
+    return h.size() > 1 && h[0] == 'x';
+  }));
+  std::vector<std::vector<std::array<double, 3>>> all;
+  long row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    const auto f = split_csv(line);
+    if (f.size() < header.size())
+      throw Error(file.string() + ":" + std::to_string(row) + ": expected " +
+                      std::to_string(header.size()) + " fields",
+                  ErrorKind::io);
+    char* end = nullptr;
+    const long attempt = std::strtol(f[0].c_str(), &end, 10);
+    if (attempt < 1 || attempt > 1000000)
+      throw Error(file.string() + ":" + std::to_string(row) + ": attempt '" + f[0] + "'",
+                  ErrorKind::io);
+    if (static_cast<long>(all.size()) < attempt) all.resize(static_cast<std::size_t>(attempt));
+    all[static_cast<std::size_t>(attempt - 1)].push_back(
+        {std::strtod(f[2].c_str(), nullptr), std::strtod(f[3].c_str(), nullptr),
+         run.dim > 1 ? std::strtod(f[4].c_str(), nullptr) : 0.0});
+  }
+  for (auto& path : all) {
+    const long n = static_cast<long>(path.size());
+    const long every = std::max<long>(1, (n + kMaxComparedRows - 1) / kMaxComparedRows);
+    std::vector<std::array<double, 3>> kept;
+    for (long k = 0; k < n; k += every) kept.push_back(path[static_cast<std::size_t>(k)]);
+    if (n > 0 && (n - 1) % every != 0) kept.push_back(path.back());  // the end, where it rests
+    run.paths.push_back(std::move(kept));
+  }
+}
+
+Run read_run(const fs::path& dir) {
+  Run run;
+  run.dir = dir;
+  run.name = fs::absolute(dir).lexically_normal().filename().string();
+  if (run.name.empty()) run.name = dir.string();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw Error(dir.string() + ": not a run folder (expected the folder mimic run wrote)",
+                ErrorKind::io);
+  const std::string metrics = read_input_file(dir / "metrics.json", kMaxModelBytes, "metrics file");
+  run.metrics = nlohmann::json::parse(metrics, nullptr, false);
+  if (!run.metrics.is_object())
+    throw Error((dir / "metrics.json").string() + ": not JSON (a run folder of mimic run?)",
+                ErrorKind::io);
+  run.encoder = run.metrics.value("encoder", "?");
+  run.controller = run.metrics.value("controller", "?");
+  run.demos_text = read_input_file(dir / "demos.csv", kMaxModelBytes, "demonstrations file");
+  read_paths(run);
+  return run;
+}
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& out) {
+  if (dirs.empty()) throw Error("mimic compare: no run folder given");
+  std::vector<Run> runs;
+  for (const auto& d : dirs) runs.push_back(read_run(d));
+  ComparisonFiles files;
+  for (const auto& r : runs)
+    if (r.demos_text != runs.front().demos_text) {
+      files.same_data = false;
+      spdlog::warn("{} and {} were not run on the same demonstrations (demos.csv differs)",
+                   runs.front().dir.string(), r.dir.string());
+    }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw Error(out.string() + ": cannot create the folder: " + ec.message(), ErrorKind::io);
+  const std::vector<std::string> blocks = [&] {
+    std::vector<std::string> b;
+    for (const char* name : {"train", "test"})
+      for (const auto& r : runs)
+        if (r.metrics.contains(name)) {
+          b.push_back(name);
+          break;
+        }
+    return b;
+  }();
+
+  // The table.
+  std::vector<std::string> header = {"run", "encoder", "controller", "M4"};
+  for (const char* m : kMeanMetrics) header.push_back(std::string(m) + " (mean)");
+  for (const auto& b : blocks) {
+    for (const char* m : kBlockMetrics) header.push_back(b + " " + m);
+    header.push_back(b + " reached");
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : runs) {
+    std::vector<std::string> row = {r.name, r.encoder, r.controller, shown(r.metrics["M4"])};
+    for (const char* m : kMeanMetrics)
+      row.push_back(r.metrics.contains("mean") ? shown(r.metrics["mean"][m]) : "-");
+    for (const auto& b : blocks) {
+      const nlohmann::json block = r.metrics.contains(b) ? r.metrics[b] : nlohmann::json::object();
+      for (const char* m : kBlockMetrics) row.push_back(block.contains(m) ? shown(block[m]) : "-");
+      row.push_back(block.contains("reached") ? std::to_string(block["reached"].get<int>()) + "/" +
+                                                    std::to_string(block.value("completed", 0))
+                                              : "-");
+    }
+    rows.push_back(std::move(row));
+  }
+  files.csv = out / "comparison.csv";
+  write_file_atomically(files.csv, [&](std::ostream& os) {
+    for (std::size_t i = 0; i < header.size(); ++i) os << (i ? "," : "") << csv_text(header[i]);
+    os << "\n";
+    for (const auto& row : rows) {
+      for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << csv_text(row[i]);
+      os << "\n";
+    }
+  });
+  files.markdown = out / "comparison.md";
+  write_file_atomically(files.markdown, [&](std::ostream& os) {
+    os << "# " << runs.size() << " runs side by side\n\n";
+    if (!files.same_data)
+      os << "**Not the same demonstrations**: the runs' demos.csv differ; the metrics compare "
+            "different data.\n\n";
+    os << "M1-M5 are the paper's (the means over each run's attempts); the train and test "
+          "columns are each rollout against its own demonstration (metrics.json's blocks).\n\n|";
+    for (const auto& h : header) os << " " << h << " |";
+    os << "\n|";
+    for (std::size_t i = 0; i < header.size(); ++i) os << "---|";
+    os << "\n";
+    for (const auto& row : rows) {
+      os << "|";
+      for (const auto& f : row) {
+        std::string cell;
+        for (const char c : f) cell += c == '|' ? std::string("\\|") : std::string(1, c);
+        os << " " << cell << " |";
+      }
+      os << "\n";
+    }
+  });
+
+  // The figure: a panel per run, on common axes.
+  const fs::path data = out / "comparison.dat";
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  const bool planar = runs.front().dim >= 2;
+  const auto extend = [&](double a, double b) {
+    if (!std::isfinite(a) || !std::isfinite(b)) return;
+    lo[0] = std::min(lo[0], a), hi[0] = std::max(hi[0], a);
+    lo[1] = std::min(lo[1], b), hi[1] = std::max(hi[1], b);
+  };
+  write_file_atomically(data, [&](std::ostream& os) {
+    os << "# for each run: index 2r its demonstrations (t x1 x2), index 2r + 1 its attempts\n";
+    for (const auto& r : runs) {
+      // demos.csv: demo,t,x1,x2,... (the format write_csv writes)
+      std::istringstream demos(r.demos_text);
+      std::string line, last;
+      std::getline(demos, line);
+      bool any = false;
+      while (std::getline(demos, line)) {
+        const auto f = split_csv(line);
+        if (f.size() < 3) continue;
+        if (any && f[0] != last) os << "\n";
+        last = f[0];
+        const double t = std::strtod(f[1].c_str(), nullptr),
+                     x1 = std::strtod(f[2].c_str(), nullptr);
+        const double x2 = f.size() > 3 && r.dim > 1 ? std::strtod(f[3].c_str(), nullptr) : 0.0;
+        os << t << ' ' << x1 << ' ' << x2 << "\n";
+        planar ? extend(x1, x2) : extend(t, x1);
+        any = true;
+      }
+      if (!any) os << "nan nan nan\n";
+      os << "\n\n";
+      any = false;
+      for (const auto& path : r.paths) {
+        for (const auto& p : path) {
+          os << p[0] << ' ' << p[1] << ' ' << p[2] << "\n";
+          planar ? extend(p[1], p[2]) : extend(p[0], p[1]);
+          any = true;
+        }
+        os << "\n";
+      }
+      if (!any) os << "nan nan nan\n";
+      os << "\n\n";
+    }
+  });
+  const int n = static_cast<int>(runs.size());
+  const int cols = std::min(n, 3), rows_of_panels = (n + cols - 1) / cols;
+  std::ostringstream gp;
+  const double pad[2] = {0.05 * (hi[0] - lo[0]) + 1e-12, 0.05 * (hi[1] - lo[1]) + 1e-12};
+  gp << "# " << n << " runs side by side: demonstrations grey, reproductions in the run's colour.\n"
+     << gnuplot_terminal("comparison", 480 * cols, 440 * rows_of_panels + 60)
+     << "set multiplot layout " << rows_of_panels << "," << cols << " title '"
+     << gnuplot_text(std::to_string(n) + " runs on " +
+                     (files.same_data ? std::string("the same demonstrations")
+                                      : std::string("DIFFERENT demonstrations")))
+     << "'\nset grid\nset key bottom right\n"
+     << "set xrange [" << lo[0] - pad[0] << ":" << hi[0] + pad[0] << "]\nset yrange ["
+     << lo[1] - pad[1] << ":" << hi[1] + pad[1] << "]\n"
+     << (planar ? "set size ratio -1\nset xlabel 'x1'\nset ylabel 'x2'\n"
+                : "set xlabel 't (s)'\nset ylabel 'x1'\n");
+  constexpr const char* colours[] = {"#0072b2", "#d55e00", "#009e73",
+                                     "#cc79a7", "#e69f00", "#56b4e9"};
+  const std::string u = planar ? "2:3" : "1:2";
+  for (int i = 0; i < n; ++i) {
+    const Run& r = runs[static_cast<std::size_t>(i)];
+    const nlohmann::json m1 = r.metrics.contains("mean") ? r.metrics["mean"]["M1"] : nullptr;
+    gp << "set title '"
+       << gnuplot_text(r.name + ": " + r.encoder + " + " + r.controller + ", M1 = " + shown(m1))
+       << "'\nplot 'comparison.dat' index " << 2 * i << " using " << u
+       << " with lines lc rgb '#aaaaaa' lw 2 title 'demonstrations', \\\n     '' index "
+       << 2 * i + 1 << " using " << u << " with lines lc rgb '" << colours[i % 6]
+       << "' lw 2 title 'reproductions'\n";
+  }
+  gp << "unset multiplot\n";
+  write_file_atomically(out / "comparison.gp", gp.str());
+  if (gnuplot_available() && render_gnuplot(out, "comparison"))
+    files.figure = out / "comparison.png";
+  return files;
+}
+
+}  // namespace mimic
