@@ -18,6 +18,7 @@
 #include "core/common/input_file.hpp"
 #include "core/data/csv_loader.hpp"
 #include "core/runtime/plots.hpp"
+#include "core/runtime/table_text.hpp"
 
 namespace mimic {
 
@@ -121,13 +122,6 @@ Run read_run(const fs::path& dir) {
   return run;
 }
 
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 }  // namespace
 
 ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& out) {
@@ -178,10 +172,10 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
   }
   files.csv = out / "comparison.csv";
   write_file_atomically(files.csv, [&](std::ostream& os) {
-    for (std::size_t i = 0; i < header.size(); ++i) os << (i ? "," : "") << csv_text(header[i]);
+    for (std::size_t i = 0; i < header.size(); ++i) os << (i ? "," : "") << csv_field(header[i]);
     os << "\n";
     for (const auto& row : rows) {
-      for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << csv_text(row[i]);
+      for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << csv_field(row[i]);
       os << "\n";
     }
   });
@@ -193,17 +187,13 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
             "different data.\n\n";
     os << "M1-M5 are the paper's (the means over each run's attempts); the train and test "
           "columns are each rollout against its own demonstration (metrics.json's blocks).\n\n|";
-    for (const auto& h : header) os << " " << h << " |";
+    for (const auto& h : header) os << " " << markdown_cell(h) << " |";
     os << "\n|";
     for (std::size_t i = 0; i < header.size(); ++i) os << "---|";
     os << "\n";
     for (const auto& row : rows) {
       os << "|";
-      for (const auto& f : row) {
-        std::string cell;
-        for (const char c : f) cell += c == '|' ? std::string("\\|") : std::string(1, c);
-        os << " " << cell << " |";
-      }
+      for (const auto& f : row) os << " " << markdown_cell(f) << " |";
       os << "\n";
     }
   });

@@ -16,6 +16,7 @@
 #include "core/runtime/ranking.hpp"
 #include "core/runtime/run.hpp"
 #include "core/runtime/sweep_figures.hpp"
+#include "core/runtime/table_text.hpp"
 
 namespace mimic {
 
@@ -27,17 +28,6 @@ std::string cell_name(int index) {
   char name[16];
   std::snprintf(name, sizeof name, "%04d", index);
   return name;
-}
-
-/// A CSV field: quoted (quotes doubled) where it holds a comma, a quote or a line end; line ends
-/// become spaces, so a row is one line.
-std::string csv_field(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  std::replace(s.begin(), s.end(), '\r', ' ');
-  if (s.find_first_of(",\"") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 /// One line of CSV as written by csv_field. Throws on an unterminated quote.
@@ -156,13 +146,6 @@ std::vector<std::string> failed_row(const Cell& cell, const std::string& error, 
   for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m) r.emplace_back();
   r.insert(r.end(), {number(seconds), error});
   return r;
-}
-
-/// Text for a Markdown table cell: '|' escaped.
-std::string markdown(const std::string& s) {
-  std::string out;
-  for (const char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
 }
 
 /// A metric field of a row file (cell `cell`): a number, or mimic::Error (io).
@@ -375,7 +358,7 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
   report.table = out / "results.md";
   write_file_atomically(report.table, [&](std::ostream& os) {
     os << "| method | split |";
-    for (const auto& sweep : e.sweeps) os << " " << markdown(sweep.key) << " |";
+    for (const auto& sweep : e.sweeps) os << " " << markdown_cell(sweep.key) << " |";
     os << " attempts | failed cells |";
     for (const char* m : kAttemptMetrics) os << " " << m << " (median ± spread) |";
     os << "\n|---|---|";
@@ -384,8 +367,8 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
     for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m) os << "---|";
     os << "\n";
     for (const auto& g : groups) {
-      os << "| " << markdown(g.method) << " | " << (g.split.empty() ? "-" : g.split) << " |";
-      for (const auto& v : g.values) os << " " << markdown(v) << " |";
+      os << "| " << markdown_cell(g.method) << " | " << (g.split.empty() ? "-" : g.split) << " |";
+      for (const auto& v : g.values) os << " " << markdown_cell(v) << " |";
       os << " " << g.attempts << " | " << g.failed_cells << " |";
       for (const char* m : kAttemptMetrics) {
         const auto it = g.metrics.find(m);
@@ -404,7 +387,8 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
       os << "\n";
     }
   });
-  report.figures = write_sweep_figures(e, groups, out / "figures");
+  report.figures =
+      write_sweep_figures(e, groups, out / "figures", demonstrations_references(e, out));
   return report;
 }
 

@@ -33,16 +33,18 @@ void write_joint_plots(const fs::path& run_dir, const std::vector<Attempt>& atte
      << gnuplot_terminal("joints", 300 * cols, 220 * rows + 60, ",9") << "set multiplot layout "
      << rows << ',' << cols << " title '" << gnuplot_text(title)
      << ": joints against their limits (dashed), one line per attempt'\n"
-     << "set grid\nset key off\nset xlabel 't (s)'\n";
+     << "set grid\nset xlabel 't (s)'\nset key top right font ',8'\n";
   for (int j = 0; j < n; ++j) {
     const RobotJoint& J = joints.joints[static_cast<std::size_t>(j)];
+    if (j == 1) gp << "set key off\n";  // the legend once, in the first panel
     gp << "set title '" << gnuplot_text(J.name) << " (rad)'\n";
     gp << "plot for [a=0:" << std::max<std::size_t>(attempts.size(), 1) - 1
-       << "] 'joints.dat' index a using 1:" << j + 2 << " with lines lw 1.5";
+       << "] 'joints.dat' index a using 1:" << j + 2
+       << " with lines lw 1.5 title sprintf('attempt %d', a + 1)";
     if (std::isfinite(J.position_min))
-      gp << ", " << J.position_min << " with lines dt 2 lc rgb '#c0392b'";
+      gp << ", " << J.position_min << " with lines dt 2 lc rgb '#c0392b' title 'limits'";
     if (std::isfinite(J.position_max))
-      gp << ", " << J.position_max << " with lines dt 2 lc rgb '#c0392b'";
+      gp << ", " << J.position_max << " with lines dt 2 lc rgb '#c0392b' notitle";
     gp << '\n';
   }
   gp << "unset multiplot\n";

@@ -66,16 +66,16 @@ const ParamTable<DataSettings>& data_table() {
         .doc(
             "File to read (csv, lasa, letters). Relative paths are tried against the pipeline "
             "file's folder, then the working directory");
-    // demos and train: one selection (the training demonstrations), two names.
-    const auto read_selection = [](S& s, const toml::node& n, const std::string& key,
-                                   const std::string& name) {
-      s.demos_where = located(n, key) + ": [data] " + name;
-      if (n.is_string()) return;  // "all"
-      s.demo_count.reset();
-      s.demo_list.clear();
-      if (auto count = n.value_exact<int64_t>()) {
-        if (*count > 1000000) throw Error(s.demos_where + ": at most 1000000");
-        s.demo_count = static_cast<int>(*count);
+    // A selection of demonstrations, [data] `name` at `where`: N (a count, at most `most`) or
+    // a list of 1-based numbers.
+    const auto read_numbers = [](const toml::node& n, const std::string& key,
+                                 const std::string& name, const std::string& where, int most,
+                                 std::optional<int>& count, std::vector<int>& list) {
+      count.reset();
+      list.clear();
+      if (auto c = n.value_exact<int64_t>()) {
+        if (*c > most) throw Error(where + ": at most " + std::to_string(most));
+        count = static_cast<int>(*c);
         return;
       }
       for (const toml::node& e : *n.as_array()) {
@@ -83,8 +83,15 @@ const ParamTable<DataSettings>& data_table() {
         if (!v || *v < 1 || *v > 1000000)
           throw Error(located(e, key) + ": [data] " + name +
                       ": expected 1-based demonstration numbers");
-        s.demo_list.push_back(static_cast<int>(*v));
+        list.push_back(static_cast<int>(*v));
       }
+    };
+    // demos and train: one selection (the training demonstrations), two names.
+    const auto read_selection = [read_numbers](S& s, const toml::node& n, const std::string& key,
+                                               const std::string& name) {
+      s.demos_where = located(n, key) + ": [data] " + name;
+      if (!n.is_string())
+        read_numbers(n, key, name, s.demos_where, 1000000, s.demo_count, s.demo_list);
     };
     t.custom("demos", {"integer", "array"}, toml::value<std::string>("all"),
              [read_selection](S& s, const toml::node& n, const std::string& key) {
@@ -111,22 +118,12 @@ const ParamTable<DataSettings>& data_table() {
             "The training demonstrations, as demos (the same selection under the name that "
             "pairs with test); \"demos\" = the demos key says");
     t.custom("test", {"integer", "array"}, toml::value<std::string>("none"),
-             [](S& s, const toml::node& n, const std::string& key) {
+             [read_numbers](S& s, const toml::node& n, const std::string& key) {
                s.test_where = located(n, key) + ": [data] test";
                if (n.is_string()) return;  // "none"
-               if (auto count = n.value_exact<int64_t>()) {
-                 if (*count > 100000) throw Error(s.test_where + ": at most 100000");
-                 s.test_count = static_cast<int>(*count);
-                 return;
-               }
-               for (const toml::node& e : *n.as_array()) {
-                 auto v = e.value_exact<int64_t>();
-                 if (!v || *v < 1 || *v > 1000000)
-                   throw Error(located(e, key) +
-                               ": [data] test: expected 1-based demonstration numbers");
-                 s.test_list.push_back(static_cast<int>(*v));
-               }
-               if (s.test_list.empty()) throw Error(s.test_where + ": an empty list (\"none\"?)");
+               read_numbers(n, key, "test", s.test_where, 100000, s.test_count, s.test_list);
+               if (!s.test_count && s.test_list.empty())
+                 throw Error(s.test_where + ": an empty list (\"none\"?)");
              })
         .min(1)
         .keyword("none")

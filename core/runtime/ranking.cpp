@@ -9,6 +9,7 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/runtime/evaluate.hpp"
+#include "core/runtime/table_text.hpp"
 
 namespace mimic {
 
@@ -50,19 +51,6 @@ std::string shown(double v) {
   return s;
 }
 
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string md_text(const std::string& s) {
-  std::string out;
-  for (const char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
 }  // namespace
 
 RankingFiles write_ranking(const Experiment& e, const std::vector<AttemptScores>& attempts,
@@ -95,7 +83,7 @@ RankingFiles write_ranking(const Experiment& e, const std::vector<AttemptScores>
   files.csv = out / "ranking.csv";
   write_file_atomically(files.csv, [&](std::ostream& os) {
     os << "split,dataset";
-    for (const auto& s : e.sweeps) os << "," << csv_text(s.key);
+    for (const auto& s : e.sweeps) os << "," << csv_field(s.key);
     os << ",metric,method,median,rank\n";
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const auto& [split, values, dataset] = cases[i].key;
@@ -105,9 +93,9 @@ RankingFiles write_ranking(const Experiment& e, const std::vector<AttemptScores>
         for (const auto& m : e.methods) {
           const auto med = r->second.median.find(m.name);
           if (med == r->second.median.end()) continue;
-          os << csv_text(split) << "," << csv_text(dataset);
-          for (const auto& v : values) os << "," << csv_text(v);
-          os << "," << metric << "," << csv_text(m.name) << "," << shown(med->second) << ","
+          os << csv_field(split) << "," << csv_field(dataset);
+          for (const auto& v : values) os << "," << csv_field(v);
+          os << "," << metric << "," << csv_field(m.name) << "," << shown(med->second) << ","
              << r->second.rank.at(m.name) << "\n";
         }
       }
@@ -121,7 +109,7 @@ RankingFiles write_ranking(const Experiment& e, const std::vector<AttemptScores>
       splits.push_back(std::get<0>(c.key));
   files.markdown = out / "ranking.md";
   write_file_atomically(files.markdown, [&](std::ostream& os) {
-    os << "# " << md_text(e.name) << ": the methods ranked\n\n"
+    os << "# " << markdown_cell(e.name) << ": the methods ranked\n\n"
        << "Each method's rank on each case (a dataset at each value of the swept keys) by the "
           "median over its completed attempts (1 = best; lower is better but for `reached`; tied "
           "medians share their mean rank), then the mean over the cases it has, with its first "
@@ -143,7 +131,7 @@ RankingFiles write_ranking(const Experiment& e, const std::vector<AttemptScores>
       for (std::size_t k = 0; k < shown_metrics.size(); ++k) os << "---|";
       os << "\n";
       for (const auto& method : e.methods) {
-        os << "| " << md_text(method.name) << " |";
+        os << "| " << markdown_cell(method.name) << " |";
         for (const auto& metric : shown_metrics) {
           double sum = 0.0;
           int count = 0, first = 0;
@@ -169,16 +157,16 @@ RankingFiles write_ranking(const Experiment& e, const std::vector<AttemptScores>
       }
       // One metric's medians per case, the best in bold.
       os << "\n" << kPerDatasetMetric << " (median) per case:\n\n| dataset |";
-      for (const auto& s : e.sweeps) os << " " << md_text(s.key) << " |";
-      for (const auto& m : e.methods) os << " " << md_text(m.name) << " |";
+      for (const auto& s : e.sweeps) os << " " << markdown_cell(s.key) << " |";
+      for (const auto& m : e.methods) os << " " << markdown_cell(m.name) << " |";
       os << "\n|---|";
       for (std::size_t k = 0; k < e.sweeps.size() + e.methods.size(); ++k) os << "---|";
       os << "\n";
       for (std::size_t i = 0; i < cases.size(); ++i) {
         const auto& [case_split, values, dataset] = cases[i].key;
         if (case_split != split) continue;
-        os << "| " << md_text(dataset) << " |";
-        for (const auto& v : values) os << " " << md_text(v) << " |";
+        os << "| " << markdown_cell(dataset) << " |";
+        for (const auto& v : values) os << " " << markdown_cell(v) << " |";
         const auto r = ranked[i].find(kPerDatasetMetric);
         for (const auto& m : e.methods) {
           if (r == ranked[i].end() || !r->second.median.count(m.name)) {

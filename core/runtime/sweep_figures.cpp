@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/common/atomic_file.hpp"
@@ -40,6 +42,7 @@ const char* metric_label(const std::string& m) {
 /// several, at one value of the second swept key when there is one.
 struct Series {
   std::string title;
+  bool reference = false;  ///< the demonstrations' own value: a dashed black line
   std::size_t method = 0, split = 0, second = 0;  ///< indices: its colour, point and dash
   std::vector<double> x, median, low, high;       ///< the median and its interquartile range
 };
@@ -94,15 +97,60 @@ std::vector<Series> series_of(const Experiment& e, const std::vector<SummaryGrou
 
 }  // namespace
 
+ReferenceLines demonstrations_references(const Experiment& e, const fs::path& out) {
+  // metric of the figure <- key of metrics.json
+  const std::pair<const char*, const char*> keys[] = {
+      {"M1", "demos_M1"}, {"M2", "demos_M2"}, {"M3", "demos_M3"}, {"demo_M3", "demos_M3"}};
+  const std::size_t points = e.sweeps.empty() ? 1 : e.sweeps[0].shown.size();
+  ReferenceLines lines;
+  for (const Cell& cell : experiment_cells(e)) {
+    std::ifstream in(cell_folder(out, cell.index) / "metrics.json");
+    if (!in) continue;  // a failed cell, or one not run yet
+    const auto m = nlohmann::json::parse(in, nullptr, false);
+    if (!m.is_object()) continue;
+    std::size_t x = 0;
+    if (!e.sweeps.empty())
+      x = static_cast<std::size_t>(
+          std::find(e.sweeps[0].shown.begin(), e.sweeps[0].shown.end(), cell.values[0]) -
+          e.sweeps[0].shown.begin());
+    for (const auto& [metric, key] : keys) {
+      if (!m.contains(key) || !m[key].is_number()) continue;
+      auto& line = lines[metric];
+      line.resize(points);
+      if (x < points) line[x].push_back(m[key].get<double>());
+    }
+  }
+  return lines;
+}
+
 std::vector<fs::path> write_sweep_figures(const Experiment& e,
                                           const std::vector<SummaryGroup>& groups,
-                                          const fs::path& dir) {
+                                          const fs::path& dir, const ReferenceLines& references) {
   make_folder(dir);
   const bool swept = !e.sweeps.empty();
   std::vector<std::string> names;  // the metrics with at least one point
   for (const char* metric : kAttemptMetrics) {
     const std::string name = metric;
-    const std::vector<Series> series = series_of(e, groups, name);
+    std::vector<Series> series = series_of(e, groups, name);
+    if (const auto it = references.find(name); it != references.end()) {
+      Series r;
+      r.title = "demonstrations";  // their own value of the metric
+      r.reference = true;
+      for (std::size_t i = 0; i < it->second.size(); ++i) {
+        if (it->second[i].empty()) continue;
+        const double m = median_of(it->second[i]);
+        const std::vector<double> at =
+            swept ? std::vector<double>{static_cast<double>(i)}
+                  : std::vector<double>{-0.3, static_cast<double>(e.methods.size()) - 0.7};
+        for (const double x : at) {
+          r.x.push_back(x);
+          r.median.push_back(m);
+          r.low.push_back(quantile_of(it->second[i], 0.25));
+          r.high.push_back(quantile_of(it->second[i], 0.75));
+        }
+      }
+      if (!r.x.empty()) series.push_back(std::move(r));
+    }
     std::error_code ec;
     for (const char* ext : {".png", ".svg"}) fs::remove(dir / (name + ext), ec);  // no stale one
     write_file_atomically(dir / (name + ".dat"), [&](std::ostream& os) {
@@ -146,11 +194,16 @@ std::vector<fs::path> write_sweep_figures(const Experiment& e,
       gp << (i ? ", " : "") << "'" << gnuplot_text(ticks[i]) << "' " << i;
     gp << ")\nplot ";
     for (std::size_t k = 0; k < series.size(); ++k)
-      gp << (k ? ", \\\n     " : "") << "'" << name << ".dat' index " << k
-         << " using 1:2:3:4 with yerrorlines lw 2 lc rgb '"
-         << kMethodColours[series[k].method % std::size(kMethodColours)] << "' pt "
-         << kSplitPoints[series[k].split % std::size(kSplitPoints)] << " dt "
-         << series[k].second % 5 + 1 << " title '" << gnuplot_text(series[k].title) << "'";
+      if (series[k].reference)
+        gp << (k ? ", \\\n     " : "") << "'" << name << ".dat' index " << k
+           << " using 1:2 with lines lw 2 dt 2 lc rgb '#000000' title '"
+           << gnuplot_text(series[k].title) << "'";
+      else
+        gp << (k ? ", \\\n     " : "") << "'" << name << ".dat' index " << k
+           << " using 1:2:3:4 with yerrorlines lw 2 lc rgb '"
+           << kMethodColours[series[k].method % std::size(kMethodColours)] << "' pt "
+           << kSplitPoints[series[k].split % std::size(kSplitPoints)] << " dt "
+           << series[k].second % 5 + 1 << " title '" << gnuplot_text(series[k].title) << "'";
     gp << "\n";
     write_file_atomically(dir / (name + ".gp"), gp.str());
     bool any = false;

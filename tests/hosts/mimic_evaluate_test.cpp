@@ -166,12 +166,17 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
       EXPECT_NE(slurp(figures / (m + ".svg")).find("<svg"), std::string::npos) << m << ".svg";
     }
     // Four lines (hmm, dmp; from the demonstrations' starts and from the extra start) of two
-    // points each (seeds 3 and 5), in the data file.
+    // points each (seeds 3 and 5), in the data file; M1-M3 also have the demonstrations' own
+    // value at both seeds, dashed (the paper's Fig. 4 reference for M3).
     std::istringstream data(slurp(figures / (m + ".dat")));
     std::string line;
     int points = 0;
     while (std::getline(data, line)) points += !line.empty() && line[0] != '#' ? 1 : 0;
-    EXPECT_EQ(points, 8) << m;
+    const bool reference = m == "M1" || m == "M2" || m == "M3";
+    EXPECT_EQ(points, reference ? 10 : 8) << m;
+    EXPECT_EQ(gp.find("dt 2 lc rgb '#000000' title 'demonstrations'") != std::string::npos,
+              reference)
+        << gp;
   }
 
   // Resumed: nothing left to run, and no row file is rewritten.
