@@ -33,7 +33,8 @@ nlohmann::json read_json(const fs::path& p) {
 
 }  // namespace
 
-void write_stability(const fs::path& run_dir, const nlohmann::json& report, bool plots) {
+void write_stability(const fs::path& run_dir, const nlohmann::json& report, bool plots,
+                     const std::string& title) {
   write_file_atomically(run_dir / "stability.json", report.dump(2) + "\n");
   if (!plots || report["states"].empty()) return;
   const fs::path dir = run_dir / "plots";
@@ -57,18 +58,32 @@ void write_stability(const fs::path& run_dir, const nlohmann::json& report, bool
   std::ostringstream gp;
   gp << "# Poles of each state's linear system (Figs. 1-2): left the basic model, right the "
         "extended one; a colour per state.\n"
-     << gnuplot_terminal("poles", 1300, 600)
-     << "set multiplot layout 1,2 margins 0.07,0.98,0.16,0.88 spacing 0.08 title 'poles of each "
-        "state (1/s, continuous time; a colour per state i)'\n"
-     << "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
+     << gnuplot_terminal("poles", 1300, 620)
+     << "set multiplot layout 1,2 margins 0.07,0.98,0.2,0.88 spacing 0.08 title '"
+     << gnuplot_text((title.empty() ? std::string() : title + ": ") +
+                     "poles of each state (1/s, continuous time)")
+     << "'\nset grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
      << "set key outside bottom center horizontal\n"
-     << "set xlabel 'Re (1/s)'\nset ylabel 'Im (1/s)'\nset title 'basic model: eig(A_i), Eq. 2'\n"
-     << "plot 'poles.dat' index 0 using 1:2:3 with points pt 7 ps 1.5 lc variable title "
-        "'eig(A_i)'\n"
+     << "set xlabel 'Re (1/s)'\nset ylabel 'Im (1/s)'\nset title 'basic model: eig(A_i), Eq. 2'\n";
+  // A clause per state, its colour the state's (linetype i), so the colours are keyed.
+  std::vector<int> states;
+  for (const auto& st : report["states"]) states.push_back(st["state"].get<int>());
+  const auto clauses = [&](int index, int point, bool titled) {
+    std::string c;
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      const std::string s = std::to_string(states[k]);
+      c += (k ? ", \\\n     " : "") + std::string("'poles.dat' index ") + std::to_string(index) +
+           " using 1:($3 == " + s + " ? $2 : NaN) with points pt " + std::to_string(point) +
+           " ps 1.5 lc " + std::to_string(k + 1) +
+           (titled ? " title 'state " + s + "'" : std::string(" notitle"));
+    }
+    return c;
+  };
+  gp << "plot " << clauses(0, 7, true) << "\n"
      << "set title 'extended model, Appendix A'\n"
-     << "plot 'poles.dat' index 1 using 1:2:3 with points pt 6 ps 1.5 lc variable title "
-        "'kP = 0', \\\n"
-     << "     '' index 2 using 1:2:3 with points pt 2 ps 1.5 lc variable title 'kP = kP_max'\n"
+     << "plot " << clauses(1, 6, false) << ", \\\n     " << clauses(2, 2, false)
+     << ", \\\n     NaN with points pt 6 ps 1.5 lc rgb 'black' title 'kP = 0', \\\n"
+     << "     NaN with points pt 2 ps 1.5 lc rgb 'black' title 'kP = kP_max'\n"
      << "unset multiplot\n";
   write_file_atomically(dir / "poles.gp", gp.str());
   if (gnuplot_available()) render_gnuplot(dir, "poles");
@@ -92,7 +107,11 @@ nlohmann::json analyze_run(const fs::path& run_dir) {
   }
   const nlohmann::json report = stability_report(states, settings);
   const toml::table doc = read_pipeline_file(run_dir / "pipeline.toml");
-  write_stability(run_dir, report, doc["output"]["plots"].value_or(true));
+  const nlohmann::json metrics = read_json(run_dir / "metrics.json");
+  const std::string title = metrics.value("pipeline", std::string("run")) + ": " +
+                            metrics.value("encoder", std::string("?")) + " + " +
+                            metrics.value("controller", std::string("?"));
+  write_stability(run_dir, report, doc["output"]["plots"].value_or(true), title);
   return report;
 }
 

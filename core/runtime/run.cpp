@@ -349,7 +349,8 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
       const StabilitySettings settings = stability_settings(controller, options.dt);
       write_file_atomically(out_dir / "state_space.json",
                             state_space_json(*states, settings).dump(1) + "\n");
-      write_stability(out_dir, stability_report(*states, settings), plots);
+      write_stability(out_dir, stability_report(*states, settings), plots,
+                      p.name + ": " + encoder.id() + " + " + controller.id());
     } catch (const std::exception& e) {
       spdlog::warn("stability analysis: skipped: {}", e.what());
     }

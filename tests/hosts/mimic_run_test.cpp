@@ -97,6 +97,10 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
     EXPECT_NE(slurp(out / "plots" / (std::string(figure) + ".svg")).find("<svg"), std::string::npos)
         << figure;
   }
+  const std::string poles = slurp(out / "plots" / "poles.gp");
+  for (const char* entry : {"default: hmm + adaptive_pd: poles of each state", "title 'state 1'",
+                            "title 'state 4'", "title 'kP = kP_max'"})
+    EXPECT_NE(poles.find(entry), std::string::npos) << entry << "\n" << poles;
   const std::string gains = slurp(out / "plots" / "gains.gp");
   for (const char* entry : {"title 'attempt 1, demo 1'", "title 'attempt 3, demo 3'",
                             "title 'attempt 4, another start'", "set ylabel 'h_i, attempt 4"})
