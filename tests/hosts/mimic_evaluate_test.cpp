@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "host_support.hpp"
+#include "plugins.hpp"
 
 using namespace mimic::test;
 
@@ -476,6 +477,40 @@ TEST(MimicEvaluate, ASweepRunsAsASlurmJobArrayAndItsMergedRowsEqualALocalRun) {
   EXPECT_NE(again.output.find("nothing to submit"), std::string::npos) << again.output;
   cluster.reset();  // the daemons stopped before their folder goes
   fs::remove_all(dir);
+}
+
+// The shipped experiments (the paper's studies, the real-data benchmarks) read and list their
+// cells: 150, 195 and 105 for Figs. 4-6; the benchmarks one dataset per file of ../shared/data
+// (skipped without it), five methods each.
+TEST(MimicEvaluate, TheShippedExperimentsListTheirCells) {
+  const fs::path dir = fs::path(MIMIC_SOURCE_DIR) / "configs" / "experiments";
+  const std::pair<const char*, int> studies[] = {
+      {"fig4_states", 150}, {"fig5_dims", 195}, {"fig6_perturbation", 105}};
+  for (const auto& [name, cells] : studies) {
+    const Result r = host("evaluate " + (dir / (std::string(name) + ".toml")).string() + " --list");
+    ASSERT_EQ(r.code, 0) << name << "\n" << r.output;
+    EXPECT_NE(r.output.find(std::to_string(cells - 1) + "  "), std::string::npos) << name;
+    EXPECT_EQ(r.output.find(std::to_string(cells) + "  "), std::string::npos) << name;
+  }
+  const fs::path shared = mimic::test::shared_data_dir();
+  if (shared.empty())
+    GTEST_SKIP() << "../shared/data not found: lasa.toml and letters.toml not listed";
+  for (const char* name : {"lasa", "letters"}) {
+    const std::string folder = std::string(name) == "lasa" ? "lasa" : "letters";
+    int files = 0;
+    for (const auto& f : fs::directory_iterator(shared / folder))
+      files +=
+          f.path().extension() == ".mat" && f.path().stem().string().rfind("Multi_Models", 0) != 0
+              ? 1
+              : 0;
+    const Result r = host("evaluate " + (dir / (std::string(name) + ".toml")).string() + " --list");
+    ASSERT_EQ(r.code, 0) << name << "\n" << r.output;
+    int lines = 0;
+    std::istringstream out(r.output);
+    std::string line;
+    while (std::getline(out, line)) lines += line.find(" on ") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(lines, 5 * files) << name << "\n" << r.output;
+  }
 }
 
 TEST(MimicEvaluate, BadExperimentFilesAreRefusedNamingTheFileTheTableAndTheKey) {
