@@ -112,7 +112,8 @@ bool any_finite(const std::vector<Attempt>& attempts, F values) {
 
 void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
                      const std::vector<Attempt>& attempts, const std::string& inspect_json,
-                     const std::string& title, const FieldFn& field_velocity) {
+                     const std::string& title, const FieldFn& field_velocity,
+                     const DemoSet& held_out) {
   const fs::path dir = run_dir / "plots";
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -129,7 +130,8 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
   // (2), each block t x1 .. xD; the Gaussians' 1-sigma ellipses, one index per pair shown.
   write_file_atomically(dir / "trajectories.dat", [&](std::ostream& out) {
     out << "# index 0: demonstrations, index 1: reproductions from the demonstrations' starts, "
-           "index 2: reproductions from other starts; columns t x1 .. x"
+           "index 2: reproductions from other starts, index 3: held-out demonstrations; columns "
+           "t x1 .. x"
         << D << "\n";
     const auto row = [&](double t, const auto& x) {
       out << t;
@@ -158,7 +160,13 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
       }
       out << '\n';
     }
+    for (const auto& d : held_out.demos) {
+      for (Eigen::Index k = 0; k < d.length(); ++k) row(d.t(k), d.position.col(k));
+      out << '\n';
+    }
+    if (held_out.empty()) out << "nan\n";
   });
+  const bool held = !held_out.empty();
   // Each state's centre in each pair shown, where its number is written (the states' key).
   std::vector<std::vector<Eigen::Vector2d>> centres(pairs.size());
   write_file_atomically(dir / "ellipses.dat", [&](std::ostream& out) {
@@ -207,20 +215,27 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
      << "set key outside bottom center horizontal\nset grid\n";
   if (panels > 1) {  // one legend for all the panels, in colour along the bottom
     gp << "set key off\n";
-    const char* legend[][2] = {{"#888888", "demonstrations"},
-                               {"#2a9d8f", "states, 1-sigma (numbered)"},
-                               {"#1f77b4", "from the demonstrations' starts"},
-                               {"#e07b00", "from another start"},
-                               {"#000000", "dots: starts"}};
-    for (int i = 0; i < 5; ++i)
-      gp << "set label " << 100 + i << " '" << gnuplot_text(legend[i][1]) << "' at screen "
-         << 0.1 + 0.2 * i << ",0.03 center textcolor rgb '" << legend[i][0] << "'\n";
+    std::vector<std::pair<const char*, const char*>> legend = {
+        {"#888888", "demonstrations"},
+        {"#2a9d8f", "states, 1-sigma (numbered)"},
+        {"#1f77b4", "from the demonstrations' starts"},
+        {"#e07b00", "from another start"},
+        {"#000000", "dots: starts"}};
+    if (held) legend.insert(legend.begin() + 1, {"#888888", "dashed: held-out demonstrations"});
+    const double n = static_cast<double>(legend.size());
+    for (std::size_t i = 0; i < legend.size(); ++i)
+      gp << "set label " << 100 + i << " '" << gnuplot_text(legend[i].second) << "' at screen "
+         << (static_cast<double>(i) + 0.5) / n << ",0.03 center textcolor rgb '" << legend[i].first
+         << "'\n";
   }
   const auto column = [](int d) { return std::to_string(d + 2); };  // t is column 1
   if (pairs.empty()) {
     gp << "set xlabel 't (s)'\nset ylabel 'x1'\n"
        << "plot 'trajectories.dat' index 0 using 1:2 with lines lc rgb '#aaaaaa' lw 2 title "
           "'demonstrations', \\\n"
+       << (held ? "     '' index 3 using 1:2 with lines lc rgb '#aaaaaa' lw 2 dt 2 title "
+                  "'held-out demonstrations', \\\n"
+                : "")
        << "     '' index 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 title "
           "'from the demonstrations'' starts', \\\n"
        << "     '' index 2 using 1:2 with lines lc rgb '#e07b00' lw 2.5 title "
@@ -235,6 +250,10 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
     gp << "set size ratio -1\nset xlabel 'x" << a + 1 << "'\nset ylabel 'x" << b + 1 << "'\n"
        << "plot 'trajectories.dat' index 0 using " << u
        << " with lines lc rgb '#aaaaaa' lw 2 title 'demonstrations', \\\n"
+       << (held ? "     '' index 3 using " + u +
+                      " with lines lc rgb '#aaaaaa' lw 2 dt 2 title 'held-out demonstrations', "
+                      "\\\n"
+                : std::string())
        << "     'ellipses.dat' index " << k
        << " using 1:2 with lines lc rgb '#2a9d8f' lw 1.5 title 'states, 1-sigma (numbered)', \\\n"
        << "     'trajectories.dat' index 1 using " << u
@@ -247,7 +266,7 @@ void write_run_plots(const fs::path& run_dir, const DemoSet& demos,
        << " with points pt 7 ps 1.5 lc rgb 'black' notitle\n";
     for (std::size_t i = 0; i < centres[k].size(); ++i) gp << "unset label " << i + 1 << "\n";
     if (k == 0 && panels > 1)
-      for (int i = 0; i < 5; ++i) gp << "unset label " << 100 + i << "\n";  // drawn once
+      for (int i = 0; i < 6; ++i) gp << "unset label " << 100 + i << "\n";  // drawn once
   }
   gp << "unset multiplot\n";
   write_file_atomically(dir / "trajectories.gp", gp.str());

@@ -35,8 +35,10 @@ using FieldFn = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 /// Trajectories (demos, reproductions, 1-σ ellipses of the position marginal
 /// of the Gaussians in `inspect_json`), κP(t), log-likelihood L(t) and weights h(t).
 /// `title` heads the trajectories plot (the pipeline and its plugins).
+/// `held_out` ([data] test, may be empty) are drawn dashed beside the training demonstrations.
 void write_run_plots(const std::filesystem::path& run_dir, const DemoSet& demos,
                      const std::vector<Attempt>& attempts, const std::string& inspect_json,
-                     const std::string& title = "", const FieldFn& field_velocity = {});
+                     const std::string& title = "", const FieldFn& field_velocity = {},
+                     const DemoSet& held_out = {});
 
 }  // namespace mimic

@@ -330,9 +330,12 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
     try {
       write_run_plots(out_dir, result.demos, result.attempts, inspect,
                       p.name + ": " + encoder.id() + " + " + controller.id() + ", " +
-                          std::to_string(demos.size()) + " demonstrations in " +
-                          std::to_string(demos.dim()) + "-D",
-                      field);
+                          std::to_string(demos.size()) + " demonstrations" +
+                          (result.held_out.empty()
+                               ? std::string()
+                               : " (+ " + std::to_string(result.held_out.size()) + " held out)") +
+                          " in " + std::to_string(demos.dim()) + "-D",
+                      field, result.held_out);
     } catch (const std::exception& e) {
       spdlog::warn("plots: skipped after an error (check {}'s inspect output): {}", encoder.id(),
                    e.what());

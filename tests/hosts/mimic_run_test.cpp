@@ -127,6 +127,9 @@ TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(plain / "model.json"), slurp(split / "model.json"));
   EXPECT_TRUE(fs::exists(split / "held_out.csv"));
+  EXPECT_NE(slurp(split / "plots" / "trajectories.gp").find("title 'held-out demonstrations'"),
+            std::string::npos);
+  EXPECT_EQ(slurp(plain / "plots" / "trajectories.gp").find("held-out"), std::string::npos);
   const auto m = nlohmann::json::parse(slurp(split / "metrics.json"));
   ASSERT_EQ(m["attempts"].size(), 6u);  // 3 training starts, 2 held-out ones, the extra start
   for (int a = 0; a < 5; ++a) {
