@@ -132,7 +132,10 @@ DemoSplit load_demonstration_split(const Pipeline& p, std::vector<std::string>* 
         for (int i : wanted) {
           if (i > static_cast<int>(set.size()))
             throw Error(path.string() + ": demo " + std::to_string(i) +
-                        " requested but the file has " + std::to_string(set.size()));
+                        " requested but the file has " + std::to_string(set.size()) +
+                        (std::find(test.begin(), test.end(), i) != test.end()
+                             ? " (" + d.test_where + ")"
+                             : std::string()));
           picked.demos.push_back(set.demos[static_cast<std::size_t>(i - 1)]);
         }
         set = std::move(picked);
@@ -163,7 +166,15 @@ DemoSplit load_demonstration_split(const Pipeline& p, std::vector<std::string>* 
       o.subsample = d.subsample;
       o.velocity = d.central_differences ? MatOptions::Velocity::central_differences
                                          : MatOptions::Velocity::automatic;
-      set = d.source == DataSettings::Source::lasa ? load_lasa(path, o) : load_letters(path, o);
+      try {
+        set = d.source == DataSettings::Source::lasa ? load_lasa(path, o) : load_letters(path, o);
+      } catch (const Error& e) {
+        if (test.empty()) throw;
+        std::string held;
+        for (int i : test) held += (held.empty() ? "" : ", ") + std::to_string(i);
+        throw Error(std::string(e.what()) + " (" + d.test_where + " asks for [" + held + "])",
+                    e.kind());
+      }
     }
   }
   if (set.source.empty()) set.source = d.source_name;

@@ -55,6 +55,16 @@ std::string string_key(const toml::table& t, const char* key, const Place& where
   return s->get();
 }
 
+/// A name or value that goes into rows, tables and folder labels: one line (a line break or other
+/// control character would split a row of results.csv).
+std::string one_line_text(const std::string& s, const Place& where, const char* key) {
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw Error(where(key) + ": '" + s.substr(0, 40) +
+                  "' holds a line break or control character (expected one line of text)");
+  return s;
+}
+
 /// "section.key=value" with the spaces around '=' and the ends dropped.
 std::string normalised_override(const std::string& s, const Place& where) {
   const auto eq = s.find('=');
@@ -161,11 +171,13 @@ std::vector<NamedOverrides> named_tables(const toml::table& doc, const char* arr
           }
         }
         const std::string prefix =
-            t.contains("name") ? string_key(t, "name", where, true) + " " : "";
+            t.contains("name")
+                ? one_line_text(string_key(t, "name", where, true), where, "name") + " "
+                : "";
         const std::vector<std::string> set = overrides_key(t, where);
         for (const fs::path& f : glob_files(string_key(t, "files", where, true),
                                             fs::path(file).parent_path(), exclude, where)) {
-          NamedOverrides o{prefix + f.stem().string(), set, {}};
+          NamedOverrides o{one_line_text(prefix + f.stem().string(), where, "files"), set, {}};
           o.set.push_back("data.path=" + toml_string(fs::absolute(f).lexically_normal().string()));
           if (!names.insert(o.name).second)
             throw Error(where("files") + ": dataset '" + o.name + "' repeats");
@@ -175,7 +187,9 @@ std::vector<NamedOverrides> named_tables(const toml::table& doc, const char* arr
       }
       if (t.contains("exclude")) throw Error(where("exclude") + ": applies with files");
     }
-    NamedOverrides o{string_key(t, "name", where, true), overrides_key(t, where), {}};
+    NamedOverrides o{one_line_text(string_key(t, "name", where, true), where, "name"),
+                     overrides_key(t, where),
+                     {}};
     if (method) o.keys = method_keys(t, where);
     if (!names.insert(o.name).second) throw Error(where("name") + ": '" + o.name + "' repeats");
     out.push_back(std::move(o));
@@ -257,7 +271,8 @@ Experiment read_experiment(const fs::path& file) {
         throw Error(where("values") + ": expected a non-empty array of values");
       for (const auto& v : *values) {
         if (v.is_table()) throw Error(where("values") + ": a table is not a value of a key");
-        const std::string shown = v.is_string() ? v.as_string()->get() : literal_of(v);
+        const std::string shown =
+            one_line_text(v.is_string() ? v.as_string()->get() : literal_of(v), where, "values");
         for (const auto& other : s.shown)
           if (other == shown) throw Error(where("values") + ": '" + shown + "' repeats");
         s.literals.push_back(literal_of(v));

@@ -90,8 +90,10 @@ const ParamTable<DataSettings>& data_table() {
     const auto read_selection = [read_numbers](S& s, const toml::node& n, const std::string& key,
                                                const std::string& name) {
       s.demos_where = located(n, key) + ": [data] " + name;
-      if (!n.is_string())
-        read_numbers(n, key, name, s.demos_where, 1000000, s.demo_count, s.demo_list);
+      if (n.is_string()) return;  // "all"
+      read_numbers(n, key, name, s.demos_where, 1000000, s.demo_count, s.demo_list);
+      if (!s.demo_count && s.demo_list.empty())
+        throw Error(s.demos_where + ": an empty list (\"all\"?)");
     };
     t.custom("demos", {"integer", "array"}, toml::value<std::string>("all"),
              [read_selection](S& s, const toml::node& n, const std::string& key) {
@@ -301,12 +303,14 @@ const ParamTable<MetricsSettings>& metrics_table() {
     ParamTable<S> t;
     t.number("goal_tolerance", &S::goal_tolerance, 0.01)
         .min(0)
+        .max(1e12)
         .doc(
             "A rollout reached the goal (the training demonstrations' mean end point) when it "
             "ends this close to it and slower than rest_speed; relative: a fraction of the "
             "demonstrations' extent (the diagonal of their bounding box)");
     t.number("rest_speed", &S::rest_speed, 0.001)
         .min(0)
+        .max(1e12)
         .doc(
             "At rest below this speed (the goal test, and where a rollout's motion ends for "
             "DTWD); relative: a fraction of the demonstrations' mean peak speed");

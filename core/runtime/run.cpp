@@ -286,6 +286,13 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
                {"M5", number_or_null(s5 / n)}};
   // Each rollout against its own demonstration, the training ones and the held-out ones.
   add_split_metrics(m, encoder, result.attempts, split, p.metrics);
+  for (const char* block : {"train", "test"})
+    if (m.contains(block) && m[block].value("shorter_than_demonstration", 0) > 0)
+      spdlog::warn(
+          "{} rollout(s) of the {} demonstrations ended before their demonstration's duration: "
+          "their M1-M3, SEA and DTWD cover only the time they ran (raise [reproduction] steps "
+          "or demo_durations)",
+          m[block]["shorter_than_demonstration"].get<int>(), block);
   result.metrics_json = m.dump(2) + "\n";
 
   // The run folder.

@@ -2,12 +2,15 @@
 #include "core/runtime/slurm_job.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <sstream>
 
@@ -35,8 +38,11 @@ std::string command_line(const std::vector<std::string>& words) {
   return s.str();
 }
 
+/// How long sbatch may take to answer (it retries an unreachable controller for about a minute).
+constexpr int kSbatchSeconds = 120;
+
 /// Runs `words` (words[0] looked up on PATH) and returns its exit status and what it printed
-/// (stdout and stderr together).
+/// (stdout and stderr together); killed, and an error, after kSbatchSeconds.
 std::pair<int, std::string> run_and_read(const std::vector<std::string>& words) {
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) throw Error(std::string("pipe: ") + std::strerror(errno), ErrorKind::io);
@@ -53,19 +59,35 @@ std::pair<int, std::string> run_and_read(const std::vector<std::string>& words) 
   const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(pipe_fds[1]);
-  std::string output;
-  if (rc == 0) {
-    char buffer[4096];
-    ssize_t n = 0;
-    while ((n = read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR))
-      if (n > 0) output.append(buffer, static_cast<std::size_t>(n));
-  }
-  close(pipe_fds[0]);
-  if (rc != 0)
+  if (rc != 0) {
+    close(pipe_fds[0]);
     throw Error(words[0] + ": cannot run it (" + std::strerror(rc) +
                     "); is Slurm's client on PATH? `mimic evaluate --slurm` without --submit "
                     "writes the scripts only",
                 ErrorKind::io);
+  }
+  std::string output;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kSbatchSeconds);
+  pollfd fd{pipe_fds[0], POLLIN, 0};
+  bool open = true;
+  while (open) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+      close(pipe_fds[0]);
+      throw Error(command_line(words) + ": no answer within " + std::to_string(kSbatchSeconds) +
+                      " s (is the Slurm controller reachable? SLURM_CONF)",
+                  ErrorKind::io);
+    }
+    if (poll(&fd, 1, 200) <= 0) continue;
+    char buffer[4096];
+    const ssize_t n = read(pipe_fds[0], buffer, sizeof buffer);
+    if (n > 0)
+      output.append(buffer, static_cast<std::size_t>(n));
+    else if (n == 0 || errno != EINTR)
+      open = false;  // the end of its output
+  }
+  close(pipe_fds[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -78,8 +100,11 @@ std::string submit(const std::vector<std::string>& words) {
   std::string id = output.substr(0, output.find_first_of(";\n"));
   const bool numeric =
       !id.empty() && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (status != 0 || !numeric)
+  if (status != 0)
     throw Error(command_line(words) + ": failed (exit " + std::to_string(status) + "): " + output,
+                ErrorKind::io);
+  if (!numeric)
+    throw Error(command_line(words) + ": printed no job id (expected one, --parsable): " + output,
                 ErrorKind::io);
   return id;
 }

@@ -29,6 +29,7 @@ constexpr const char* kBlockMetrics[] = {
 struct Block {
   std::vector<int> demos;
   int attempts = 0, completed = 0, reached = 0;
+  int shorter = 0;  ///< rollouts that ended before their demonstration's duration
   std::map<std::string, std::pair<double, int>> sums;
 
   void add(const Scores& s) {
@@ -45,6 +46,9 @@ struct Block {
     j["attempts"] = attempts;
     j["completed"] = completed;
     j["reached"] = reached;
+    // Their M1-M3 and SEA cover only the time the rollout ran (metrics per attempt: own.
+    // covers_duration): set steps (or demo_durations) to at least the demonstrations' length.
+    j["shorter_than_demonstration"] = shorter;
     j["goal_tolerance"] = tol.distance;
     j["rest_speed"] = tol.speed;
     for (const char* name : kBlockMetrics) {
@@ -147,6 +151,7 @@ void add_split_metrics(nlohmann::json& metrics, EncoderHandle& encoder,
       scores["DTWD"] = c.dtwd;
       scores["SEA"] = c.sea;
       own["covers_duration"] = c.covers_duration;
+      block.shorter += c.covers_duration ? 0 : 1;
     }
     for (const char* name : {"M1", "M2", "M3", "velocity_rmse", "direction_error", "DTWD", "SEA"}) {
       const auto it = scores.find(name);

@@ -119,12 +119,19 @@ int write_slurm(const Experiment& e, const std::vector<Cell>& cells, const fs::p
               e.name.c_str(), todo.size(), cells.size(), job.arrays.size(),
               job.cells_script.string().c_str(), job.merge_script.string().c_str());
   if (!args.submit) {
-    std::printf(
-        "submit with: mimic evaluate %s --out %s --slurm --submit\n"
-        "(or by hand: jobid=$(sbatch --parsable %s) && sbatch "
-        "--dependency=afterany:$jobid %s)\n",
-        args.experiment.c_str(), out.string().c_str(), job.cells_script.string().c_str(),
-        job.merge_script.string().c_str());
+    std::string again = "mimic evaluate " + args.experiment + " --out " + out.string() + " --slurm";
+    for (const auto& o : args.sbatch) again += " '--sbatch=" + o + "'";
+    std::printf("submit with: %s --submit\n", again.c_str());
+    if (job.arrays.size() == 1)
+      std::printf(
+          "(or by hand: jobid=$(sbatch --parsable %s) && sbatch "
+          "--dependency=afterany:$jobid %s)\n",
+          job.cells_script.string().c_str(), job.merge_script.string().c_str());
+    else
+      std::printf(
+          "(the cells span %zu arrays of at most %d tasks: submit with --submit, which "
+          "gives each its --array and offset)\n",
+          job.arrays.size(), kSlurmArrayChunk);
     return 0;
   }
   const SlurmSubmission s = submit_slurm_job(job);

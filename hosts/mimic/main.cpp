@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
       evaluate
           ->add_option("--cell", evaluate_args.cell,
                        "Run this cell alone, in this process (a scheduler's array task)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(CLI::Range(0, 100000));
   CLI::Option* merge = evaluate->add_flag(
       "--merge", evaluate_args.merge,
       "Only combine the rows written so far into results.csv, summary.csv and results.md");

@@ -441,6 +441,9 @@ TEST(MimicEvaluate, ASweepRunsAsASlurmJobArrayAndItsMergedRowsEqualALocalRun) {
   const Result written =
       host("evaluate " + file.string() + " --slurm --sbatch=--time=10 --out " + out.string());
   ASSERT_EQ(written.code, 0) << written.output;
+  // The hint to submit keeps the #SBATCH options given.
+  EXPECT_NE(written.output.find("--slurm '--sbatch=--time=10' --submit"), std::string::npos)
+      << written.output;
   const std::string cells = slurp(out / "slurm" / "cells.sbatch");
   EXPECT_NE(cells.find("#SBATCH --array=0-3\n"), std::string::npos) << cells;
   EXPECT_NE(cells.find("#SBATCH --time=10\n"), std::string::npos) << cells;
@@ -542,6 +545,9 @@ TEST(MimicEvaluate, BadExperimentFilesAreRefusedNamingTheFileTheTableAndTheKey) 
       {"[[method]\nname = 1\n", "invalid TOML"},
       {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"a.b\"\nvalues = [2, 2]\n", "'2' repeats"},
       {"[experiment]\nname = \"../up\"\n[[method]]\nname = \"a\"\n", "is not a folder name"},
+      {"[[method]]\nname = \"a\\nb\"\n", "holds a line break or control character"},
+      {"[[method]]\nname = \"a\"\n[[sweep]]\nkey = \"a.b\"\nvalues = [\"x\\ny\"]\n",
+       "[[sweep]] 1 key 'values'"},
   };
   for (const auto& c : cases) {
     const fs::path file = write_experiment(dir, c.text);

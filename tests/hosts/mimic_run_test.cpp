@@ -147,6 +147,7 @@ TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
                             "final_distance", "final_speed", "goal_tolerance", "rest_speed"})
       EXPECT_TRUE(m[block][key].is_number()) << block << "." << key;
     EXPECT_TRUE(m[block]["reached"].is_number_integer()) << block;
+    EXPECT_EQ(m[block]["shorter_than_demonstration"], 0) << block;
   }
   EXPECT_EQ(m["train"]["demos"], nlohmann::json::array({1, 2, 3}));
   EXPECT_EQ(m["test"]["demos"], nlohmann::json::array({4, 5}));

@@ -77,6 +77,8 @@ TEST(DemoSplit, NamingBothDemosAndTrainOrAnEmptyTestIsRefused) {
     EXPECT_NE(std::string(e.what()).find("give one of them"), std::string::npos) << e.what();
   }
   EXPECT_THROW(resolve_split(kVite, {"data.test=[]"}), mimic::Error);
+  EXPECT_THROW(resolve_split(kVite, {"data.train=[]"}), mimic::Error);
+  EXPECT_THROW(resolve_split(kVite, {"data.demos=[]"}), mimic::Error);
   EXPECT_THROW(resolve_split(kVite, {"data.test=0"}), mimic::Error);
   EXPECT_THROW(resolve_split(kVite, {"data.test=\"some\""}), mimic::Error);
 }
@@ -118,6 +120,7 @@ TEST(DemoSplit, HeldOutSelectionsThatCannotBeMetAreRefusedByName) {
   EXPECT_NE(overlap.find("[data] test"), std::string::npos) << overlap;
   const std::string beyond = split_error(base, {"data.demos=4", "data.test=[9]"});
   EXPECT_NE(beyond.find("demo 9 requested but Angle.mat has 7"), std::string::npos) << beyond;
+  EXPECT_NE(beyond.find("[data] test asks for [9]"), std::string::npos) << beyond;
   const std::string after_all = split_error(base, {"data.test=2"});
   EXPECT_NE(after_all.find("demos = \"all\""), std::string::npos) << after_all;
   const std::string none_left = split_error(base, {"data.test=[1, 2, 3, 4, 5, 6, 7]"});

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -92,4 +93,43 @@ TEST(SlurmJob, RefusesNoCellsAndOptionsWithANewline) {
   s.sbatch_options = {"--time=1\n#SBATCH --wrap=rm"};
   EXPECT_THROW(mimic::write_slurm_job(e, s, {0}), mimic::Error);
   fs::remove_all(s.out);
+}
+
+// An sbatch that fails, or answers without a job id, is an error naming it and what it printed.
+TEST(SlurmJob, SubmissionRefusesAnSbatchThatFailsOrPrintsNoJobId) {
+  const fs::path dir = fs::temp_directory_path() / "mimic_fake_sbatch_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  mimic::Experiment e;
+  e.name = "fake";
+  mimic::SlurmSettings s;
+  s.mimic = "/bin/mimic";
+  s.experiment = "/e.toml";
+  s.out = dir / "out";
+  const mimic::SlurmJob job = mimic::write_slurm_job(e, s, {0, 1});
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", ((dir / "bin").string() + ":" + path).c_str(), 1);
+  const auto fake = [&](const std::string& body) {
+    std::ofstream(dir / "bin" / "sbatch") << "#!/bin/sh\n" << body << "\n";
+    fs::permissions(dir / "bin" / "sbatch", fs::perms::owner_all);
+  };
+  const auto error_of = [&] {
+    try {
+      mimic::submit_slurm_job(job);
+    } catch (const mimic::Error& err) {
+      return std::string(err.what());
+    }
+    return std::string();
+  };
+  fake("echo 'sbatch: error: invalid partition' >&2; exit 1");
+  std::string what = error_of();
+  EXPECT_NE(what.find("failed (exit 1): sbatch: error: invalid partition"), std::string::npos)
+      << what;
+  fake("echo 'Submitted batch job 5'");
+  what = error_of();
+  EXPECT_NE(what.find("printed no job id"), std::string::npos) << what;
+  fake("echo '42;cluster'");
+  EXPECT_EQ(error_of(), "");  // --parsable's "id;cluster"
+  setenv("PATH", path.c_str(), 1);
+  fs::remove_all(dir);
 }
