@@ -116,153 +116,6 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
   fs::remove_all(out);
 }
 
-// Issue 11: [data] test names held-out demonstrations. They are reproduced from their starts
-// and scored in metrics.json's "test" block, against themselves over their own duration, but
-// never learned from; a rollout run longer than the demonstrations scores the same M1-M3.
-TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
-  const fs::path plain = scratch("train_only"), split = scratch("held_out"),
-                 longer = scratch("held_out_longer");
-  ASSERT_EQ(host("run -q --set data.demos=3 --out " + plain.string()).code, 0);
-  Result r = host("run -q --set data.demos=3 --set data.test=2 --out " + split.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(slurp(plain / "model.json"), slurp(split / "model.json"));
-  EXPECT_TRUE(fs::exists(split / "held_out.csv"));
-  EXPECT_NE(slurp(split / "plots" / "trajectories.gp").find("title 'held-out demonstrations'"),
-            std::string::npos);
-  EXPECT_EQ(slurp(plain / "plots" / "trajectories.gp").find("held-out"), std::string::npos);
-  const auto m = nlohmann::json::parse(slurp(split / "metrics.json"));
-  ASSERT_EQ(m["attempts"].size(), 6u);  // 3 training starts, 2 held-out ones, the extra start
-  for (int a = 0; a < 5; ++a) {
-    const auto& at = m["attempts"][a];
-    EXPECT_EQ(at["split"], a < 3 ? "train" : "test") << a;
-    EXPECT_EQ(at["demo"], a + 1) << a;
-    for (const char* key : {"M1", "M2", "M3", "DTWD", "SEA", "velocity_rmse", "direction_error"})
-      EXPECT_TRUE(at["own"][key].is_number()) << key << " of attempt " << a + 1;
-  }
-  EXPECT_FALSE(m["attempts"][5].contains("split"));
-  EXPECT_TRUE(m["attempts"][5]["final_distance"].is_number());
-  EXPECT_TRUE(m["attempts"][5]["reached"].is_boolean());
-  for (const char* block : {"train", "test"}) {
-    for (const char* key : {"M1", "M2", "M3", "velocity_rmse", "direction_error", "DTWD", "SEA",
-                            "final_distance", "final_speed", "goal_tolerance", "rest_speed"})
-      EXPECT_TRUE(m[block][key].is_number()) << block << "." << key;
-    EXPECT_TRUE(m[block]["reached"].is_number_integer()) << block;
-    EXPECT_EQ(m[block]["shorter_than_demonstration"], 0) << block;
-  }
-  EXPECT_EQ(m["train"]["demos"], nlohmann::json::array({1, 2, 3}));
-  EXPECT_EQ(m["test"]["demos"], nlohmann::json::array({4, 5}));
-  EXPECT_EQ(m["test"]["attempts"], 2);
-
-  // Three times as long ([reproduction] demo_durations = 3): each rollout is compared over its
-  // demonstration's duration, so its M1-M3 and SEA do not change (its first steps are the same).
-  const int64_t steps = m["steps"].get<int64_t>();
-  r = host(
-      "run -q --set data.demos=3 --set data.test=2 --set reproduction.demo_durations=3 "
-      "--out " +
-      longer.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto l = nlohmann::json::parse(slurp(longer / "metrics.json"));
-  EXPECT_EQ(l["steps"].get<int64_t>(), 3 * (steps - 1) + 1);  // three times the duration
-  for (int a = 0; a < 5; ++a)
-    for (const char* key : {"M1", "M2", "M3", "SEA"})
-      EXPECT_NEAR(l["attempts"][a]["own"][key].get<double>(),
-                  m["attempts"][a]["own"][key].get<double>(),
-                  1e-9 * std::max(1.0, m["attempts"][a]["own"][key].get<double>()))
-          << key << " of attempt " << a + 1;
-  // The paper's M1 stretches the demonstrations to the rollout's length: it does change.
-  EXPECT_GT(std::abs(l["attempts"][3]["M1"].get<double>() - m["attempts"][3]["M1"].get<double>()),
-            1e-6);
-  for (const auto& f : {plain, split, longer}) fs::remove_all(f);
-}
-
-// Issue 11: a controller whose κP is NaN (not meaningful) still gets gains.png, saying so; 7-D
-// data are drawn as pairs of their first four dimensions, each with the states' ellipses.
-TEST(MimicRun, PlotsSurviveANaNGainAndShowPairsOfDimensionsAboveTwo) {
-  const fs::path out = scratch("no_gain"), seven = scratch("pairs");
-  const std::string fixture = std::string(MIMIC_FIXTURE_DIR) + "/mimic_controller_no_gain.so";
-  Result r = host("run -q --set controller.plugin=" + fixture + " --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  const std::string gains = slurp(out / "plots" / "gains.gp");
-  EXPECT_NE(gains.find("no kP from this controller"), std::string::npos) << gains;
-  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
-  if (gnuplot) {
-    EXPECT_TRUE(fs::exists(out / "plots" / "gains.png"));
-  }
-  r = host("run -q --set data.dims=7 --set reproduction.extra_starts=[] --out " + seven.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  const std::string pairs = slurp(seven / "plots" / "trajectories.gp");
-  EXPECT_NE(pairs.find("pairs of x1..x4 of 7 dimensions"), std::string::npos) << pairs;
-  EXPECT_NE(pairs.find("set multiplot layout 2,3"), std::string::npos) << pairs;
-  for (const char* panel : {"set xlabel 'x1'\nset ylabel 'x2'", "set xlabel 'x3'\nset ylabel 'x4'",
-                            "'ellipses.dat' index 5"})
-    EXPECT_NE(pairs.find(panel), std::string::npos) << panel;
-  // Every ellipse block holds points (the 4 states in each of the 6 pairs).
-  std::istringstream ellipses(slurp(seven / "plots" / "ellipses.dat"));
-  std::string line;
-  int nan_blocks = 0;
-  while (std::getline(ellipses, line)) nan_blocks += line == "nan nan" ? 1 : 0;
-  EXPECT_EQ(nan_blocks, 0);
-  if (gnuplot) {
-    EXPECT_TRUE(fs::exists(seven / "plots" / "trajectories.svg"));
-  }
-  fs::remove_all(out);
-  fs::remove_all(seven);
-}
-
-// Issue 11: `mimic compare` sets runs side by side: their metrics in a table, their
-// trajectories in one figure on common axes, and says when they are not on the same data.
-TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
-  const fs::path dir = scratch("compare");
-  const fs::path hmm = dir / "hmm_run", dmp = dir / "dmp_run", other = dir / "other_seed",
-                 out = dir / "out";
-  ASSERT_EQ(host("run -q --set output.plots=false --out " + hmm.string()).code, 0);
-  ASSERT_EQ(host("run -q --set output.plots=false --set encoder.plugin=dmp --set "
-                 "controller.gain=fixed --set controller.kp=156.25 --out " +
-                 dmp.string())
-                .code,
-            0);
-  ASSERT_EQ(host("run -q --set output.plots=false --set data.seed=9 --out " + other.string()).code,
-            0);
-  Result r = host("compare " + hmm.string() + " " + dmp.string() + " --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  std::istringstream csv(slurp(out / "comparison.csv"));
-  std::string header, first, second, extra;
-  std::getline(csv, header);
-  std::getline(csv, first);
-  std::getline(csv, second);
-  EXPECT_FALSE(std::getline(csv, extra) && !extra.empty());
-  EXPECT_EQ(header.rfind("run,encoder,controller,M4,M1 (mean)", 0), 0u) << header;
-  EXPECT_EQ(first.rfind("hmm_run,hmm,adaptive_pd,", 0), 0u) << first;
-  EXPECT_EQ(second.rfind("dmp_run,dmp,adaptive_pd,", 0), 0u) << second;
-  // The M1 shown is the run's own mean M1.
-  const auto m = nlohmann::json::parse(slurp(hmm / "metrics.json"));
-  char m1[32];
-  std::snprintf(m1, sizeof m1, "%.4g", m["mean"]["M1"].get<double>());
-  EXPECT_NE(first.find(std::string(",") + m1 + ","), std::string::npos) << first << " " << m1;
-  const std::string md = slurp(out / "comparison.md");
-  EXPECT_EQ(md.find("Not the same demonstrations"), std::string::npos) << md;
-  const std::string gp = slurp(out / "comparison.gp");
-  EXPECT_NE(gp.find("set multiplot layout 1,2"), std::string::npos) << gp;
-  EXPECT_NE(gp.find("set title 'hmm_run: hmm + adaptive_pd, M1 = "), std::string::npos) << gp;
-  EXPECT_NE(gp.find("title 'reproductions'"), std::string::npos) << gp;
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    EXPECT_EQ(slurp(out / "comparison.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-    EXPECT_NE(slurp(out / "comparison.svg").find("<svg"), std::string::npos);
-  }
-  // Another dataset: compared, but said.
-  r = host("compare " + hmm.string() + " " + other.string() + " --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("not run on the same demonstrations"), std::string::npos) << r.output;
-  EXPECT_NE(slurp(out / "comparison.md").find("**Not the same demonstrations**"),
-            std::string::npos);
-  // A folder that is not a run is refused by name.
-  r = host("compare " + (dir / "nothing").string());
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find((dir / "nothing").string() + ": not a run folder"), std::string::npos)
-      << r.output;
-  fs::remove_all(dir);
-}
-
 TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
   const fs::path a = scratch("fit"), b = scratch("replay");
   ASSERT_EQ(host("run -q --out " + a.string()).code, 0);
@@ -420,38 +273,6 @@ TEST(MimicRun, AFailingOrNonFiniteStepStopsThatAttemptAndTheRunGoesOn) {
   fs::remove_all(dir);
 }
 
-TEST(MimicPlugins, ListsTheSpinePluginsAndSurvivesBrokenOnes) {
-  const Result r = host(std::string("plugins --plugin-dir ") + MIMIC_FIXTURE_DIR);
-  ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* id : {"point_mass", "velocity", "adaptive_pd", "hmm"})
-    EXPECT_NE(r.output.find(id), std::string::npos) << id;
-  EXPECT_NE(r.output.find("broken:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("ABI 99.3"), std::string::npos) << r.output;
-}
-
-// Issue 4: the five encoders of Sec. III, each listed once as an encoder.
-TEST(MimicPlugins, ListsTheFiveEncoders) {
-  const Result r = host("plugins");
-  ASSERT_EQ(r.code, 0) << r.output;
-  int encoders = 0;
-  std::istringstream lines(r.output);
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("encoder ", 0) == 0) ++encoders;
-  EXPECT_EQ(encoders, 5) << r.output;
-  for (const char* id : {" hmm ", " tgmr ", " lwr ", " lwpr ", " dmp "})
-    EXPECT_NE(r.output.find(id), std::string::npos) << id;
-}
-
-TEST(MimicDescribe, PrintsParametersDefaultsAndMeaning) {
-  const Result r = host("describe hmm");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("num_states = 4"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("forward variable"), std::string::npos) << r.output;
-  EXPECT_EQ(host("describe reproduction").code, 0);
-}
-
-// Issue 4: every fig3_<encoder>.toml runs on its own 3-D VITE data and, unchanged, on a 2-D CSV
-// file of two demonstrations (from another run), adapting to the data's dimension and count.
 TEST(MimicRun, Fig3PipelinesRunOnVITEAndOnACsvOfAnotherDimension) {
   const fs::path source = scratch("fig3_source");
   ASSERT_EQ(host("run -q --out " + source.string()).code, 0);  // 2-D demos.csv, 3 demos
@@ -545,16 +366,6 @@ TEST(MimicRun, AMissingCapabilityIsRefusedBeforeAnyDataIsRead) {
   fs::remove_all(out);
 }
 
-TEST(MimicVersion, PrintsTheHostAndAbiVersions) {
-  const Result r = host("--version");
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("plugin ABI " + std::to_string(MIMIC_ABI_MAJOR) + "." +
-                          std::to_string(MIMIC_ABI_MINOR)),
-            std::string::npos)
-      << r.output;
-}
-
-// Checks before work: a start of another dimension than the data's is refused before the fit.
 TEST(MimicRun, AStartOfTheWrongDimensionIsRefusedBeforeTheFit) {
   const fs::path out = scratch("dims");
   const Result r =

@@ -1,0 +1,68 @@
+// End-to-end: `mimic compare` on real run folders.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "host_support.hpp"
+
+using namespace mimic::test;
+
+// Issue 11: `mimic compare` sets runs side by side: their metrics in a table, their
+// trajectories in one figure on common axes, and says when they are not on the same data.
+TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
+  const fs::path dir = scratch("compare");
+  const fs::path hmm = dir / "hmm_run", dmp = dir / "dmp_run", other = dir / "other_seed",
+                 out = dir / "out";
+  ASSERT_EQ(host("run -q --set output.plots=false --out " + hmm.string()).code, 0);
+  ASSERT_EQ(host("run -q --set output.plots=false --set encoder.plugin=dmp --set "
+                 "controller.gain=fixed --set controller.kp=156.25 --out " +
+                 dmp.string())
+                .code,
+            0);
+  ASSERT_EQ(host("run -q --set output.plots=false --set data.seed=9 --out " + other.string()).code,
+            0);
+  Result r = host("compare " + hmm.string() + " " + dmp.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream csv(slurp(out / "comparison.csv"));
+  std::string header, first, second, extra;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  EXPECT_FALSE(std::getline(csv, extra) && !extra.empty());
+  EXPECT_EQ(header.rfind("run,encoder,controller,M4,M1 (mean)", 0), 0u) << header;
+  EXPECT_EQ(first.rfind("hmm_run,hmm,adaptive_pd,", 0), 0u) << first;
+  EXPECT_EQ(second.rfind("dmp_run,dmp,adaptive_pd,", 0), 0u) << second;
+  // The M1 shown is the run's own mean M1.
+  const auto m = nlohmann::json::parse(slurp(hmm / "metrics.json"));
+  char m1[32];
+  std::snprintf(m1, sizeof m1, "%.4g", m["mean"]["M1"].get<double>());
+  EXPECT_NE(first.find(std::string(",") + m1 + ","), std::string::npos) << first << " " << m1;
+  const std::string md = slurp(out / "comparison.md");
+  EXPECT_EQ(md.find("Not the same demonstrations"), std::string::npos) << md;
+  const std::string gp = slurp(out / "comparison.gp");
+  EXPECT_NE(gp.find("set multiplot layout 1,2"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set title 'hmm_run: hmm + adaptive_pd, M1 = "), std::string::npos) << gp;
+  EXPECT_NE(gp.find("title 'reproductions'"), std::string::npos) << gp;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(slurp(out / "comparison.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_NE(slurp(out / "comparison.svg").find("<svg"), std::string::npos);
+  }
+  // Another dataset: compared, but said.
+  r = host("compare " + hmm.string() + " " + other.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("not run on the same demonstrations"), std::string::npos) << r.output;
+  EXPECT_NE(slurp(out / "comparison.md").find("**Not the same demonstrations**"),
+            std::string::npos);
+  // A folder that is not a run is refused by name.
+  r = host("compare " + (dir / "nothing").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find((dir / "nothing").string() + ": not a run folder"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}
