@@ -27,12 +27,26 @@ namespace mimic::math {
 
 struct StateContraction {
   Gaussian gaussian;             ///< the state, its GMR bounded
-  double largest_expansion = 0;  ///< λ_max(S) before the bound (1/s)
+  double largest_expansion = 0;  ///< λ_max(S), or the largest Re λ(A_i), before the bound (1/s)
   bool bounded = false;          ///< the bound changed A_i
 };
+
+/// The state with its GMR of ẋ given x replaced by ẋ = μ^ẋ + A (x - μ^x): Σ^ẋx ← A Σ^x,
+/// Σ^ẋ ← A Σ^x Aᵀ + Σ^ẋ|x, the rest kept. Throws as bound_state_expansion, and (argument) for
+/// an A that is not a finite D x D matrix.
+Gaussian with_regression(const Gaussian& state, const Eigen::MatrixXd& A);
 
 /// state: a Gaussian over [x; ẋ] (2D). Throws mimic::Error (argument) on sizes or a NaN
 /// bound, (numeric) if Σ^x is not positive definite or the moments are not finite.
 StateContraction bound_state_expansion(const Gaussian& state, double max_expansion);
+
+/// The weaker bound on A_i's poles instead of its symmetric part: every eigenvalue of A_i whose
+/// real part exceeds `max_real_part` (1/s) is moved left to it, through the real Schur form
+/// A_i = U T Uᵀ (each 1 x 1 block of T, or both diagonal entries of a 2 x 2 block holding a
+/// complex pair, lowered by the excess), so A_i's invariant subspaces and every other pole are
+/// kept. The state's own system ẋ = μ^ẋ + A_i (x - μ^x) is then stable about its equilibrium
+/// (for max_real_part < 0), but, unlike under bound_state_expansion, ||x - μ^x|| may grow for a
+/// while where A_i is far from normal. Same errors as bound_state_expansion.
+StateContraction bound_state_poles(const Gaussian& state, double max_real_part);
 
 }  // namespace mimic::math

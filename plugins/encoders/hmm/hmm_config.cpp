@@ -137,6 +137,27 @@ const ParamTable<HmmConfig>& table() {
             "duration; the eigenvalues of A_i's symmetric part above it are lowered to it), so "
             "that a state whose data say little cannot carry the robot off; \"free\": A_i as "
             "fitted (the paper)");
+    t.choice("state_regression", &HmmConfig::state_regression, "held_out",
+             {{"fitted", HmmConfig::StateRegression::fitted},
+              {"held_out", HmmConfig::StateRegression::held_out}})
+        .doc(
+            "Each state's linear system A_i = Σ^ẋx (Σ^x)⁻¹ of Eq. (2). fitted: as EM gives it, "
+            "with the regularization ridges; held_out: refitted on the state's γ-weighted "
+            "samples with the largest ridge (of 1 to 10⁻¹⁰ times the state's mean position "
+            "variance) whose error on demonstrations left out of the fit is within 1 % of the "
+            "least, so that identical or noise-free demonstrations keep their own poles and "
+            "demonstrations that differ are not fitted to their quirks (needs 2 or more "
+            "demonstrations in the state; the position marginal is kept)");
+    t.choice("state_bound", &HmmConfig::state_bound, "unstable",
+             {{"symmetric_part", HmmConfig::StateBound::symmetric_part},
+              {"poles", HmmConfig::StateBound::poles},
+              {"unstable", HmmConfig::StateBound::unstable}})
+        .doc(
+            "What max_state_expansion bounds. symmetric_part: the eigenvalues of (A_i + "
+            "A_iᵀ) / 2, so ||x - μ^x|| never grows faster than max_state_expansion / T (a "
+            "contraction about the centre, SEDS's condition per state); poles: the real parts "
+            "of A_i's eigenvalues only (through its real Schur form), so each state's own "
+            "system is stable and its other poles and directions are kept as fitted");
     t.number("forward_likelihood_scale", &HmmConfig::forward_likelihood_scale, 1.0)
         .min(0)
         .max(1)

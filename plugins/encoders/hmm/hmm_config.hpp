@@ -49,6 +49,12 @@ struct HmmConfig {
   /// Each state's field may expand at most at max_state_expansion / (mean demonstration
   /// duration) about its centre (core/math/state_contraction.hpp); +inf: unbounded.
   double max_state_expansion{};
+  /// What max_state_expansion bounds: A_i's symmetric part (contraction about the centre) or
+  /// the real parts of A_i's poles (core/math/state_contraction.hpp).
+  enum class StateBound { symmetric_part, poles, unstable } state_bound{};
+  /// Each state's A_i: as EM fitted it, or refitted with a ridge chosen on held-out
+  /// demonstrations (core/math/held_out_regression.hpp).
+  enum class StateRegression { fitted, held_out } state_regression{};
   /// β: the forward variable weighs the observations as N(x)^β against the transitions;
   /// kPerStateScale = K / (mean samples per demonstration), resolved with the model.
   double forward_likelihood_scale{};

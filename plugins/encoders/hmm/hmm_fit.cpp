@@ -6,6 +6,8 @@
 #include "core/math/bic.hpp"
 #include "core/math/forward_backward.hpp"
 #include "core/math/gaussian.hpp"
+#include "core/math/held_out_regression.hpp"
+#include "hmm_retrieval.hpp"
 
 namespace mimic::hmm {
 
@@ -92,8 +94,10 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Hos
   m.occupancy = Eigen::VectorXd::Zero(m.num_states());
   m.end_occupancy = Eigen::VectorXd::Zero(m.num_states());
   std::vector<Eigen::VectorXd> seconds_in_state;
+  std::vector<Eigen::MatrixXd> gammas;
   for (std::size_t k = 0; k < sequences.size(); ++k) {
-    const Eigen::MatrixXd gamma = math::hmm_forward_backward(m.hmm, sequences[k]).gamma;
+    const Eigen::MatrixXd& gamma =
+        gammas.emplace_back(math::hmm_forward_backward(m.hmm, sequences[k]).gamma);
     m.occupancy += gamma.rowwise().sum();
     if (gamma.rightCols(1).sum() > 0) m.end_occupancy += gamma.rightCols(1);
     const auto& t = demos.demos[k].t;
@@ -108,6 +112,26 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Hos
   m.num_demos = static_cast<int>(demos.size());
   m.goal = demos.mean_end();
   m.mean_duration = demos.mean_duration();
+  if (config.state_regression == HmmConfig::StateRegression::held_out) {
+    // Each state's A_i with its ridge chosen on held-out demonstrations, with the γ of the
+    // model EM fitted (the position marginals, and so the forward variable, are kept). The
+    // terminal states are left as EM fitted them: their system is A* through the goal,
+    // regressed from their moments (core/math/terminal_dynamics.hpp).
+    // Poles faster than half the sampling rate are not resolved by the samples.
+    double seconds = 0.0;
+    Eigen::Index intervals = 0;
+    for (const auto& d : demos.demos) {
+      seconds += d.t(d.t.size() - 1) - d.t(0);
+      intervals += d.length() - 1;
+    }
+    math::HeldOutRegressionOptions o;
+    o.max_rate = 0.5 * static_cast<double>(intervals) / seconds;
+    o.max_real_part = config.max_state_expansion / m.mean_duration;
+    const auto refitted = math::held_out_regressions(m.hmm.states, sequences, gammas, o);
+    const std::vector<char> terminal = terminal_states(m, config);
+    for (std::size_t i = 0; i < refitted.size(); ++i)
+      if (!terminal[i]) m.hmm.states[i] = refitted[i].state;
+  }
 
   // W of Eq. (4).
   m.workspace = sdk::workspace_box(config.box, demos);

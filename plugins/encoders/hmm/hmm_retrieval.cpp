@@ -23,17 +23,6 @@ std::vector<int> range(int from, int to) {
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
-/// The states holding at least half a demonstration's end (none without convergence).
-std::vector<char> terminal_states(const HmmModel& m, const HmmConfig& config) {
-  std::vector<char> t(static_cast<std::size_t>(m.num_states()), 0);
-  if (config.convergence == Convergence::none || config.convergence == Convergence::lyapunov)
-    return t;
-  for (int i = 0; i < m.num_states(); ++i)
-    t[static_cast<std::size_t>(i)] =
-        config.convergence == Convergence::all_states || m.end_occupancy(i) * m.num_demos >= 0.5;
-  return t;
-}
-
 /// A*_i for each terminal state, contracting at least at terminal_rate / the demonstrations'
 /// mean duration.
 std::vector<math::TerminalSystem> anchored_systems(const HmmModel& m, const HmmConfig& config,
@@ -53,13 +42,28 @@ std::vector<math::Gaussian> effective_states(const HmmModel& m, const HmmConfig&
   for (std::size_t i = 0; i < states.size(); ++i) {
     if (systems[i].A.size() > 0)
       states[i] = systems[i].gaussian;
-    else if (std::isfinite(max_expansion))
-      states[i] = math::bound_state_expansion(states[i], max_expansion).gaussian;
+    else if (std::isfinite(max_expansion)) {
+      if (config.state_bound == HmmConfig::StateBound::poles)
+        states[i] = math::bound_state_poles(states[i], max_expansion).gaussian;
+      else if (config.state_bound == HmmConfig::StateBound::symmetric_part ||
+               math::bound_state_poles(states[i], max_expansion).bounded)
+        states[i] = math::bound_state_expansion(states[i], max_expansion).gaussian;
+    }
   }
   return states;
 }
 
 }  // namespace
+
+std::vector<char> terminal_states(const HmmModel& m, const HmmConfig& config) {
+  std::vector<char> t(static_cast<std::size_t>(m.num_states()), 0);
+  if (config.convergence == Convergence::none || config.convergence == Convergence::lyapunov)
+    return t;
+  for (int i = 0; i < m.num_states(); ++i)
+    t[static_cast<std::size_t>(i)] =
+        config.convergence == Convergence::all_states || m.end_occupancy(i) * m.num_demos >= 0.5;
+  return t;
+}
 
 Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
     : D_(m.dim),

@@ -28,6 +28,10 @@
 
 namespace mimic::hmm {
 
+/// The terminal states: those holding at least half a demonstration's end (with convergence
+/// "terminal"), every state ("all_states"), or none ("none", "lyapunov").
+std::vector<char> terminal_states(const HmmModel& model, const HmmConfig& config);
+
 class Retrieval {
  public:
   Retrieval(const HmmModel& model, const HmmConfig& config);

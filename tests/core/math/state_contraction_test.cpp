@@ -123,3 +123,67 @@ TEST(StateContraction, BadInputIsAClearError) {
   g.covariance(0, 0) = NAN;
   EXPECT_THROW(bound_state_expansion(g, 0.0), mimic::Error);
 }
+
+// bound_state_poles: the poles right of the bound are moved onto it, the others and the
+// invariant subspaces kept, the position marginal and Σ^ẋ|x kept.
+TEST(StatePoles, PolesRightOfTheBoundAreMovedOntoItAndTheOthersKept) {
+  // A complex pair 1 ± 2i and a real pole -3, in a basis that is not orthogonal.
+  Eigen::MatrixXd J(3, 3);
+  J << 1.0, -2.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0, -3.0;
+  Eigen::MatrixXd P(3, 3);
+  P << 1.0, 0.4, 0.0, 0.2, 1.0, 0.3, -0.1, 0.5, 1.0;
+  const Eigen::MatrixXd A = P * J * P.inverse();
+  Eigen::VectorXd mean(6);
+  mean << 0.1, 0.2, 0.3, 1.0, -1.0, 0.5;
+  Eigen::MatrixXd Sxx(3, 3);
+  Sxx << 0.05, 0.01, 0.0, 0.01, 0.03, 0.005, 0.0, 0.005, 0.02;
+  const Gaussian g = state_with_regression(A, mean, Sxx, 0.2);
+
+  const StateContraction c = bound_state_poles(g, -0.5);
+  EXPECT_TRUE(c.bounded);
+  EXPECT_NEAR(c.largest_expansion, 1.0, 1e-9);
+  const Eigen::MatrixXd B = regression(c.gaussian);
+  const Eigen::VectorXcd poles = B.eigenvalues();
+  int pair = 0, real = 0;
+  for (const auto& p : poles) {
+    if (std::abs(p.imag()) > 1e-6) {
+      ++pair;
+      EXPECT_NEAR(p.real(), -0.5, 1e-9);
+      EXPECT_NEAR(std::abs(p.imag()), 2.0, 1e-9);
+    } else {
+      ++real;
+      EXPECT_NEAR(p.real(), -3.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(pair, 2);
+  EXPECT_EQ(real, 1);
+  // The pair's invariant plane is kept: B maps span(P e1, P e2) into itself.
+  const Eigen::MatrixXd plane = P.leftCols(2);
+  const Eigen::MatrixXd image = B * plane;
+  const Eigen::MatrixXd in_plane = plane * plane.colPivHouseholderQr().solve(image);
+  EXPECT_LT((image - in_plane).norm(), 1e-9);
+  // Position marginal, μ^ẋ and Σ^ẋ|x as they were.
+  EXPECT_TRUE(c.gaussian.mean.isApprox(g.mean, 1e-12));
+  EXPECT_TRUE(c.gaussian.covariance.topLeftCorner(3, 3).isApprox(Sxx, 1e-12));
+  const auto conditional = [](const Gaussian& s) {
+    const Eigen::MatrixXd Svx = s.covariance.bottomLeftCorner(3, 3);
+    return Eigen::MatrixXd(s.covariance.bottomRightCorner(3, 3) -
+                           Svx * s.covariance.topLeftCorner(3, 3).llt().solve(Svx.transpose()));
+  };
+  EXPECT_TRUE(conditional(c.gaussian).isApprox(conditional(g), 1e-9));
+
+  // A system already left of the bound is returned as it was; the symmetric-part bound would
+  // have changed it (its symmetric part expands: a far-from-normal stable A).
+  Eigen::MatrixXd stable(2, 2);
+  stable << -1.0, 40.0, 0.0, -2.0;
+  Eigen::VectorXd mean2(4);
+  mean2 << 0.0, 0.0, 0.0, 0.0;
+  const Gaussian h =
+      state_with_regression(stable, mean2, 0.01 * Eigen::MatrixXd::Identity(2, 2), 0.1);
+  const StateContraction kept = bound_state_poles(h, 0.0);
+  EXPECT_FALSE(kept.bounded);
+  EXPECT_NEAR(kept.largest_expansion, -1.0, 1e-9);
+  EXPECT_EQ(kept.gaussian.covariance, h.covariance);
+  EXPECT_TRUE(bound_state_expansion(h, 0.0).bounded);
+  EXPECT_THROW(bound_state_poles(h, NAN), mimic::Error);
+}

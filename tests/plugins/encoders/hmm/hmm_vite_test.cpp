@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "demo_path.hpp"
@@ -161,4 +163,32 @@ TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn2D) {
 
 TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn7D) {
   expect_back_on_the_path(7);
+}
+
+// A development aid, not a check: median and worst M1 / M2 over the spread, seeds 1-8, for the
+// hmm configuration in MIMIC_EVAL_ENCODER_CONFIG (a TOML body) in D = 2, 3, 7 and 14 (or the
+// dimensions listed in MIMIC_EVAL_DIMS), and the end distance after three durations (run with
+// --gtest_also_run_disabled_tests).
+TEST(HmmVite, DISABLED_PrintScores) {
+  const char* config = std::getenv("MIMIC_EVAL_ENCODER_CONFIG");
+  const char* dims_list = std::getenv("MIMIC_EVAL_DIMS");
+  std::vector<int> dims;
+  for (const char* p = dims_list ? dims_list : "2,3,7,14"; *p;) {
+    char* end = nullptr;
+    dims.push_back(static_cast<int>(std::strtol(p, &end, 10)));
+    p = *end ? end + 1 : end;
+  }
+  for (const int d : dims) {
+    mimic::test::ViteCase c;
+    c.encoder = "hmm";
+    c.encoder_config = std::string("num_states = 4\n") + (config ? config : "");
+    c.dims = d;
+    const auto s = mimic::test::evaluate_on_vite(c, 1, 8);
+    c.duration_factor = 3.0;
+    const auto rest = mimic::test::evaluate_on_vite(c, 1, 8);
+    std::printf("D = %2d: M1 median %.3f worst %.2f; M2 median %.3f worst %.2f; end at 3x: %.2g\n",
+                d, mimic::test::ViteScores::median(s.m1), mimic::test::ViteScores::max(s.m1),
+                mimic::test::ViteScores::median(s.m2), mimic::test::ViteScores::max(s.m2),
+                mimic::test::ViteScores::max(rest.end_distance));
+  }
 }
