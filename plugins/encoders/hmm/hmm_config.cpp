@@ -153,11 +153,15 @@ const ParamTable<HmmConfig>& table() {
               {"poles", HmmConfig::StateBound::poles},
               {"unstable", HmmConfig::StateBound::unstable}})
         .doc(
-            "What max_state_expansion bounds. symmetric_part: the eigenvalues of (A_i + "
-            "A_iᵀ) / 2, so ||x - μ^x|| never grows faster than max_state_expansion / T (a "
-            "contraction about the centre, SEDS's condition per state); poles: the real parts "
-            "of A_i's eigenvalues only (through its real Schur form), so each state's own "
-            "system is stable and its other poles and directions are kept as fitted");
+            "What max_state_expansion bounds. unstable: the symmetric part (below), but only "
+            "for a state whose A_i has a pole right of the bound; a stable state keeps its A_i "
+            "even where it is far from normal (there the symmetric-part bound turns a pair of "
+            "real poles into a fast rotation: -16 and -11 /s into -40 ± 54i on noise-free VITE "
+            "data); symmetric_part: the eigenvalues of (A_i + A_iᵀ) / 2 of every state, so "
+            "||x - μ^x|| never grows faster than max_state_expansion / T (a contraction about "
+            "the centre, SEDS's condition per state); poles: the real parts of A_i's "
+            "eigenvalues only (through its real Schur form), so each state's own system is "
+            "stable and its other poles and directions are kept as fitted");
     t.number("forward_likelihood_scale", &HmmConfig::forward_likelihood_scale, 1.0)
         .min(0)
         .max(1)
