@@ -166,11 +166,13 @@ TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn7D) {
 }
 
 // A development aid, not a check: median and worst M1 / M2 over the spread, seeds 1-8, for the
-// hmm configuration in MIMIC_EVAL_ENCODER_CONFIG (a TOML body) in D = 2, 3, 7 and 14 (or the
+// hmm configuration in MIMIC_EVAL_ENCODER_CONFIG (a TOML body, and the adaptive_pd one in
+// MIMIC_EVAL_CONTROLLER_CONFIG) in D = 2, 3, 7 and 14 (or the
 // dimensions listed in MIMIC_EVAL_DIMS), and the end distance after three durations (run with
 // --gtest_also_run_disabled_tests).
 TEST(HmmVite, DISABLED_PrintScores) {
   const char* config = std::getenv("MIMIC_EVAL_ENCODER_CONFIG");
+  const char* controller_config = std::getenv("MIMIC_EVAL_CONTROLLER_CONFIG");
   const char* dims_list = std::getenv("MIMIC_EVAL_DIMS");
   std::vector<int> dims;
   for (const char* p = dims_list ? dims_list : "2,3,7,14"; *p;) {
@@ -182,6 +184,7 @@ TEST(HmmVite, DISABLED_PrintScores) {
     mimic::test::ViteCase c;
     c.encoder = "hmm";
     c.encoder_config = std::string("num_states = 4\n") + (config ? config : "");
+    c.controller_config = controller_config ? controller_config : "";
     c.dims = d;
     const auto s = mimic::test::evaluate_on_vite(c, 1, 8);
     c.duration_factor = 3.0;
