@@ -230,6 +230,15 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   nlohmann::json attempts = nlohmann::json::array();
   double s1 = 0, s2 = 0, s3 = 0, s5 = 0;
   int completed = 0;
+  // A rollout that never leaves its start while the demonstrations move: the controller's
+  // command was zero throughout (gain = "fixed" with kp = 0 follows ẋ̂ alone, and dmp's ẋ̂ is 0).
+  const Eigen::MatrixXd all_demo_positions = demos.all_positions();
+  const double demo_extent =
+      all_demo_positions.cols() > 0
+          ? (all_demo_positions.rowwise().maxCoeff() - all_demo_positions.rowwise().minCoeff())
+                .maxCoeff()
+          : 0.0;
+  int never_moved = 0;
   for (const Attempt& a : result.attempts) {
     nlohmann::json j;
     j["start"] = vector_json(a.start.position);
@@ -245,6 +254,10 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
       continue;
     }
     ++completed;
+    if (a.position.cols() > 1 && demo_extent > 0 &&
+        (a.position.colwise() - a.position.col(0)).colwise().norm().maxCoeff() <=
+            1e-9 * demo_extent)
+      ++never_moved;
     const double m1 = metric_m1(a.position, demo_positions);
     const double m2 = metric_m2(a.position, demo_positions);
     // M3 needs 4 samples for a third difference; shorter runs report it as null.
@@ -278,6 +291,14 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   }
   m["attempts"] = attempts;
   m["stopped_attempts"] = result.stopped_attempts;
+  m["never_moved"] = never_moved;
+  if (never_moved > 0)
+    spdlog::warn(
+        "{} of {} completed rollout(s) never left their start, while the demonstrations move: the "
+        "controller's command was zero throughout ({} with {}). With gain = \"fixed\" and kp = 0 "
+        "the controller follows the encoder's target velocity alone, and an encoder such as dmp "
+        "gives none (set controller.kp, e.g. kv² / 4 for dmp's critically damped Eq. (5))",
+        never_moved, completed, encoder.id(), controller.id());
   // Over the attempts that ran every step (none: null).
   const double n = completed > 0 ? static_cast<double>(completed) : std::nan("");
   m["mean"] = {{"M1", number_or_null(s1 / n)},

@@ -106,3 +106,23 @@ TEST(MimicRun, PlotsSurviveANaNGainAndShowPairsOfDimensionsAboveTwo) {
   fs::remove_all(out);
   fs::remove_all(seven);
 }
+
+// A rollout that never leaves its start is named: dmp's target velocity is 0 (Eq. 5 is all in
+// κP (x̂ - x)), so adaptive_pd with gain = "fixed" and its default kp = 0 holds the robot still.
+TEST(MimicRun, ARolloutThatNeverLeavesItsStartIsReported) {
+  const fs::path still = scratch("never_moved"), moving = scratch("moved");
+  Result r = host(
+      "run --set encoder.plugin=dmp --set controller.gain=fixed --set controller.kv=25 --out " +
+      still.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("never left their start"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("set controller.kp"), std::string::npos) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(still / "metrics.json"))["never_moved"], 4);
+  r = host(
+      "run --set encoder.plugin=dmp --set controller.gain=fixed --set controller.kv=25 "
+      "--set controller.kp=156.25 --out " +
+      moving.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("never left their start"), std::string::npos) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(moving / "metrics.json"))["never_moved"], 0);
+}

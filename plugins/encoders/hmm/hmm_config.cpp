@@ -143,11 +143,13 @@ const ParamTable<HmmConfig>& table() {
         .doc(
             "Each state's linear system A_i = Σ^ẋx (Σ^x)⁻¹ of Eq. (2). fitted: as EM gives it, "
             "with the regularization ridges; held_out: refitted on the state's γ-weighted "
-            "samples with the largest ridge (of 1 to 10⁻¹⁰ times the state's mean position "
-            "variance) whose error on demonstrations left out of the fit is within 1 % of the "
-            "least, so that identical or noise-free demonstrations keep their own poles and "
-            "demonstrations that differ are not fitted to their quirks (needs 2 or more "
-            "demonstrations in the state; the position marginal is kept)");
+            "samples with the largest ridge (1, 10⁻¹, ..., 10⁻¹⁰ times the ridge EM applied to "
+            "Σ^x) whose error on the demonstration left out of the fit, each in turn, is within "
+            "10 % of the least, and whose poles are stable about the centre and slower than "
+            "half the sampling rate: identical or noise-free demonstrations keep their own "
+            "poles, and demonstrations that differ keep EM's ridge (needs 2 or more "
+            "demonstrations in the state; the position marginal is kept; terminal states keep "
+            "EM's Gaussian)");
     t.choice("state_bound", &HmmConfig::state_bound, "unstable",
              {{"symmetric_part", HmmConfig::StateBound::symmetric_part},
               {"poles", HmmConfig::StateBound::poles},
