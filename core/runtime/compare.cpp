@@ -38,24 +38,17 @@ struct Run {
   int dim = 0;
   /// Per attempt, its kept rows: t x1 x2 (x2 = 0 for D = 1).
   std::vector<std::vector<std::array<double, 3>>> paths;
+  std::vector<long> rows;  ///< per attempt, its rows in reproductions.csv
 };
 
 std::string shown(const nlohmann::json& v) {
-  if (!v.is_number()) return "-";
-  char s[32];
-  std::snprintf(s, sizeof s, "%.4g", v.get<double>());
-  return s;
+  return v.is_number() ? short_number(v.get<double>()) : "-";
 }
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> f(1);
-  for (const char c : line) {
-    if (c == ',')
-      f.emplace_back();
-    else if (c != '\r')
-      f.back() += c;
-  }
-  return f;
+std::vector<std::string> split_csv(const std::string& line, const std::string& where) {
+  std::string text = line;
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  return csv_split(text, where);
 }
 
 /// reproductions.csv's rows per attempt (attempt,step,t,x1..xD,...), thinned to at most
@@ -66,7 +59,7 @@ void read_paths(Run& run) {
   std::string line;
   if (!in || !std::getline(in, line))
     throw Error(file.string() + ": cannot read it (a run folder of mimic run?)", ErrorKind::io);
-  const auto header = split_csv(line);
+  const auto header = split_csv(line, file.string());
   if (header.size() < 4 || header[0] != "attempt" || header[2] != "t" || header[3] != "x1")
     throw Error(file.string() + ": expected the header attempt,step,t,x1,...", ErrorKind::io);
   run.dim = static_cast<int>(std::count_if(header.begin(), header.end(), [](const std::string& h) {
@@ -76,7 +69,7 @@ void read_paths(Run& run) {
   long row = 1;
   while (std::getline(in, line)) {
     ++row;
-    const auto f = split_csv(line);
+    const auto f = split_csv(line, file.string() + ":" + std::to_string(row + 1));
     if (f.size() < header.size())
       throw Error(file.string() + ":" + std::to_string(row) + ": expected " +
                       std::to_string(header.size()) + " fields",
@@ -93,11 +86,62 @@ void read_paths(Run& run) {
   }
   for (auto& path : all) {
     const long n = static_cast<long>(path.size());
+    run.rows.push_back(n);
     const long every = std::max<long>(1, (n + kMaxComparedRows - 1) / kMaxComparedRows);
     std::vector<std::array<double, 3>> kept;
     for (long k = 0; k < n; k += every) kept.push_back(path[static_cast<std::size_t>(k)]);
     if (n > 0 && (n - 1) % every != 0) kept.push_back(path.back());  // the end, where it rests
     run.paths.push_back(std::move(kept));
+  }
+}
+
+/// The fields of metrics.json that compare reads, with the types mimic run writes them in.
+void check_metrics(const nlohmann::json& m, const fs::path& file) {
+  const auto wrong = [&](const std::string& key, const char* expected) {
+    return Error(
+        file.string() + ": " + key + " is not " + expected + " (a run folder of mimic run?)",
+        ErrorKind::io);
+  };
+  for (const char* key : {"encoder", "controller"})
+    if (m.contains(key) && !m[key].is_string()) throw wrong(key, "a string");
+  for (const char* key : {"mean", "train", "test"})
+    if (m.contains(key) && !m[key].is_object()) throw wrong(key, "an object");
+  if (m.contains("test") && m["test"].contains("completed") &&
+      !m["test"]["completed"].is_number_integer())
+    throw wrong("test.completed", "an integer");
+  if (!m.contains("attempts") || !m["attempts"].is_array()) throw wrong("attempts", "an array");
+  if (!m.contains("record_stride") || !m["record_stride"].is_number_integer() ||
+      m["record_stride"].get<int64_t>() < 1)
+    throw wrong("record_stride", "an integer >= 1");
+  for (std::size_t a = 0; a < m["attempts"].size(); ++a) {
+    const auto& at = m["attempts"][a];
+    if (!at.is_object() || !at.contains("steps") || !at["steps"].is_number_integer() ||
+        at["steps"].get<int64_t>() < 0)
+      throw wrong("attempts[" + std::to_string(a) + "].steps", "an integer >= 0");
+  }
+}
+
+/// Every attempt of metrics.json has its rows in reproductions.csv, (steps - 1) / stride + 1
+/// of them: a file cut at a line boundary, or one from another run, is refused.
+void check_rows(Run& run) {
+  const auto& attempts = run.metrics["attempts"];
+  const int64_t stride = run.metrics["record_stride"].get<int64_t>();
+  const fs::path file = run.dir / "reproductions.csv";
+  if (run.rows.size() > attempts.size())
+    throw Error(file.string() + ": " + std::to_string(run.rows.size()) + " attempts, " +
+                    (run.dir / "metrics.json").string() + " lists " +
+                    std::to_string(attempts.size()) + " (files of two runs?)",
+                ErrorKind::io);
+  for (std::size_t a = 0; a < attempts.size(); ++a) {
+    const int64_t steps = attempts[a]["steps"].get<int64_t>();
+    const int64_t expected = steps > 0 ? (steps - 1) / stride + 1 : 0;
+    const long have = a < run.rows.size() ? run.rows[a] : 0;
+    if (have != expected)
+      throw Error(file.string() + ": attempt " + std::to_string(a + 1) + " has " +
+                      std::to_string(have) + " rows where its " + std::to_string(steps) +
+                      " steps in metrics.json make " + std::to_string(expected) +
+                      " (a cut or mixed run folder?)",
+                  ErrorKind::io);
   }
 }
 
@@ -115,10 +159,12 @@ Run read_run(const fs::path& dir) {
   if (!run.metrics.is_object())
     throw Error((dir / "metrics.json").string() + ": not JSON (a run folder of mimic run?)",
                 ErrorKind::io);
+  check_metrics(run.metrics, dir / "metrics.json");
   run.encoder = run.metrics.value("encoder", "?");
   run.controller = run.metrics.value("controller", "?");
   run.demos_text = read_input_file(dir / "demos.csv", kMaxModelBytes, "demonstrations file");
   read_paths(run);
+  check_rows(run);
   return run;
 }
 
@@ -216,7 +262,7 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
       std::getline(demos, line);
       bool any = false;
       while (std::getline(demos, line)) {
-        const auto f = split_csv(line);
+        const auto f = split_csv(line, (r.dir / "demos.csv").string());
         if (f.size() < 3) continue;
         if (any && f[0] != last) os << "\n";
         last = f[0];

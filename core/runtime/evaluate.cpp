@@ -30,33 +30,6 @@ std::string cell_name(int index) {
   return name;
 }
 
-/// One line of CSV as written by csv_field. Throws on an unterminated quote.
-std::vector<std::string> csv_split(const std::string& line, const std::string& where) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  if (quoted) throw Error(where + ": a quoted field does not end", ErrorKind::io);
-  return out;
-}
-
 std::string number(double v) {
   if (!std::isfinite(v)) return "";
   char s[32];

@@ -45,11 +45,7 @@ std::map<std::string, double> ranks_of(const std::map<std::string, double>& medi
   return ranks;
 }
 
-std::string shown(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.4g", v);
-  return s;
-}
+std::string shown(double v) { return short_number(v); }
 
 }  // namespace
 

@@ -1,9 +1,13 @@
 // Text for the tables the host writes (results.csv, summary.csv, ranking.*, comparison.*): a CSV
-// field and a Markdown table cell.
+// field and its reader, a Markdown table cell, a short number.
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
+#include <vector>
+
+#include "core/common/error.hpp"
 
 namespace mimic {
 
@@ -24,6 +28,41 @@ inline std::string markdown_cell(const std::string& s) {
   for (const char c : s)
     out += c == '|' ? std::string("\\|") : c == '\n' || c == '\r' ? " " : std::string(1, c);
   return out;
+}
+
+/// One line of CSV as csv_field writes it: fields split at commas outside quotes, doubled
+/// quotes read as one. Throws mimic::Error (io) naming `where` on an unterminated quote.
+inline std::vector<std::string> csv_split(const std::string& line, const std::string& where) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        out.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  if (quoted) throw Error(where + ": a quoted field does not end", ErrorKind::io);
+  return out;
+}
+
+/// A number for a table cell, to 4 significant digits.
+inline std::string short_number(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.4g", v);
+  return s;
 }
 
 }  // namespace mimic

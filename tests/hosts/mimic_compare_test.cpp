@@ -66,3 +66,48 @@ TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
       << r.output;
   fs::remove_all(dir);
 }
+
+// A run folder whose files do not hold together is refused, naming the file and what is wrong:
+// a reproductions.csv cut at a line boundary (fewer rows than its attempts' steps make), one
+// with the rows of another run's extra attempt, and a metrics.json whose fields have other
+// types than mimic run writes.
+TEST(MimicCompare, ACutOrMixedRunFolderIsRefusedNamingTheFile) {
+  const fs::path dir = scratch("compare_cut");
+  const fs::path run = dir / "run", out = dir / "out";
+  ASSERT_EQ(host("run -q --set output.plots=false --out " + run.string()).code, 0);
+  const std::string rows = slurp(run / "reproductions.csv"), metrics = slurp(run / "metrics.json");
+  const auto write = [](const fs::path& f, const std::string& text) {
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << text;
+  };
+  const auto refused = [&](const std::string& expected) {
+    const Result r = host("compare " + run.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  };
+  // Cut after the last complete line of the first half.
+  write(run / "reproductions.csv", rows.substr(0, rows.rfind('\n', rows.size() / 2) + 1));
+  refused((run / "reproductions.csv").string() + ": attempt ");
+  refused("rows where its 201 steps in metrics.json make 201");
+  // One attempt more than metrics.json lists.
+  std::string extra = rows;
+  extra += "5" + rows.substr(rows.rfind('\n', rows.size() - 2) + 2);
+  write(run / "reproductions.csv", extra);
+  refused("5 attempts, " + (run / "metrics.json").string() + " lists 4");
+  write(run / "reproductions.csv", rows);
+  // Fields of the wrong type.
+  auto m = nlohmann::json::parse(metrics);
+  m["mean"] = 3;
+  write(run / "metrics.json", m.dump());
+  refused((run / "metrics.json").string() + ": mean is not an object");
+  m = nlohmann::json::parse(metrics);
+  m["attempts"][2]["steps"] = "many";
+  write(run / "metrics.json", m.dump());
+  refused("attempts[2].steps is not an integer >= 0");
+  m = nlohmann::json::parse(metrics);
+  m["encoder"] = 7;
+  write(run / "metrics.json", m.dump());
+  refused("encoder is not a string");
+  write(run / "metrics.json", metrics);
+  EXPECT_EQ(host("compare " + run.string() + " --out " + out.string()).code, 0);
+  fs::remove_all(dir);
+}
