@@ -73,11 +73,18 @@ std::vector<std::vector<std::string>> read_rows(const Experiment& e, const fs::p
   std::string line;
   if (!in || !std::getline(in, line))
     throw Error(file.string() + ": cannot be read (a row file of this experiment)", ErrorKind::io);
-  if (csv_split(line, file.string()) != columns)
-    throw Error(file.string() +
-                    ": its columns are not this experiment's (another experiment's rows in the "
-                    "same folder?)",
+  if (csv_split(line, file.string()) != columns) {
+    std::string expected;
+    for (const auto& c : columns) {
+      if (!expected.empty()) expected += ',';
+      expected += c;
+    }
+    throw Error(file.string() + ": its header is not this experiment's columns (expected '" +
+                    expected +
+                    "'; a damaged file, or another experiment's rows in the same "
+                    "folder?)",
                 ErrorKind::io);
+  }
   std::vector<std::vector<std::string>> rows;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -122,7 +129,7 @@ std::vector<std::string> failed_row(const Cell& cell, const std::string& error, 
 }
 
 /// A metric field of a row file (cell `cell`): a number, or mimic::Error (io).
-double metric_value(const std::string& field, const std::string& cell) {
+double metric_value(const std::string& field, const std::string& where) {
   std::size_t used = 0;
   double v = NAN;
   try {
@@ -131,7 +138,7 @@ double metric_value(const std::string& field, const std::string& cell) {
     used = 0;
   }
   if (used != field.size() || !std::isfinite(v))
-    throw Error("rows of cell " + cell + ": '" + field + "' is not a metric value", ErrorKind::io);
+    throw Error(where + ": '" + field + "' is not a metric value", ErrorKind::io);
   return v;
 }
 
@@ -269,6 +276,9 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
                   ErrorKind::io);
     bool failed = false;
     for (auto& r : cell_rows) {
+      for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m)  // named with their file
+        if (!r[metrics_at + m].empty())
+          metric_value(r[metrics_at + m], file.string() + ": " + kAttemptMetrics[m]);
       failed = failed || r[status_at] == "failed";
       rows.push_back(std::move(r));
     }
@@ -299,7 +309,7 @@ MergeReport merge_rows(const Experiment& e, const fs::path& out) {
     AttemptScores scores{r[1], r[split_at], r[2], values, {}};
     for (std::size_t m = 0; m < std::size(kAttemptMetrics); ++m)
       if (!r[metrics_at + m].empty()) {
-        const double v = metric_value(r[metrics_at + m], r[0]);
+        const double v = metric_value(r[metrics_at + m], std::string("rows of cell ") + r[0]);
         g->metrics[kAttemptMetrics[m]].push_back(v);
         scores.metrics[kAttemptMetrics[m]] = v;
       }

@@ -214,6 +214,28 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   for (std::size_t i = 0; i < rows.size(); ++i)
     EXPECT_EQ(without_times(merged[i]), without_times(rows[i])) << "row " << i;
 
+  // A damaged row file is named with what is wrong in it: its header, or a metric that is not a
+  // number; restored, the merge passes again.
+  {
+    const fs::path row_file = cells_out / "rows" / "0000.csv";
+    const std::string good = slurp(row_file);
+    const auto merge_fails_with = [&](const std::string& text, const std::string& expected) {
+      std::ofstream(row_file, std::ios::binary | std::ios::trunc) << text;
+      const Result r = host("evaluate " + file.string() + " --merge --out " + cells_out.string());
+      EXPECT_EQ(r.code, 1) << r.output;
+      EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    };
+    merge_fails_with("x" + good, row_file.string() + ": its header is not this experiment's");
+    const std::size_t second_line = good.find('\n') + 1;
+    const auto first_rows = read_results(row_file);
+    std::string with_nan = good;
+    const std::string m1 = first_rows.front().at("M1");
+    with_nan.replace(with_nan.find("," + m1 + ",", second_line), m1.size() + 2, ",nan,");
+    merge_fails_with(with_nan, row_file.string() + ": M1: 'nan' is not a metric value");
+    std::ofstream(row_file, std::ios::binary | std::ios::trunc) << good;
+    EXPECT_EQ(host("evaluate " + file.string() + " --merge --out " + cells_out.string()).code, 0);
+  }
+
   // The experiment edited (seed 5 -> 7): cells 1 and 3 now hold another cell's rows. A merge
   // refuses them by name; a run redoes exactly those two.
   std::string edited = kTiny;
