@@ -51,14 +51,12 @@ Fit fit(const Moments& m, Eigen::Index D, const Eigen::VectorXd& ridge) {
   return f;
 }
 
-// Σγ ||ẋ - A x - b||² over the samples whose sums are m.
-double squared_error(const Moments& m, Eigen::Index D, const Fit& f) {
-  const Eigen::MatrixXd Sxx = m.S.topLeftCorner(D, D), Svx = m.S.bottomLeftCorner(D, D);
-  const Eigen::MatrixXd Svv = m.S.bottomRightCorner(D, D);
-  const Eigen::VectorXd sx = m.s.head(D), sv = m.s.tail(D);
-  return Svv.trace() - 2.0 * (f.A.array() * Svx.array()).sum() +
-         (f.A * Sxx * f.A.transpose()).trace() - 2.0 * f.b.dot(sv) + 2.0 * f.b.dot(f.A * sx) +
-         m.W * f.b.squaredNorm();
+// Σγ ||ẋ - A x - b||² over one demonstration's samples (centred as the fit's), summed from the
+// residuals themselves: no cancellation where the fit is near exact.
+double squared_error(const Eigen::MatrixXd& centred, const Eigen::VectorXd& gamma, Eigen::Index D,
+                     const Fit& f) {
+  const Eigen::MatrixXd r = (centred.bottomRows(D) - f.A * centred.topRows(D)).colwise() - f.b;
+  return r.colwise().squaredNorm().dot(gamma);
 }
 
 }  // namespace
@@ -71,11 +69,12 @@ std::vector<HeldOutRegression> held_out_regressions(const std::vector<Gaussian>&
   if (sequences.size() != gammas.size())
     throw Error(who + "one γ per sequence expected", ErrorKind::argument);
   if (options.ridges.empty() || !(options.tolerance >= 0) || !(options.min_mass > 0) ||
-      !(options.max_rate > 0) || std::isnan(options.max_real_part))
-    throw Error(
-        who +
-            "expected ridges, a tolerance >= 0, a min_mass > 0, a max_rate > 0 and a max_real_part",
-        ErrorKind::argument);
+      !(options.max_rate > 0) || std::isnan(options.max_real_part) ||
+      !(options.max_velocity_spread > 0))
+    throw Error(who +
+                    "expected ridges, a tolerance >= 0, a min_mass > 0, a max_rate > 0, a "
+                    "max_real_part and a max_velocity_spread > 0",
+                ErrorKind::argument);
   for (const double r : options.ridges)
     if (!(r >= 0) || !std::isfinite(r))
       throw Error(who + "every ridge must be finite and >= 0", ErrorKind::argument);
@@ -103,11 +102,15 @@ std::vector<HeldOutRegression> held_out_regressions(const std::vector<Gaussian>&
     if (!(mass > 0)) continue;
     centre /= mass;
     std::vector<Moments> per_demo;
+    std::vector<Eigen::MatrixXd> centred;
+    std::vector<Eigen::VectorXd> weights;
     Moments all{0.0, Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n)};
     for (std::size_t m = 0; m < sequences.size(); ++m) {
       const Eigen::VectorXd gamma = gammas[m].row(i).transpose();
       if (!(gamma.sum() >= options.min_mass)) continue;
-      per_demo.push_back(moments(sequences[m].colwise() - centre, gamma));
+      centred.push_back(sequences[m].colwise() - centre);
+      weights.push_back(gamma);
+      per_demo.push_back(moments(centred.back(), gamma));
       all.W += per_demo.back().W;
       all.s += per_demo.back().s;
       all.S += per_demo.back().S;
@@ -126,14 +129,24 @@ std::vector<HeldOutRegression> held_out_regressions(const std::vector<Gaussian>&
     // Held-out error of each ridge, summed over the demonstrations left out.
     std::vector<double> error(options.ridges.size(), 0.0);
     for (std::size_t r = 0; r < options.ridges.size(); ++r)
-      for (const Moments& held : per_demo) {
+      for (std::size_t h = 0; h < per_demo.size(); ++h) {
+        const Moments& held = per_demo[h];
         const Moments rest{all.W - held.W, all.s - held.s, all.S - held.S};
-        error[r] += squared_error(held, D, fit(rest, D, options.ridges[r] * base));
+        error[r] +=
+            squared_error(centred[h], weights[h], D, fit(rest, D, options.ridges[r] * base));
       }
     double least = std::numeric_limits<double>::infinity();
     for (const double e : error)
       if (std::isfinite(e) && e < least) least = e;
     if (!std::isfinite(least)) continue;
+    // Errors at the level of rounding (a near-exact fit) are all equally good.
+    const double velocity_sum_of_squares = all.S.bottomRightCorner(D, D).trace();
+    const double within = (1.0 + options.tolerance) * least + 1e-12 * velocity_sum_of_squares;
+    // The velocity spread the refit would give the state over EM's position marginal, against
+    // the state's own: tr(A Σ^x Aᵀ) <= max_velocity_spread² tr(C_ẋ).
+    const Eigen::MatrixXd& state_xx = g.covariance.topLeftCorner(D, D);
+    const double velocity_variance =
+        (all.S.bottomRightCorner(D, D) / all.W - mean.tail(D) * mean.tail(D).transpose()).trace();
     // From the largest ridge down, the first within tolerance whose poles the samples resolve.
     std::vector<std::size_t> order(options.ridges.size());
     for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
@@ -142,12 +155,14 @@ std::vector<HeldOutRegression> held_out_regressions(const std::vector<Gaussian>&
     double chosen = -1.0;
     Fit f;
     for (const std::size_t r : order) {
-      if (!(std::isfinite(error[r]) && error[r] <= (1.0 + options.tolerance) * least)) continue;
+      if (!(std::isfinite(error[r]) && error[r] <= within)) continue;
       Fit candidate = fit(all, D, options.ridges[r] * base);
       if (!candidate.A.allFinite()) continue;
       const Eigen::VectorXcd poles = candidate.A.eigenvalues();
       if (!(poles.cwiseAbs().maxCoeff() <= options.max_rate) ||
-          !(poles.real().maxCoeff() <= options.max_real_part))
+          !(poles.real().maxCoeff() <= options.max_real_part) ||
+          !((candidate.A * state_xx * candidate.A.transpose()).trace() <=
+            options.max_velocity_spread * options.max_velocity_spread * velocity_variance))
         continue;
       chosen = options.ridges[r];
       f = std::move(candidate);
@@ -155,7 +170,11 @@ std::vector<HeldOutRegression> held_out_regressions(const std::vector<Gaussian>&
     }
     if (chosen < 0) continue;
     auto& o = out[static_cast<std::size_t>(i)];
-    o.state = with_regression(states[static_cast<std::size_t>(i)], f.A);
+    try {
+      o.state = with_regression(g, f.A);
+    } catch (const Error&) {
+      continue;  // a Gaussian that cannot carry A: the state as EM fitted it
+    }
     o.ridge = chosen;
     o.refitted = true;
   }

@@ -14,15 +14,18 @@
 //    whose A_i is fitted to them can carry a reproduction away (7-D VITE data: 38 times the
 //    spread with a ridge of 10⁻⁶).
 // What tells the two apart is whether A_i predicts a demonstration it was not fitted on. So for
-// each state and each ridge ρ of a grid (relative to the state's mean position variance,
-// tr(C_xx) / D), A_i(ρ) = C_ẋx (C_xx + ρ tr(C_xx)/D I)⁻¹ is fitted on the γ-weighted samples of
-// all demonstrations but one and scored by its γ-weighted squared error on the one left out,
-// summed over the demonstrations; the largest ρ whose error is within (1 + tolerance) of the
-// least is kept, and A_i is refitted with it on all of them (a refit whose poles are faster
-// than max_rate, or with a pole right of max_real_part, is passed over for the next larger ρ). On
-// identical (noise-free) demonstrations every held-out error equals the in-sample one, so the
-// smallest ridge wins and the poles are the data's own; on demonstrations that differ the held-out
-// error grows where A_i fits quirks.
+// each state and each ridge ρ of a grid, relative to the ridge R EM applied to the state's Σ^x
+// (its variances over those of its γ-weighted samples, per dimension), A_i(ρ) =
+// C_ẋx (C_xx + ρ R)⁻¹ is fitted on the γ-weighted samples of all demonstrations but one and
+// scored by its γ-weighted squared error on the one left out, summed over the demonstrations.
+// From the largest ρ down, the first whose error is within (1 + tolerance) of the least (or at
+// the level of rounding) is kept, and A_i is refitted with it on all of them; a refit whose
+// poles are faster than max_rate or right of max_real_part, or whose velocity spread over EM's
+// position marginal, tr(A_i Σ^x A_iᵀ), exceeds max_velocity_spread² times the state's own, is
+// passed over for the next smaller ρ. On identical (noise-free) demonstrations every held-out
+// error equals the in-sample one, so a small ridge is kept and the poles are the data's own;
+// on demonstrations that differ the held-out error grows where A_i fits quirks. (Identical
+// copies of one noisy demonstration look noise-free to this test.)
 //
 // The state's Gaussian is rewritten as state_contraction.hpp does: Σ^ẋx ← A_i Σ^x and
 // Σ^ẋ ← A_i Σ^x A_iᵀ + Σ^ẋ|x, its position marginal (and so the forward variable and L(x)) and
@@ -39,7 +42,7 @@
 namespace mimic::math {
 
 struct HeldOutRegressionOptions {
-  /// The candidate ridges, relative to the state's mean position variance (each >= 0).
+  /// The candidate ridges, relative to the ridge EM applied to Σ^x (each >= 0).
   std::vector<double> ridges = {1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
   /// The largest ridge whose held-out error is within (1 + tolerance) of the least is kept.
   double tolerance = 0.1;
@@ -54,6 +57,11 @@ struct HeldOutRegressionOptions {
   /// gives a state a system that is stable about its centre (hmm passes max_state_expansion /
   /// T), where it would otherwise need the bound of state_contraction.hpp.
   double max_real_part = INFINITY;
+  /// Nor is one that would spread the state's velocities, over EM's position marginal, more
+  /// than this many times its samples' own (in standard deviation): where EM's ridge widened
+  /// Σ^x across a thin stretch of path, a steep A_i there would claim velocities the
+  /// demonstrations never had (Σ^ẋ ← A_i Σ^x A_iᵀ + Σ^ẋ|x).
+  double max_velocity_spread = 15.0;
 };
 
 struct HeldOutRegression {

@@ -43,10 +43,10 @@ StateContraction bound_state_expansion(const Gaussian& state, double max_expansi
 /// The weaker bound on A_i's poles instead of its symmetric part: every eigenvalue of A_i whose
 /// real part exceeds `max_real_part` (1/s) is moved left to it, through the real Schur form
 /// A_i = U T Uᵀ (each 1 x 1 block of T, or both diagonal entries of a 2 x 2 block holding a
-/// complex pair, lowered by the excess), so A_i's invariant subspaces and every other pole are
-/// kept. The state's own system ẋ = μ^ẋ + A_i (x - μ^x) is then stable about its equilibrium
-/// (for max_real_part < 0), but, unlike under bound_state_expansion, ||x - μ^x|| may grow for a
-/// while where A_i is far from normal. Same errors as bound_state_expansion.
+/// complex pair, lowered by the excess), so every other pole and the invariant subspaces that
+/// lead the Schur order are kept. The state's own system ẋ = μ^ẋ + A_i (x - μ^x) is then stable
+/// about its equilibrium (for max_real_part < 0), but, unlike under bound_state_expansion, ||x -
+/// μ^x|| may grow for a while where A_i is far from normal. Same errors as bound_state_expansion.
 StateContraction bound_state_poles(const Gaussian& state, double max_real_part);
 
 }  // namespace mimic::math

@@ -150,6 +150,15 @@ const ParamTable<HmmConfig>& table() {
             "poles, and demonstrations that differ keep EM's ridge (needs 2 or more "
             "demonstrations in the state; the position marginal is kept; terminal states keep "
             "EM's Gaussian)");
+    t.number("max_velocity_spread", &HmmConfig::max_velocity_spread, 15.0)
+        .min(1)
+        .doc(
+            "With state_regression = \"held_out\": a refit is not taken if, over EM's position "
+            "marginal, it would spread the state's velocities more than this many times its "
+            "samples' own (standard deviations): where EM's ridge widened Σ^x across a thin "
+            "stretch of path, a steep A_i claims velocities the demonstrations never had. 15: "
+            "on noise-free VITE data the refits that helped spread them 9-12 times, the two "
+            "that made the rollouts jerkier and farther off 18 and 460 times");
     t.choice("state_bound", &HmmConfig::state_bound, "unstable",
              {{"symmetric_part", HmmConfig::StateBound::symmetric_part},
               {"poles", HmmConfig::StateBound::poles},

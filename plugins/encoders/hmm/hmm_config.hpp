@@ -24,6 +24,11 @@ enum class LikelihoodMin { paper, closest };  ///< L_min of Eq. (4), see table()
 /// makes ||x - g||² decrease (lyapunov: CLF-DM with a quadratic V).
 enum class Convergence { none, terminal, all_states, lyapunov };
 
+/// An expansion rate (per demonstration duration T) below which a pole counts as not expanding:
+/// an error grows by at most e^0.01 = 1 % over a whole demonstration. Rounding leaves the poles
+/// a state's data do not define (a noise-free segment spans a plane in D > 2) at ±1e-16..1e-3,
+/// and an exact test against 0 would decide by their sign.
+inline constexpr double kNegligibleExpansion = 0.01;
 inline constexpr double kPerStateScale = -1.0;  ///< forward_likelihood_scale = "per_state"
 inline constexpr int kAutoBicMax = -1;          ///< bic_range = "auto"
 
@@ -55,6 +60,9 @@ struct HmmConfig {
   /// Each state's A_i: as EM fitted it, or refitted with a ridge chosen on held-out
   /// demonstrations (core/math/held_out_regression.hpp).
   enum class StateRegression { fitted, held_out } state_regression{};
+  /// held_out: the most a refit may spread the state's velocities
+  /// (core/math/held_out_regression.hpp).
+  double max_velocity_spread{};
   /// β: the forward variable weighs the observations as N(x)^β against the transitions;
   /// kPerStateScale = K / (mean samples per demonstration), resolved with the model.
   double forward_likelihood_scale{};

@@ -1,6 +1,8 @@
 #include "hmm_fit.hpp"
 
 #include <limits>
+#include <sstream>
+#include <string>
 
 #include "core/common/error.hpp"
 #include "core/math/bic.hpp"
@@ -126,11 +128,22 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Hos
     }
     math::HeldOutRegressionOptions o;
     o.max_rate = 0.5 * static_cast<double>(intervals) / seconds;
-    o.max_real_part = config.max_state_expansion / m.mean_duration;
+    o.max_velocity_spread = config.max_velocity_spread;
+    o.max_real_part = (config.max_state_expansion + kNegligibleExpansion) / m.mean_duration;
     const auto refitted = math::held_out_regressions(m.hmm.states, sequences, gammas, o);
     const std::vector<char> terminal = terminal_states(m, config);
+    std::ostringstream which;
     for (std::size_t i = 0; i < refitted.size(); ++i)
-      if (!terminal[i]) m.hmm.states[i] = refitted[i].state;
+      if (!terminal[i] && refitted[i].refitted) {
+        m.hmm.states[i] = refitted[i].state;
+        which << (which.tellp() > 0 ? ", " : "") << i + 1 << " (ridge " << refitted[i].ridge
+              << " of EM's)";
+      }
+    if (which.tellp() > 0)
+      host.info("state_regression = \"held_out\": state(s) " + which.str() +
+                " refitted on held-out demonstrations");
+    else
+      host.info("state_regression = \"held_out\": every state keeps EM's A_i");
   }
 
   // W of Eq. (4).

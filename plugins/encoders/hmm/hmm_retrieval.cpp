@@ -46,7 +46,9 @@ std::vector<math::Gaussian> effective_states(const HmmModel& m, const HmmConfig&
       if (config.state_bound == HmmConfig::StateBound::poles)
         states[i] = math::bound_state_poles(states[i], max_expansion).gaussian;
       else if (config.state_bound == HmmConfig::StateBound::symmetric_part ||
-               math::bound_state_poles(states[i], max_expansion).bounded)
+               math::bound_state_poles(states[i],
+                                       max_expansion + kNegligibleExpansion / m.mean_duration)
+                   .bounded)
         states[i] = math::bound_state_expansion(states[i], max_expansion).gaussian;
     }
   }

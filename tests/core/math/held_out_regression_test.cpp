@@ -87,11 +87,16 @@ TEST(HeldOutRegression, IdenticalDynamicsKeepTheirOwnSystemWhereTheEmRidgeFlatte
   const auto out = held_out_regressions({em}, sequences, ones_like(sequences));
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(out[0].refitted);
-  EXPECT_LE(out[0].ridge, 1e-9);
-  EXPECT_LT((state_regression_of(out[0].state) - A).norm(), 1e-4 * A.norm());
+  EXPECT_LE(out[0].ridge, 1e-6);
+  EXPECT_LT((state_regression_of(out[0].state) - A).norm(), 1e-3 * A.norm());
   // The position marginal is EM's.
   EXPECT_EQ(out[0].state.covariance.topLeftCorner(2, 2), em.covariance.topLeftCorner(2, 2));
   EXPECT_EQ(out[0].state.mean, em.mean);
+  // Over EM's wider position marginal the exact A spreads the velocities more than the samples
+  // do (Σ^ẋ ← A Σ^x Aᵀ + Σ^ẋ|x): a bound of 1 standard deviation refuses every such refit.
+  HeldOutRegressionOptions tight;
+  tight.max_velocity_spread = 1.0;
+  EXPECT_FALSE(held_out_regressions({em}, sequences, ones_like(sequences), tight)[0].refitted);
 }
 
 // Demonstrations that each carry their own drift across the path: a regression that fits one

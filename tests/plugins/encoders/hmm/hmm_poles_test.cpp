@@ -157,5 +157,5 @@ TEST(HmmPoles, WithTheRidgesOfEmAloneThePolesAreFlattened) {
   }
   std::printf("fitted: %d poles of %d states more than 50 %% from q\n", flattened,
               within_one_segment);
-  EXPECT_GE(flattened, within_one_segment);
+  EXPECT_EQ(flattened, 2 * within_one_segment);  // both poles of every one
 }
