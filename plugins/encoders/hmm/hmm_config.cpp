@@ -132,11 +132,12 @@ const ParamTable<HmmConfig>& table() {
         .min(0)
         .keyword("free", INFINITY)
         .doc(
-            "Each state's linear system ẋ = μ^ẋ + A_i (x - μ^x) may push the robot away from "
-            "the state's centre at most at max_state_expansion / T (T the demonstrations' mean "
-            "duration; the eigenvalues of A_i's symmetric part above it are lowered to it), so "
-            "that a state whose data say little cannot carry the robot off; \"free\": A_i as "
-            "fitted (the paper)");
+            "A state's linear system ẋ = μ^ẋ + A_i (x - μ^x) may push the robot away from the "
+            "state's centre at most at max_state_expansion / T (T the demonstrations' mean "
+            "duration; the eigenvalues of A_i's symmetric part above it are lowered to it, in "
+            "the states state_bound names: by default those with a pole right of it), so that a "
+            "state whose data say little cannot carry the robot off; \"free\": A_i as fitted "
+            "(the paper)");
     t.choice("state_regression", &HmmConfig::state_regression, "held_out",
              {{"fitted", HmmConfig::StateRegression::fitted},
               {"held_out", HmmConfig::StateRegression::held_out}})

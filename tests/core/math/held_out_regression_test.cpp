@@ -9,8 +9,10 @@
 #include <random>
 
 #include "core/common/error.hpp"
+#include "test_support.hpp"
 
 using namespace mimic::math;
+using mimic::math::testing::state_regression_of;
 
 namespace {
 
@@ -47,14 +49,6 @@ Gaussian pooled_state(const std::vector<Eigen::MatrixXd>& sequences, double ridg
   g.covariance = centred * centred.transpose() / static_cast<double>(N);
   g.covariance.diagonal().array() += ridge;
   return g;
-}
-
-Eigen::MatrixXd state_regression_of(const Gaussian& g) {
-  const Eigen::Index D = g.mean.size() / 2;
-  return g.covariance.topLeftCorner(D, D)
-      .llt()
-      .solve(g.covariance.topRightCorner(D, D))
-      .transpose();
 }
 
 std::vector<Eigen::MatrixXd> ones_like(const std::vector<Eigen::MatrixXd>& sequences) {

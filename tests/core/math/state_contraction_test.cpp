@@ -29,11 +29,7 @@ Gaussian state_with_regression(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
 }
 
 Eigen::MatrixXd regression(const Gaussian& g) {
-  const Eigen::Index D = g.mean.size() / 2;
-  return g.covariance.topLeftCorner(D, D)
-      .llt()
-      .solve(g.covariance.topRightCorner(D, D))
-      .transpose();
+  return mimic::math::testing::state_regression_of(g);
 }
 
 Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& A) {

@@ -32,6 +32,15 @@ inline Eigen::MatrixXd random_spd(Eigen::Index d, std::mt19937_64& rng, double f
   return a * a.transpose() / static_cast<double>(d) + floor * Eigen::MatrixXd::Identity(d, d);
 }
 
+/// GMR's A = Σ^ẋx (Σ^x)⁻¹ of a Gaussian over [x; ẋ].
+inline Eigen::MatrixXd state_regression_of(const Gaussian& g) {
+  const Eigen::Index D = g.mean.size() / 2;
+  return g.covariance.topLeftCorner(D, D)
+      .llt()
+      .solve(g.covariance.topRightCorner(D, D))
+      .transpose();
+}
+
 /// n samples of N(g.mean, g.covariance): d x n.
 inline Eigen::MatrixXd sample(const Gaussian& g, Eigen::Index n, std::mt19937_64& rng) {
   const Eigen::MatrixXd L = g.covariance.llt().matrixL();
