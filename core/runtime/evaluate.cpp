@@ -128,7 +128,7 @@ std::vector<std::string> failed_row(const Cell& cell, const std::string& error, 
   return r;
 }
 
-/// A metric field of a row file (cell `cell`): a number, or mimic::Error (io).
+/// A metric field of a row file: a number, or mimic::Error (io) naming it by `where`.
 double metric_value(const std::string& field, const std::string& where) {
   std::size_t used = 0;
   double v = NAN;
