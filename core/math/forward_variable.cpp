@@ -155,14 +155,14 @@ ForwardFilter::ForwardFilter(const Eigen::VectorXd& prior, const Eigen::MatrixXd
   reset();
 }
 
-void ForwardFilter::set_durations(const StateDurations& durations) {
+void ForwardFilter::set_durations(const StateDurations& durations, SelfTransition self) {
   if (durations.mean.size() != h_.size() || durations.stddev.size() != h_.size() ||
       !durations.mean.allFinite() || !durations.stddev.allFinite() ||
       (durations.mean.array() < 0).any() || !(durations.stddev.array() > 0).all())
     throw Error("ForwardFilter: durations need " + std::to_string(h_.size()) +
                     " finite means >= 0 and spreads > 0",
                 ErrorKind::argument);
-  durations_.emplace(transition_, durations);
+  durations_.emplace(transition_, durations, self);
   reset();
 }
 

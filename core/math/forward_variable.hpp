@@ -85,8 +85,9 @@ class ForwardFilter {
   void set_fallback_log_priors(const Eigen::VectorXd& log_priors);
 
   /// Explicit state durations (state_duration.hpp): from now on update(log_b, dt) with dt > 0
-  /// makes a state harder to stay in once it has lasted longer than the demonstrations stayed.
-  void set_durations(const StateDurations& durations);
+  /// makes a state harder to stay in once it has lasted longer than the demonstrations stayed;
+  /// `self` says whether a_ii still multiplies the duration's survival (state_duration.hpp).
+  void set_durations(const StateDurations& durations, SelfTransition self = SelfTransition::kept);
 
   /// The next update() is the initial step h_1 ∝ Π_i b_i(x_1).
   void reset() noexcept;

@@ -56,7 +56,7 @@ double gaussian_hazard(double tau, double mean, double stddev) noexcept {
 void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
                          const StateDurations& durations,
                          const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
-                         Eigen::Ref<Eigen::MatrixXd> out) noexcept {
+                         Eigen::Ref<Eigen::MatrixXd> out, SelfTransition self) noexcept {
   const Eigen::Index K = transition.rows();
   for (Eigen::Index i = 0; i < K; ++i) {
     const double a_ii = transition(i, i);
@@ -66,7 +66,7 @@ void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
       continue;
     }
     const double eta = gaussian_hazard(tau(i), durations.mean(i), durations.stddev(i));
-    const double stay = a_ii * std::exp(-eta * dt);
+    const double stay = (self == SelfTransition::kept ? a_ii : 1.0) * std::exp(-eta * dt);
     for (Eigen::Index j = 0; j < K; ++j)
       out(i, j) = j == i ? stay : (1.0 - stay) * transition(i, j) / exits;
   }
@@ -84,7 +84,7 @@ void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
 }
 
 DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
-                                       const StateDurations& durations) {
+                                       const StateDurations& durations, SelfTransition self) {
   const Eigen::Index K = transition.rows();
   if (transition.cols() != K || durations.mean.size() != K || durations.stddev.size() != K)
     throw Error("DurationPrediction: " + std::to_string(transition.rows()) + " x " +
@@ -98,17 +98,19 @@ DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
     if (exits_(i) != 0.0) exit_to_.row(i) /= 1.0 - self_(i);  // else a_ij, as duration_transition
     exit_to_(i, i) = 0.0;
   }
+  if (self == SelfTransition::replaced)  // the survival alone where a state can be left
+    self_ = (exits_ > 0.0).select(Eigen::ArrayXd::Ones(K), self_);
   mean_ = durations.mean.array();
   inverse_stddev_ = durations.stddev.array().inverse();
   stay_.resize(K);
   leaving_.resize(K);
 }
 
-// stay_i = a_ii exp(-η_i(τ_i) Δt); p = h ∘ stay + eᵀ (h ∘ (1 - stay)); τ ← h ∘ stay ∘ τ / p + Δt.
-// A state without exits keeps its row a_ij whatever its dwell time: its hazard (an erfc and two
-// exps, the costliest part of a step) is not evaluated. Plain scalar loops (and below
-// kProductFromStates states plain products): Eigen's dynamic-size expressions cost more in
-// setup than in arithmetic at these sizes.
+// stay_i = a_ii exp(-η_i(τ_i) Δt) (a_ii taken as 1 with SelfTransition::replaced); p = h ∘ stay +
+// eᵀ (h ∘ (1 - stay)); τ ← h ∘ stay ∘ τ / p + Δt. A state without exits keeps its row a_ij whatever
+// its dwell time: its hazard (an erfc and two exps, the costliest part of a step) is not evaluated.
+// Plain scalar loops (and below kProductFromStates states plain products): Eigen's dynamic-size
+// expressions cost more in setup than in arithmetic at these sizes.
 void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
                                  Eigen::Ref<Eigen::VectorXd> tau,
                                  Eigen::Ref<Eigen::VectorXd> predicted) noexcept {

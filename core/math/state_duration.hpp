@@ -34,6 +34,19 @@ struct StateDurations {
   Eigen::VectorXd stddev;  ///< K, σ_i (s), > 0
 };
 
+/// What the chance of staying in a state over a step is made of.
+enum class SelfTransition {
+  /// stay_i = a_ii exp(-η_i(τ_i) Δt): the paper's transitions times the duration's survival.
+  /// a_ii leaks mass into the next state from the first step (a geometric duration whose spread
+  /// equals its mean), so the weights of a left-right model smear over the states ahead of the
+  /// robot and GMR blends their velocities: the reproduction cuts the motion's corners.
+  kept,
+  /// stay_i = exp(-η_i(τ_i) Δt): the Gaussian duration alone replaces a_ii, as an explicit-duration
+  /// HMM sets its self-transitions to zero (Yu 2010, Sec. 2); a state is left mostly within
+  /// μ_i ± 2σ_i of its entry and the exits keep the paper's a_ij / (1 - a_ii).
+  replaced,
+};
+
 /// The spread floor of state durations estimated from few demonstrations: σ_i >= this · μ_i.
 inline constexpr double kMinDurationSpread = 0.25;
 
@@ -47,13 +60,14 @@ StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seco
 double gaussian_hazard(double tau, double mean, double stddev) noexcept;
 
 /// The transition matrix of one step of dt seconds given the dwell times tau (K):
-/// out(i, i) = a_ii exp(-η_i(τ_i) dt), out(i, j) = (1 - out(i, i)) a_ij / (1 - a_ii) for j != i
-/// (a state without exits, a_ii = 1, keeps out(i, i) = 1). transition, out: K x K. Real-time
-/// safe (out must be K x K already).
+/// out(i, i) = a_ii exp(-η_i(τ_i) dt) (exp(-η_i(τ_i) dt) with SelfTransition::replaced), out(i, j)
+/// = (1 - out(i, i)) a_ij / (1 - a_ii) for j != i (a state without exits, a_ii = 1, keeps out(i, i)
+/// = 1). transition, out: K x K. Real-time safe (out must be K x K already).
 void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
                          const StateDurations& durations,
                          const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
-                         Eigen::Ref<Eigen::MatrixXd> out) noexcept;
+                         Eigen::Ref<Eigen::MatrixXd> out,
+                         SelfTransition self = SelfTransition::kept) noexcept;
 
 /// The dwell times after the prediction step with `step_transition` from weights h (K):
 /// τ_j ← (h_j s_jj (τ_j + dt) + (p_j - h_j s_jj) dt) / p_j, p_j = Σ_i h_i s_ij, where s is
@@ -76,14 +90,15 @@ inline constexpr Eigen::Index kProductFromStates = 8;
 class DurationPrediction {
  public:
   /// transition: K x K, durations: K. Throws mimic::Error (argument) on a size mismatch.
-  DurationPrediction(const Eigen::MatrixXd& transition, const StateDurations& durations);
+  DurationPrediction(const Eigen::MatrixXd& transition, const StateDurations& durations,
+                     SelfTransition self = SelfTransition::kept);
 
   /// predicted (K) = Σ_i h_i s_ij for a step of dt with dwell times tau (K, advanced in place).
   void predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
                Eigen::Ref<Eigen::VectorXd> tau, Eigen::Ref<Eigen::VectorXd> predicted) noexcept;
 
  private:
-  Eigen::ArrayXd self_;      ///< a_ii
+  Eigen::ArrayXd self_;      ///< a_ii, or 1 with SelfTransition::replaced
   Eigen::ArrayXd exits_;     ///< 1 where the state can be left (1 - a_ii > 1e-12), else 0
   Eigen::MatrixXd exit_to_;  ///< e_ij (zero diagonal); a_ij itself for states without exits
   Eigen::ArrayXd mean_, inverse_stddev_;

@@ -184,11 +184,15 @@ const ParamTable<HmmConfig>& table() {
             "forward variable trusts the position against the transitions. 1 is the paper, "
             "which counts every sample as independent evidence, so at a stroke reversal (where "
             "the robot slows down inside the current state) the position outweighs the "
-            "transitions and the state never advances. \"per_state\": β = K / T̄ (T̄ the "
-            "demonstrations' mean sample count), i.e. the samples of one state's visit together "
-            "weigh as one observation, as speech recognisers scale their acoustic model");
-    t.choice("duration", &HmmConfig::duration, "demonstrated",
-             {{"demonstrated", HmmConfig::Duration::demonstrated},
+            "transitions and the state never advances. \"per_state\": β = (K / T̄) min(1, 2 / D) "
+            "(T̄ the demonstrations' mean sample count), i.e. the samples of one state's visit "
+            "together weigh as one observation, as speech recognisers scale their acoustic "
+            "model; and as one of a 2-D position: the log-density gap between two states grows "
+            "with D (for the same gap per dimension), so in 14-D an unscaled K / T̄ lets a "
+            "robot that strays hold the forward variable in a state the motion has left");
+    t.choice("duration", &HmmConfig::duration, "semi_markov",
+             {{"semi_markov", HmmConfig::Duration::semi_markov},
+              {"demonstrated", HmmConfig::Duration::demonstrated},
               {"geometric", HmmConfig::Duration::geometric}})
         .doc(
             "How long the forward variable stays in a state. geometric: a_ii alone (the paper), "
@@ -197,7 +201,13 @@ const ParamTable<HmmConfig>& table() {
             "demonstrated: the paper's transitions times the survival of a Gaussian duration "
             "N(μ_i, σ_i²) of the time the demonstrations spent in the state (Σ_t γ_t(i) "
             "Δt over demonstrations, σ_i >= μ_i / 4), so a state that has lasted well beyond "
-            "μ_i gives way (an explicit-duration HMM, Yu 2010; Calinon et al. 2011)");
+            "μ_i gives way (an explicit-duration HMM, Yu 2010; Calinon et al. 2011), but a_ii "
+            "still leaks weight into the next state from the first step, so GMR blends the "
+            "velocities of states ahead of the robot and the reproduction cuts corners; "
+            "semi_markov: that survival alone, in place of a_ii (a hidden semi-Markov model's "
+            "zero self-transitions, the exits shared as a_ij / (1 - a_ii)), so a state is left "
+            "around μ_i ± 2σ_i after it was entered (2-D VITE data: median M1 over the spread "
+            "0.76 against demonstrated's 0.95)");
     t.include(&HmmConfig::em, sdk::em_params({3e-3, "mean_variance", 1e-2}));
     t.include(&HmmConfig::box, sdk::workspace_params());
     return t;

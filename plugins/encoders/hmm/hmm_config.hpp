@@ -64,11 +64,13 @@ struct HmmConfig {
   /// (core/math/held_out_regression.hpp).
   double max_velocity_spread{};
   /// β: the forward variable weighs the observations as N(x)^β against the transitions;
-  /// kPerStateScale = K / (mean samples per demonstration), resolved with the model.
+  /// kPerStateScale = (K / mean samples per demonstration) · min(1, 2 / D), resolved with the
+  /// model.
   double forward_likelihood_scale{};
-  /// The states' durations: geometric (a_ii alone, the paper) or with the Gaussian duration
-  /// of the demonstrations (core/math/state_duration.hpp).
-  enum class Duration { geometric, demonstrated } duration{};
+  /// The states' durations: geometric (a_ii alone, the paper), a_ii times the survival of the
+  /// demonstrations' Gaussian duration (demonstrated), or that survival alone (semi_markov)
+  /// (core/math/state_duration.hpp).
+  enum class Duration { geometric, demonstrated, semi_markov } duration{};
   sdk::WorkspaceParams box;  ///< the box W when workspace = box
 };
 

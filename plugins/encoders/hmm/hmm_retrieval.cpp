@@ -81,7 +81,10 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   log_pi_ = config.spatial_priors ? Eigen::VectorXd(m.occupancy.array().max(1e-300).log())
                                   : Eigen::VectorXd::Zero(K_);
   filter_.set_fallback_log_priors(log_pi_);
-  if (config.duration == HmmConfig::Duration::demonstrated) filter_.set_durations(m.durations);
+  if (config.duration == HmmConfig::Duration::demonstrated)
+    filter_.set_durations(m.durations, math::SelfTransition::kept);
+  if (config.duration == HmmConfig::Duration::semi_markov)
+    filter_.set_durations(m.durations, math::SelfTransition::replaced);
   centres_.resize(D_, K_);
   std::vector<math::GaussianDensity> densities;
   for (int i = 0; i < K_; ++i) {
@@ -128,11 +131,13 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   log_b_.setZero(K_);
   log_b_scaled_.setZero(K_);
   lyapunov_rate_ = config.terminal_rate / m.mean_duration;
-  // β = K / T̄ for "per_state": one state's visit weighs as one observation.
+  // β = (K / T̄) min(1, 2 / D) for "per_state": one state's visit weighs as one observation of
+  // a 2-D position.
   forward_likelihood_scale_ =
       config.forward_likelihood_scale == kPerStateScale
           ? std::min(1.0, K_ * static_cast<double>(m.num_demos) /
-                              static_cast<double>(std::max<int64_t>(m.num_samples, 1)))
+                              static_cast<double>(std::max<int64_t>(m.num_samples, 1)) *
+                              std::min(1.0, 2.0 / D_))
           : config.forward_likelihood_scale;
   h_.setZero(K_);
   x_hat_.setZero(D_);

@@ -103,7 +103,8 @@ TEST(StateDuration, ForwardVariableLeavesAStateThatLastsTooLong) {
 
 // The control loop's prediction (DurationPrediction) is the reference's: the K x K step
 // transitions, the dwell times advanced from them, and p_j = Σ_i h_i s_ij, on random left-right
-// and ergodic models at dwell times from well before to far past the mean durations.
+// and ergodic models, with a_ii kept and replaced, at dwell times from well before to far past the
+// mean durations.
 TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) {
   std::mt19937_64 rng(140);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -121,14 +122,16 @@ TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) 
     h /= h.sum();
     Eigen::VectorXd tau = 3.0 * Eigen::VectorXd::Random(K).cwiseAbs();  // up to ~300 σ past μ
     const double dt = trial % 3 == 0 ? 0.003 : 0.05;
+    const SelfTransition self =
+        (trial / 2) % 2 == 0 ? SelfTransition::kept : SelfTransition::replaced;
 
     Eigen::MatrixXd s(K, K);
-    duration_transition(a, d, tau, dt, s);
+    duration_transition(a, d, tau, dt, s, self);
     Eigen::VectorXd expected_tau = tau;
     advance_dwell_times(h, s, dt, expected_tau);
     const Eigen::VectorXd expected = s.transpose() * h;
 
-    DurationPrediction prediction(a, d);
+    DurationPrediction prediction(a, d, self);
     Eigen::VectorXd predicted(K);
     prediction.predict(h, dt, tau, predicted);
     for (int j = 0; j < K; ++j) {
@@ -140,4 +143,35 @@ TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) 
   EXPECT_THROW(DurationPrediction(Eigen::MatrixXd::Identity(2, 2),
                                   {Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(3)}),
                mimic::Error);
+}
+
+// Without position evidence, the semi-Markov forward variable leaves state 1 when the
+// demonstrations did: all of state 1's mass entered at t = 0, so its dwell time is t and its
+// survival Π exp(-η(τ) Δt) is the Gaussian's Q((t - μ)/σ), and h_2(t) = Φ((t - μ)/σ) (up to one
+// step). With a_ii kept, a_11 = 0.98 per 10 ms step leaks 1 - 0.98^25 = 40 % by μ/2 already.
+TEST(StateDuration, SemiMarkovWeightsLeaveAStateAsItsDurationSays) {
+  Eigen::Matrix2d a;
+  a << 0.98, 0.02, 0.0, 1.0;  // per 10 ms step, as fitted on data sampled at 100 Hz
+  const StateDurations d{Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(0.125, 0.25)};
+  ForwardFilter kept(Eigen::Vector2d(1, 0), a), replaced(Eigen::Vector2d(1, 0), a);
+  kept.set_durations(d, SelfTransition::kept);
+  replaced.set_durations(d, SelfTransition::replaced);
+  const Eigen::Vector2d no_evidence = Eigen::Vector2d::Zero();
+  const double dt = 0.001;
+  kept.update(no_evidence, dt);  // the first step is h ∝ Π: t = 0
+  replaced.update(no_evidence, dt);
+  for (int step = 1; step <= 1000; ++step) {
+    kept.update(no_evidence, dt);
+    replaced.update(no_evidence, dt);
+    const double t = step * dt;
+    if (step % 125 == 0) {
+      const double phi = 0.5 * std::erfc(-(t - 0.5) / (0.125 * std::numbers::sqrt2));
+      EXPECT_NEAR(replaced.h()(1), phi, 0.01) << "t = " << t;
+    }
+    if (step == 250) {
+      EXPECT_LT(replaced.h()(1), 0.03);  // Φ(-2) = 0.023
+      EXPECT_GT(kept.h()(1), 0.35);      // leaked at 2 % per 10 ms
+    }
+  }
+  EXPECT_GT(replaced.h()(1), 0.999);  // t = μ + 4σ
 }

@@ -8,12 +8,14 @@
 // - the median attempt scores at most 1.5 and no attempt above 2.5 (issue 10). An attempt that
 //   leaves the demonstrations (a state whose linear system diverges, or a forward variable that
 //   stalls in a state) scores tens to thousands.
-// Measured (seeds 1-8): D = 2 median 0.95 (M1) / 0.75 (M2), worst 1.76 / 1.14; D = 7 median 0.79
-// / 0.69, worst 1.04 / 0.80. With the ridge of 10⁻² of the data's variance and no bound on the
-// states' expansion (the defaults until the per-state ridge): D = 2 1.08 / 0.79, worst 2.18 /
-// 1.46; D = 7 0.92 / 0.79, worst 1.44 / 0.96. Before issue 10 (ergodic topology, the paper's
-// forward variable, no convergence) D = 2 scored 2.2 / 2.1, worst 4.3 / 6.0, and D = 7 1.1 / 0.9,
-// worst 3.4 / 3.4.
+// Measured (seeds 1-8): D = 2 median 0.76 (M1) / 0.65 (M2), worst 1.21 / 1.24; D = 7 median 0.74
+// / 0.67, worst 0.93 / 0.91. With duration = "demonstrated" (a_ii times the durations' survival,
+// the default until the semi-Markov durations): D = 2 0.95 / 0.78, worst 1.76 / 1.14; D = 7
+// 0.79 / 0.69, worst 1.04 / 0.80. With the ridge of 10⁻² of the data's variance and no bound on
+// the states' expansion (the defaults until the per-state ridge): D = 2 1.08 / 0.79, worst
+// 2.18 / 1.46; D = 7 0.92 / 0.79, worst 1.44 / 0.96. Before issue 10 (ergodic topology, the
+// paper's forward variable, no convergence) D = 2 scored 2.2 / 2.1, worst 4.3 / 6.0, and D = 7
+// 1.1 / 0.9, worst 3.4 / 3.4.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -36,7 +38,7 @@ void expect_near_demonstrations(int dims) {
 
 // Run for three times the demonstrations' duration, every reproduction comes to rest at their
 // mean end point (convergence = "terminal"): within 5 % of the extent, at a speed below 10⁻³
-// extents per second. Measured (seeds 1-8): at most 10⁻⁵ of the extent away, at most 10⁻⁴
+// extents per second. Measured (seeds 1-8): at most 5·10⁻⁵ of the extent away, at most 4·10⁻⁴
 // extents/s, in D = 2, 3, 7 and 14.
 void expect_rest_at_the_end(int dims) {
   mimic::test::ViteCase c;
@@ -55,26 +57,36 @@ void expect_rest_at_the_end(int dims) {
   }
 }
 
-}  // namespace
-
-// Issue 10: in 7-D (the paper's Fig. 5 setting) the median M1 is within 1.2 times DMP's, with
-// DMP as the paper pairs it (4 kernels, fixed critically damped gains). Measured: hmm 0.79,
-// dmp 0.67 (1.18 times). Not yet in 2-D: hmm 0.95 against dmp's 0.66 (README, known limits).
-TEST(HmmVite, In7DTheMedianM1IsWithin1Point2TimesDmps) {
+// Issue 10: the median M1 is within 1.2 times DMP's, with DMP as the paper pairs it (4 kernels,
+// fixed critically damped gains). Measured: D = 2 hmm 0.76, dmp 0.66 (1.16 times); D = 7 hmm
+// 0.74, dmp 0.67 (1.11 times). With duration = "demonstrated" 1.43 and 1.18 times: a_ii leaked
+// weight into the next state from the first step, and GMR's blend of the velocities ahead of
+// the robot cut the motion's corners.
+void expect_median_m1_within_1_2_times_dmps(int dims) {
   if (mimic::test::kViteSeeds != 8) GTEST_SKIP() << "needs the eight datasets";
   mimic::test::ViteCase hmm;
   hmm.encoder = "hmm";
   hmm.encoder_config = "num_states = 4";
-  hmm.dims = 7;
+  hmm.dims = dims;
   mimic::test::ViteCase dmp;
   dmp.encoder = "dmp";
   dmp.encoder_config = "num_basis = 4\nkv = 25.0";
   dmp.controller_config = "gain = \"fixed\"\nkv = 25.0\nkp = 156.25";
-  dmp.dims = 7;
+  dmp.dims = dims;
   const double h = mimic::test::ViteScores::median(mimic::test::evaluate_on_vite(hmm, 1, 8).m1);
   const double d = mimic::test::ViteScores::median(mimic::test::evaluate_on_vite(dmp, 1, 8).m1);
-  std::printf("D = 7: median M1 / spread hmm %.3f, dmp %.3f (%.2f times)\n", h, d, h / d);
+  std::printf("D = %d: median M1 / spread hmm %.3f, dmp %.3f (%.2f times)\n", dims, h, d, h / d);
   EXPECT_LE(h, 1.2 * d);
+}
+
+}  // namespace
+
+TEST(HmmVite, In2DTheMedianM1IsWithin1Point2TimesDmps) {
+  expect_median_m1_within_1_2_times_dmps(2);
+}
+
+TEST(HmmVite, In7DTheMedianM1IsWithin1Point2TimesDmps) {
+  expect_median_m1_within_1_2_times_dmps(7);
 }
 
 TEST(HmmVite, ReproductionsFollowTheDemonstrationsIn2D) { expect_near_demonstrations(2); }
@@ -84,6 +96,11 @@ TEST(HmmVite, ReproductionsFollowTheDemonstrationsIn7D) { expect_near_demonstrat
 TEST(HmmVite, ReproductionsComeToRestAtTheEndIn2D) { expect_rest_at_the_end(2); }
 
 TEST(HmmVite, ReproductionsComeToRestAtTheEndIn7D) { expect_rest_at_the_end(7); }
+
+// In 14-D the log-density gap between states is seven times the 2-D one: with β = K / T̄ not
+// scaled by 2 / D, seed 8's second attempt strays, the position evidence holds the forward
+// variable in state 1 and the rollout ends 1.2 extents from the goal, still moving.
+TEST(HmmVite, ReproductionsComeToRestAtTheEndIn14D) { expect_rest_at_the_end(14); }
 
 namespace {
 
@@ -166,14 +183,16 @@ TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn7D) {
 }
 
 // A development aid, not a check: median and worst M1 / M2 over the spread, seeds 1-8, for the
-// hmm configuration in MIMIC_EVAL_ENCODER_CONFIG (a TOML body, and the adaptive_pd one in
-// MIMIC_EVAL_CONTROLLER_CONFIG) in D = 2, 3, 7 and 14 (or the
-// dimensions listed in MIMIC_EVAL_DIMS), and the end distance after three durations (run with
+// hmm configuration in MIMIC_EVAL_ENCODER_CONFIG (another encoder named in MIMIC_EVAL_ENCODER,
+// whose configuration is then all of MIMIC_EVAL_ENCODER_CONFIG; a TOML body, and the adaptive_pd
+// one in MIMIC_EVAL_CONTROLLER_CONFIG) in D = 2, 3, 7 and 14 (or the dimensions listed in
+// MIMIC_EVAL_DIMS), and the end distance after three durations (run with
 // --gtest_also_run_disabled_tests).
 TEST(HmmVite, DISABLED_PrintScores) {
   const char* config = std::getenv("MIMIC_EVAL_ENCODER_CONFIG");
   const char* controller_config = std::getenv("MIMIC_EVAL_CONTROLLER_CONFIG");
   const char* dims_list = std::getenv("MIMIC_EVAL_DIMS");
+  const char* encoder = std::getenv("MIMIC_EVAL_ENCODER");
   std::vector<int> dims;
   for (const char* p = dims_list ? dims_list : "2,3,7,14"; *p;) {
     char* end = nullptr;
@@ -182,8 +201,9 @@ TEST(HmmVite, DISABLED_PrintScores) {
   }
   for (const int d : dims) {
     mimic::test::ViteCase c;
-    c.encoder = "hmm";
-    c.encoder_config = std::string("num_states = 4\n") + (config ? config : "");
+    c.encoder = encoder ? encoder : "hmm";
+    c.encoder_config =
+        (encoder ? std::string() : std::string("num_states = 4\n")) + (config ? config : "");
     c.controller_config = controller_config ? controller_config : "";
     c.dims = d;
     const auto s = mimic::test::evaluate_on_vite(c, 1, 8);
