@@ -60,8 +60,9 @@ bool at_rest_at_end_letter(const Rollout& r) {
 // Every LASA shape, demos 1-4 train and 5-7 test, defaults: at least 95 % of the rollouts end
 // within 1 mm of the goal at below 0.1 mm/s, and the per-shape mean DTW distance to the test
 // demonstrations is at most SEDS's on most shapes. Measured: 72 of 72 rollouts at rest at the
-// goal (farthest 0.0012 mm); DTWD at most SEDS's on 16 of the 21 shapes with a published figure
-// (14 with the paper's fixed kp_max = 2000 instead of "auto").
+// goal (farthest 0.0003 mm); DTWD at most SEDS's on 14 of the 21 shapes with a published figure
+// (15 with duration = "demonstrated", 16 with the earlier ridge, 14 with the paper's fixed
+// kp_max = 2000 instead of "auto").
 // With convergence = "none" (the paper's plain GMR) none of the 72 reached the goal.
 TEST(HmmRealData, LasaRolloutsComeToRestAtTheGoal) {
   if (mimic::test::shared_mat_files("lasa").empty()) GTEST_SKIP() << "../shared/data/lasa absent";
@@ -108,7 +109,7 @@ TEST(HmmRealData, WithoutConvergenceLasaRolloutsMissTheGoal) {
 // Every letter, demos 1-3 train and 4-5 test, defaults: at least 90 % of the rollouts end within
 // 1 % of the letter's extent from the demonstrations' mean end at below 10⁻³ extents/s, and no
 // rollout stalls on the way: each comes within 5 % of the extent of the end within 1.5 times its
-// test demonstration's duration. Measured: 40 of 40 at rest at the end, all arrived within 1.14
+// test demonstration's duration. Measured: 40 of 40 at rest at the end, all arrived within 1.30
 // durations. With the paper's forward variable (duration = "geometric",
 // forward_likelihood_scale = 1) 18 of the 40 never arrived: B, D, F, H,
 // M, N, R, T and V stalled at a stroke reversal, 0.2-0.7 of the way along.

@@ -147,9 +147,10 @@ mimic::DemoSet vite(int dims, int seed) {
 // box, the extended model (adaptive PD, Eq. 3-4) ends on the demonstrated path (closer to it than
 // the path's own width) on every one of eight datasets, and follows it more closely than the basic
 // model (the velocity controller, Eq. 1): its median M2 over the seeds is lower. Measured (seeds
-// 1-8): the extended model ends 0.007-0.082 from the path in D = 2 (widths 0.11-0.21) and
-// 0.069-0.17 in D = 7 (widths 0.31-0.42); its M2 is below the basic model's on all 16 datasets
-// (median 0.30 against 0.39 in D = 2, 0.71 against 0.82 in D = 7). Before issue 10 the defaults
+// 1-8): the extended model ends 0.008-0.083 from the path in D = 2 (widths 0.11-0.21) and
+// 0.069-0.17 in D = 7 (widths 0.31-0.42); its M2 is below the basic model's on 14 of the 16
+// datasets (median 0.32 against 0.40 in D = 2, 0.66 against 0.79 in D = 7; on all 16 with
+// duration = "demonstrated"). Before issue 10 the defaults
 // ended 0.002-0.82 and 0.44-1.4 from the path, and only kp_max = 50000 with the weighted-centre
 // target brought them onto it: the forward variable now gives way to the transitions where the
 // robot has stayed in a state too long (duration, forward_likelihood_scale), and the last
