@@ -90,6 +90,9 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Hos
   m.hmm = std::move(best.hmm);
   m.iterations = best.report.iterations;
   m.log_likelihood = best.report.log_likelihood;
+  m.em_log_likelihood = best.report.log_likelihood;
+  m.refitted.assign(static_cast<std::size_t>(m.num_states()), 0);
+  m.refit_ridge = Eigen::VectorXd::Zero(m.num_states());
 
   // Occupancy π_i = Σ_t γ_t(i) / N: the states' share of the data, the priors of spatial weights.
   // The end of the motion (issue 10): where the demonstrations end, and in which states.
@@ -136,14 +139,18 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Hos
     for (std::size_t i = 0; i < refitted.size(); ++i)
       if (!terminal[i] && refitted[i].refitted) {
         m.hmm.states[i] = refitted[i].state;
+        m.refitted[i] = 1;
+        m.refit_ridge(static_cast<Eigen::Index>(i)) = refitted[i].ridge;
         which << (which.tellp() > 0 ? ", " : "") << i + 1 << " (ridge " << refitted[i].ridge
               << " of EM's)";
       }
-    if (which.tellp() > 0)
+    if (which.tellp() > 0) {
+      m.log_likelihood = math::hmm_log_likelihood(m.hmm, sequences);  // of the kept model
       host.info("state_regression = \"held_out\": state(s) " + which.str() +
                 " refitted on held-out demonstrations");
-    else
+    } else {
       host.info("state_regression = \"held_out\": every state keeps EM's A_i");
+    }
   }
 
   // W of Eq. (4).

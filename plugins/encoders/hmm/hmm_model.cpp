@@ -40,6 +40,11 @@ nlohmann::json model_to_json(const HmmModel& m) {
               {"num_demos", m.num_demos},
               {"mean_duration", m.mean_duration}};
   j["durations"] = {{"mean", to_json(m.durations.mean)}, {"stddev", to_json(m.durations.stddev)}};
+  nlohmann::json refitted = nlohmann::json::array();
+  for (const char r : m.refitted) refitted.push_back(r != 0);
+  j["state_regression"] = {{"refitted", refitted},
+                           {"ridge_of_em", to_json(m.refit_ridge)},
+                           {"em_log_likelihood", m.em_log_likelihood}};
   return j;
 }
 
@@ -107,6 +112,27 @@ HmmModel model_from_json(const nlohmann::json& j) {
   m.durations.stddev = json_vector(j["durations"], "stddev", K);
   if ((m.durations.mean.array() < 0).any() || !(m.durations.stddev.array() > 0).all())
     throw Error("model: durations need means >= 0 and spreads > 0", ErrorKind::io);
+  if (!j.contains("state_regression") || !j["state_regression"].is_object())
+    throw Error("model: no \"state_regression\" object (the states refitted after EM)",
+                ErrorKind::io);
+  const auto& regression = j["state_regression"];
+  if (!regression.contains("refitted") || !regression["refitted"].is_array() ||
+      regression["refitted"].size() != static_cast<std::size_t>(K))
+    throw Error(
+        "model: state_regression.refitted must be an array of " + std::to_string(K) + " booleans",
+        ErrorKind::io);
+  for (const auto& r : regression["refitted"]) {
+    if (!r.is_boolean())
+      throw Error("model: state_regression.refitted must hold booleans", ErrorKind::io);
+    m.refitted.push_back(r.get<bool>() ? 1 : 0);
+  }
+  m.refit_ridge = json_vector(regression, "ridge_of_em", K);
+  if ((m.refit_ridge.array() < 0).any())
+    throw Error("model: state_regression.ridge_of_em must be >= 0", ErrorKind::io);
+  m.em_log_likelihood =
+      regression.contains("em_log_likelihood") && regression["em_log_likelihood"].is_number()
+          ? regression["em_log_likelihood"].get<double>()
+          : std::numeric_limits<double>::quiet_NaN();  // written as null
   return m;
 }
 

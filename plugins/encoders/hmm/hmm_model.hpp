@@ -1,7 +1,7 @@
 // The learned model of the `hmm` encoder: a continuous HMM over ξ = [x; ẋ]
 // (Sec. II), the state occupancies, the workspace W of Eq. (4), and what the
-// fit did (iterations, log-likelihood, the BIC curve when K was selected).
-// Saved as versioned JSON: {"format": "mimic.hmm", "version": 1, ...}.
+// fit did (iterations, log-likelihood, the BIC curve when K was selected, the states that
+// state_regression refitted). Saved as versioned JSON: {"format": "mimic.hmm", "version": 3, ...}.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,7 +14,10 @@
 namespace mimic::hmm {
 
 inline constexpr const char* kModelFormat = "mimic.hmm";
-inline constexpr int kModelVersion = 2;  ///< 2: the goal and the states' end occupancy
+/// 2: the goal and the states' end occupancy; 3: the states state_regression refitted and the
+/// log-likelihood of the kept model (a version-2 file's states are EM's, which today's
+/// state_bound default would read differently: it is refused, to be refitted).
+inline constexpr int kModelVersion = 3;
 
 struct BicPoint {
   int num_states = 0;
@@ -33,9 +36,15 @@ struct HmmModel {
   double demos_min_mixture =
       0.0;             ///< min over the training positions of log Σ_i π_i N(x_n; μ_i^x, Σ_i^x)
   int iterations = 0;  ///< Baum-Welch iterations of the kept model
-  double log_likelihood = 0.0;  ///< of the training data under the kept model
+  /// Of the training data under the kept model, refitted states included (what score() reads).
+  double log_likelihood = 0.0;
+  double em_log_likelihood = 0.0;  ///< the same under EM's model, before state_regression
+  /// K: whether state_regression = "held_out" refitted the state's A_i after EM, and the ridge
+  /// it kept, as a multiple of the ridge EM applied to the state's Σ^x (0 where not refitted).
+  std::vector<char> refitted;
+  Eigen::VectorXd refit_ridge;
   int64_t num_samples = 0;
-  std::vector<BicPoint> bic;      ///< empty unless num_states = "bic"
+  std::vector<BicPoint> bic;      ///< empty unless num_states = "bic"; EM's fits, before any refit
   bool bic_at_range_top = false;  ///< the chosen K is the top of bic_range
   /// The demonstrations' end (issue 10): their mean final position g, D.
   Eigen::VectorXd goal;

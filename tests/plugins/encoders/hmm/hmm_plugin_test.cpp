@@ -12,6 +12,7 @@
 #include "core/common/error.hpp"
 #include "core/data/vite.hpp"
 #include "core/runtime/handles.hpp"
+#include "core/sdk/model_file.hpp"
 #include "encoder_checks.hpp"
 #include "json_eigen.hpp"
 #include "plugins.hpp"
@@ -83,6 +84,45 @@ TEST(HmmPlugin, ModelFileRoundTripsAndReproducesBitForBit) {
 
 TEST(HmmPlugin, BadModelFilesAreClearErrors) {
   mimic::test::expect_bad_model_files_rejected("hmm", "num_states = 4");
+}
+
+// Version 3's record of the held-out regression: a damaged one is refused, naming the key; a
+// version-2 file (EM's states, from before state_regression and state_bound) is refused by
+// version, to be refitted, rather than read with today's state_bound.
+TEST(HmmPlugin, AModelFilesStateRegressionRecordIsChecked) {
+  auto fitted = make();
+  fitted.fit(vite(2));
+  const auto original = nlohmann::json::parse(fitted.save());
+  auto error_of = [](nlohmann::json file) -> std::string {  // re-signed: only the content differs
+    file["checksum"] = mimic::sdk::model_checksum(file["model"]);
+    auto enc = make();
+    try {
+      enc.load(file.dump());
+    } catch (const mimic::Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of(original), "");
+  auto j = original;
+  j["model"].erase("state_regression");
+  EXPECT_NE(error_of(j).find("no \"state_regression\""), std::string::npos) << error_of(j);
+  j = original;
+  j["model"]["state_regression"]["refitted"].push_back(false);
+  EXPECT_NE(error_of(j).find("state_regression.refitted must be an array of 4"), std::string::npos)
+      << error_of(j);
+  j = original;
+  j["model"]["state_regression"]["refitted"][0] = 1;
+  EXPECT_NE(error_of(j).find("must hold booleans"), std::string::npos) << error_of(j);
+  j = original;
+  j["model"]["state_regression"]["ridge_of_em"][1] = -1.0;
+  EXPECT_NE(error_of(j).find("ridge_of_em must be >= 0"), std::string::npos) << error_of(j);
+  j = original;
+  j["version"] = 2;
+  j["model"].erase("state_regression");
+  EXPECT_NE(error_of(j).find("is version 2, this build reads mimic.hmm version 3"),
+            std::string::npos)
+      << error_of(j);
 }
 
 TEST(HmmPlugin, BadUseAndBadConfigurationAreClearErrors) {

@@ -29,8 +29,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <complex>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -158,4 +160,46 @@ TEST(HmmPoles, WithTheRidgesOfEmAloneThePolesAreFlattened) {
   std::printf("fitted: %d poles of %d states more than 50 %% from q\n", flattened,
               within_one_segment);
   EXPECT_EQ(flattened, 2 * within_one_segment);  // both poles of every one
+}
+
+// The model file says which states the held-out regression refitted and with what ridge, and
+// its fit.log_likelihood is the kept model's (the one score() reads), with EM's beside it; a
+// load gives the same record back. With state_regression = "fitted" nothing is refitted and
+// the two likelihoods are one.
+TEST(HmmPoles, TheModelFileRecordsTheRefittedStatesAndTheKeptModelsLikelihood) {
+  mimic::ViteOptions vo;
+  vo.dims = 2;
+  vo.noise = 0.0;
+  const mimic::DemoSet demos = mimic::generate_vite_dataset(vo).set;
+  for (const std::string regression : {"held_out", "fitted"}) {
+    mimic::EncoderHandle encoder(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "hmm"),
+                                 "num_states = 4\nstate_regression = \"" + regression + "\"");
+    encoder.fit(demos);
+    const std::string saved = encoder.save();
+    const auto model = nlohmann::json::parse(saved)["model"];
+    const auto& record = model["state_regression"];
+    ASSERT_EQ(record["refitted"].size(), 4u) << regression;
+    int refitted = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const bool r = record["refitted"][i].get<bool>();
+      refitted += r;
+      EXPECT_EQ(record["ridge_of_em"][i].get<double>() > 0, r) << regression << " state " << i;
+    }
+    double kept = 0.0;  // Σ_m log p(demonstration m | the kept model), by the plugin's score
+    for (const auto& d : demos.demos) kept += *encoder.score(d);
+    const double logged = model["fit"]["log_likelihood"].get<double>();
+    const double em = record["em_log_likelihood"].get<double>();
+    EXPECT_NEAR(logged, kept, 1e-9 * std::abs(kept)) << regression;
+    if (regression == "held_out") {
+      EXPECT_GE(refitted, 1);  // noise-free data keep their poles (the tests above)
+      EXPECT_NE(logged, em);
+    } else {
+      EXPECT_EQ(refitted, 0);
+      EXPECT_EQ(logged, em);
+    }
+    mimic::EncoderHandle loaded(mimic::test::find_plugin(MIMIC_KIND_ENCODER, "hmm"),
+                                "num_states = 4");
+    loaded.load(saved);
+    EXPECT_EQ(nlohmann::json::parse(loaded.save())["model"]["state_regression"], record);
+  }
 }
