@@ -148,10 +148,12 @@ TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) 
 // Without position evidence, the semi-Markov forward variable leaves state 1 when the
 // demonstrations did: all of state 1's mass entered at t = 0, so its dwell time is t and its
 // survival Π exp(-η(τ) Δt) is the Gaussian's Q((t - μ)/σ), and h_2(t) = Φ((t - μ)/σ) (up to one
-// step). With a_ii kept, a_11 = 0.98 per 10 ms step leaks 1 - 0.98^25 = 40 % by μ/2 already.
+// step). With a_ii kept, a_11 applies at every update, whatever Δt: here every 1 ms, so
+// 1 - 0.98^250 > 99 % has leaked by μ/2 (a transition fitted at another sampling rate than the
+// control loop's leaks at the wrong rate; the survival alone is in seconds).
 TEST(StateDuration, SemiMarkovWeightsLeaveAStateAsItsDurationSays) {
   Eigen::Matrix2d a;
-  a << 0.98, 0.02, 0.0, 1.0;  // per 10 ms step, as fitted on data sampled at 100 Hz
+  a << 0.98, 0.02, 0.0, 1.0;  // per step of the filter
   const StateDurations d{Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(0.125, 0.25)};
   ForwardFilter kept(Eigen::Vector2d(1, 0), a), replaced(Eigen::Vector2d(1, 0), a);
   kept.set_durations(d, SelfTransition::kept);
@@ -170,7 +172,7 @@ TEST(StateDuration, SemiMarkovWeightsLeaveAStateAsItsDurationSays) {
     }
     if (step == 250) {
       EXPECT_LT(replaced.h()(1), 0.03);  // Φ(-2) = 0.023
-      EXPECT_GT(kept.h()(1), 0.35);      // leaked at 2 % per 10 ms
+      EXPECT_GT(kept.h()(1), 0.99);      // leaked at 2 % per update
     }
   }
   EXPECT_GT(replaced.h()(1), 0.999);  // t = μ + 4σ
