@@ -84,8 +84,9 @@ class ForwardFilter {
   /// normalised on the way in, so the fallback's log normaliser is log Σ_i π_i N(x; i).
   void set_fallback_log_priors(const Eigen::VectorXd& log_priors);
 
-  /// Explicit state durations (state_duration.hpp): from now on update(log_b, dt) with dt > 0
-  /// makes a state harder to stay in once it has lasted longer than the demonstrations stayed;
+  /// Explicit state durations (state_duration.hpp): from now on update(log_b, dt) makes a state
+  /// harder to stay in once it has lasted longer than the demonstrations stayed (dt <= 0: no time
+  /// has passed, the dwell times are kept);
   /// `self` says whether a_ii still multiplies the duration's survival (state_duration.hpp).
   void set_durations(const StateDurations& durations, SelfTransition self = SelfTransition::kept);
 
@@ -95,7 +96,8 @@ class ForwardFilter {
   /// Advance by one observation. log_b: K. Never leaves h non-normalised or NaN: if the HMM
   /// step fails, h ∝ fallback_prior_i b_i(x); if that fails too, h keeps its previous value
   /// (the normalised fallback priors before the first step). dt (s) is the time since the
-  /// previous observation; it matters only with durations set.
+  /// previous observation; it matters only with durations set (without, every update applies
+  /// a_ij once, whatever dt).
   Update update(const Eigen::Ref<const Eigen::VectorXd>& log_b, double dt = 0.0) noexcept;
 
   /// τ_i: the expected time spent in state i so far (s), K; zero without durations.

@@ -234,7 +234,8 @@ const ParamTable<ReproductionSettings>& reproduction_table() {
         .doc(
             "With steps = \"demos\": the reproduction lasts this many times the longest "
             "demonstration's duration (3 lets a rollout show where it comes to rest; the "
-            "held-out metrics compare it with its demonstration over that one's duration)");
+            "held-out metrics compare it with its demonstration over that one's duration); with "
+            "steps given, not used (the run says so)");
     t.custom("starts", {"array"}, toml::value<std::string>("demos"),
              [](S& s, const toml::node& n, const std::string& key) {
                s.starts_where = located(n, key) + ": [reproduction] starts";
@@ -268,11 +269,6 @@ const ParamTable<ReproductionSettings>& reproduction_table() {
             "Samples of each attempt kept in memory for the metrics and plots: every step when "
             "steps <= kept_samples, else every ⌈steps / kept_samples⌉-th (metrics.json: "
             "record_stride); reproductions.csv and joints.csv always hold every step");
-    t.check([](const S& s, const std::string& section) {
-      if (s.steps && s.demo_durations != 1.0)
-        throw Error(section + ".demo_durations applies with steps = \"demos\" (steps = " +
-                    std::to_string(*s.steps) + " gives the length itself)");
-    });
     return t;
   }();
   return t;

@@ -43,6 +43,29 @@ std::string read_file(const fs::path& path) {
   return read_input_file(path, kMaxModelBytes, "model file");
 }
 
+/// One log line on where the completed rollouts ended (metrics.json's "reached": within
+/// [metrics] goal_tolerance of the demonstrations' mean end and slower than rest_speed), those
+/// from the demonstrations' starts apart from those from other starts.
+void log_goal_reaching(const nlohmann::json& metrics) {
+  int reached[2] = {0, 0}, ended[2] = {0, 0};  // from a demonstration's start, from another
+  for (const auto& a : metrics["attempts"]) {
+    if (!a.contains("reached")) continue;  // stopped early
+    const int other = a["demo"].is_null() ? 1 : 0;
+    ++ended[other];
+    reached[other] += a["reached"].get<bool>() ? 1 : 0;
+  }
+  if (ended[0] + ended[1] == 0) return;
+  std::string line = "at the goal at rest at the end: " + std::to_string(reached[0]) + " of " +
+                     std::to_string(ended[0]) + " rollout(s) from the demonstrations' starts";
+  if (ended[1] > 0)
+    line += ", " + std::to_string(reached[1]) + " of " + std::to_string(ended[1]) +
+            " from other starts";
+  if (metrics.contains("train") && metrics["train"]["M1"].is_number())
+    line += fmt::format("; M1 against each one's own demonstration over its duration = {:.4g}",
+                        metrics["train"]["M1"].get<double>());
+  spdlog::info("{}", line);
+}
+
 }  // namespace
 
 ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos,
@@ -54,6 +77,11 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   o.kept_samples = r.kept_samples;
   if (r.steps) {
     o.steps = *r.steps;
+    // A --set of steps on a pipeline that sets demo_durations (the default one does): steps wins.
+    if (r.demo_durations != 1.0)
+      spdlog::warn(
+          "[reproduction] steps = {} gives the length itself: demo_durations = {} is not used",
+          *r.steps, r.demo_durations);
   } else {
     // As long as the longest demonstration, in time (held-out ones included: each rollout
     // covers its demonstration): its duration at the control rate.
@@ -388,6 +416,7 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
   }
   spdlog::info("mean M1 = {:.4g}, M2 = {:.4g}, M3 = {:.4g}, M5 = {:.3g} s", s1 / n, s2 / n, s3 / n,
                s5 / n);
+  log_goal_reaching(m);
   return result;
 }
 

@@ -47,9 +47,12 @@ nlohmann::json read_model_file(std::string_view bytes, const std::string& format
                 ErrorKind::io);
   if (!file.contains("version") || !file["version"].is_number_integer())
     throw Error("model file has no integer \"version\"", ErrorKind::io);
-  if (file["version"].get<int>() != version)
-    throw Error("model file is version " + std::to_string(file["version"].get<int>()) +
-                    ", this build reads " + format + " version " + std::to_string(version),
+  if (const int given = file["version"].get<int>(); given != version)
+    throw Error("model file is version " + std::to_string(given) + ", this build reads " + format +
+                    " version " + std::to_string(version) +
+                    (given < version ? ": refit it from its demonstrations (a run without "
+                                       "[encoder] model writes a new model.json)"
+                                     : ": it was written by a newer mimic"),
                 ErrorKind::io);
   if (!file.contains("model") || !file["model"].is_object())
     throw Error("model file has no \"model\"", ErrorKind::io);

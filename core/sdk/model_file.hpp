@@ -22,8 +22,8 @@ std::string write_model_file(const std::string& format, int version, const nlohm
 
 /// Parses a model file and checks its format, version and checksum; returns the
 /// "model" object. Errors name what is wrong ("not valid JSON (truncated?)",
-/// "format is 'mimic.dmp', expected 'mimic.hmm'", "version 2, this build reads 1",
-/// "checksum mismatch: the file was modified").
+/// "format is 'mimic.dmp', expected 'mimic.hmm'", "version 2, this build reads 3: refit it ..."
+/// (older; a newer file says so), "checksum mismatch: the file was modified").
 nlohmann::json read_model_file(std::string_view bytes, const std::string& format, int version);
 
 /// Throws mimic::Error (io) naming the first member of `given` (a model file's "model") that

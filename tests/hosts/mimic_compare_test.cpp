@@ -87,7 +87,9 @@ TEST(MimicCompare, ACutOrMixedRunFolderIsRefusedNamingTheFile) {
   // Cut after the last complete line of the first half.
   write(run / "reproductions.csv", rows.substr(0, rows.rfind('\n', rows.size() / 2) + 1));
   refused((run / "reproductions.csv").string() + ": attempt ");
-  refused("rows where its 201 steps in metrics.json make 201");
+  const std::string steps =
+      std::to_string(nlohmann::json::parse(metrics)["steps"].get<int64_t>());  // each attempt's
+  refused("rows where its " + steps + " steps in metrics.json make " + steps);
   // One attempt more than metrics.json lists.
   std::string extra = rows;
   extra += "5" + rows.substr(rows.rfind('\n', rows.size() - 2) + 2);

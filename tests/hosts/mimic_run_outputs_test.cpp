@@ -21,7 +21,10 @@ TEST(MimicRun, HeldOutDemonstrationsAreReproducedAndScoredButNeverLearnedFrom) {
   const fs::path plain = scratch("train_only"), split = scratch("held_out"),
                  longer = scratch("held_out_longer");
   ASSERT_EQ(host("run -q --set data.demos=3 --out " + plain.string()).code, 0);
-  Result r = host("run -q --set data.demos=3 --set data.test=2 --out " + split.string());
+  Result r = host(
+      "run -q --set data.demos=3 --set data.test=2 --set reproduction.demo_durations=1 "
+      "--out " +
+      split.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(plain / "model.json"), slurp(split / "model.json"));
   EXPECT_TRUE(fs::exists(split / "held_out.csv"));

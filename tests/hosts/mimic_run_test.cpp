@@ -30,9 +30,10 @@ using namespace mimic::test;
 // Issue 3's done-when: fig1_basic.toml and fig2_extended.toml reproduce the paper's Figs. 1-2 on
 // the same 2-D data and HMM. Both write the model, trajectories, metrics, the stability report
 // and the plots; every covered start ends on the demonstrated path (within its width); from the
-// uncovered start the basic model drifts away and stays off the path (measured 0.36 from it,
-// width 0.23) while the extended model comes back onto it (0.022), as it does in 7-D
-// (fig2_extended_7d.toml: 0.16, width 0.42).
+// uncovered start the basic model drifts away and stays off the path (measured 0.35 from it,
+// width 0.23, over one demonstration's duration) while the extended model comes back onto it
+// (0.011, over two: it ends at the goal), as it does in 7-D (fig2_extended_7d.toml: 0.17 from
+// the nearest demonstrated sample, width 0.42).
 TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneReturning) {
   for (const char* name : {"fig1_basic", "fig2_extended", "fig2_extended_7d"}) {
     SCOPED_TRACE(name);
@@ -77,6 +78,16 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
     EXPECT_GT(a["M5"].get<double>(), 0.0);
   }
   for (const char* key : {"M1", "M2", "M3", "M5"}) EXPECT_TRUE(m["mean"][key].is_number()) << key;
+  // Issue 10, item 7: the reproductions from the demonstrations' starts end at the goal at rest
+  // (the pipeline runs two demonstration durations), and the log says so; the uncovered start
+  // ends within the goal tolerance too (it may still creep: its speed is not asserted).
+  EXPECT_EQ(m["train"]["reached"], 3) << m["train"].dump();
+  EXPECT_LT(m["attempts"][3]["final_distance"].get<double>(),
+            m["train"]["goal_tolerance"].get<double>());
+  EXPECT_NE(r.output.find("at the goal at rest at the end: 3 of 3 rollout(s) from the "
+                          "demonstrations' starts"),
+            std::string::npos)
+      << r.output;
   // The trajectories plot says what it shows: a title naming the pipeline, a legend.
   const std::string gp = slurp(out / "plots" / "trajectories.gp");
   EXPECT_NE(gp.find("title 'default: hmm + adaptive_pd"), std::string::npos) << gp;
@@ -140,6 +151,20 @@ TEST(MimicRun, SetAppliesToTheDefaultPipeline) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "attempt,step,t,x1,x2,x3,v1,v2,v3,kp,log_likelihood");
+  fs::remove_all(out);
+}
+
+// The default pipeline runs two demonstration durations (demo_durations = 2); a --set of steps
+// gives the length itself, and the run says that demo_durations is then not used.
+TEST(MimicRun, StepsGivenOverrideDemoDurationsWithAWarning) {
+  const fs::path out = scratch("steps");
+  const Result r = host("run -q --out " + out.string() + " --set reproduction.steps=50");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("[reproduction] steps = 50 gives the length itself: demo_durations = 2 "
+                          "is not used"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "metrics.json"))["steps"], 50);
   fs::remove_all(out);
 }
 

@@ -177,3 +177,32 @@ TEST(StateDuration, SemiMarkovWeightsLeaveAStateAsItsDurationSays) {
   }
   EXPECT_GT(replaced.h()(1), 0.999);  // t = μ + 4σ
 }
+
+// A step of no time (dt = 0, or a NaN the caller let through) ages no state: the semi-Markov
+// weights do not move however many such updates come, while the paper's a_ij (kept) applies at
+// each. Before, dt = 0 fell back to the plain a_ij even with the survival in place of a_ii.
+TEST(StateDuration, AStepOfNoTimeMovesNoSemiMarkovWeight) {
+  Eigen::Matrix2d a;
+  a << 0.98, 0.02, 0.0, 1.0;
+  const StateDurations d{Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(0.125, 0.25)};
+  ForwardFilter kept(Eigen::Vector2d(1, 0), a), replaced(Eigen::Vector2d(1, 0), a);
+  kept.set_durations(d, SelfTransition::kept);
+  replaced.set_durations(d, SelfTransition::replaced);
+  const Eigen::Vector2d no_evidence = Eigen::Vector2d::Zero();
+  kept.update(no_evidence, 0.01);
+  replaced.update(no_evidence, 0.01);
+  for (int step = 0; step < 50; ++step) replaced.update(no_evidence, 0.01);  // t = μ_1
+  const Eigen::Vector2d h = replaced.h(), tau = replaced.dwell_times();
+  ASSERT_GT(h(0), 0.3);  // half-way out of state 1
+  ASSERT_GT(h(1), 0.3);
+  for (const double none : {0.0, -1.0, std::nan("")})
+    for (int step = 0; step < 100; ++step) {
+      replaced.update(no_evidence, none);
+      kept.update(no_evidence, none);
+    }
+  for (int i = 0; i < 2; ++i) {  // to rounding (p_j = h_j, τ_j = h_j τ_j / p_j)
+    EXPECT_NEAR(replaced.h()(i), h(i), 1e-12) << i;
+    EXPECT_NEAR(replaced.dwell_times()(i), tau(i), 1e-12) << i;
+  }
+  EXPECT_GT(kept.h()(1), 0.99);  // 0.98^300 of state 1 left
+}

@@ -120,7 +120,12 @@ TEST(HmmPlugin, AModelFilesStateRegressionRecordIsChecked) {
   j = original;
   j["version"] = 2;
   j["model"].erase("state_regression");
-  EXPECT_NE(error_of(j).find("is version 2, this build reads mimic.hmm version 3"),
+  EXPECT_NE(error_of(j).find("is version 2, this build reads mimic.hmm version 3: refit it"),
+            std::string::npos)
+      << error_of(j);
+  j["version"] = 4;  // from a newer build
+  EXPECT_NE(error_of(j).find("is version 4, this build reads mimic.hmm version 3: it was written "
+                             "by a newer mimic"),
             std::string::npos)
       << error_of(j);
 }

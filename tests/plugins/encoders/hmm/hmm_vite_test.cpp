@@ -113,7 +113,7 @@ struct Uncovered {
 /// outside W, whose margin is 25 %), with the basic or the extended model.
 Uncovered from_outside(const mimic::DemoSet& demos, const std::string& controller_id,
                        const std::string& encoder_config = "num_states = 4",
-                       const std::string& controller_config = "") {
+                       const std::string& controller_config = "", double duration_factor = 1.0) {
   const Eigen::MatrixXd all = demos.all_positions();
   const Eigen::VectorXd lo = all.rowwise().minCoeff(), hi = all.rowwise().maxCoeff();
   const Eigen::VectorXd start = lo - 0.3 * (hi - lo);
@@ -126,8 +126,8 @@ Uncovered from_outside(const mimic::DemoSet& demos, const std::string& controlle
   o.dt = demos.demos[0].t(1) - demos.demos[0].t(0);
   o.duration = demos.mean_duration();  // as the host gives it to the controller
   o.sample_interval = o.dt;
-  o.steps = demos.demos[0].length();
   o.starts.push_back({start, Eigen::VectorXd(), -1});
+  o.steps = static_cast<int>(duration_factor * static_cast<double>(demos.demos[0].length()));
   const auto a = mimic::reproduce(encoder, controller, robot, o).front();
   std::vector<Eigen::MatrixXd> positions;
   for (const auto& d : demos.demos) positions.push_back(d.position);
@@ -181,6 +181,31 @@ TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn2D) {
 
 TEST(HmmVite, ExtendedModelComesBackOntoThePathFromAnUncoveredStartIn7D) {
   expect_back_on_the_path(7);
+}
+
+// A development aid, not a check: the uncovered start of the two tests above, for the hmm
+// configuration "num_states = 4" + MIMIC_EVAL_ENCODER_CONFIG, over one and two demonstration
+// durations (run with --gtest_also_run_disabled_tests).
+TEST(HmmVite, DISABLED_PrintUncovered) {
+  const char* config = std::getenv("MIMIC_EVAL_ENCODER_CONFIG");
+  const std::string encoder_config = std::string("num_states = 4\n") + (config ? config : "");
+  for (const int dims : {2, 7}) {
+    std::vector<double> m2, m2_twice, end_twice;
+    for (int seed = 1; seed <= 8; ++seed) {
+      const auto demos = vite(dims, seed);
+      const double width = mimic::test::path_width(demos);
+      const Uncovered once = from_outside(demos, "adaptive_pd", encoder_config);
+      const Uncovered twice = from_outside(demos, "adaptive_pd", encoder_config, "", 2.0);
+      std::printf("D = %d seed %d: width %.3f; M2 %.3f end %.3f; at 2x M2 %.3f end %.3f\n", dims,
+                  seed, width, once.m2, once.end, twice.m2, twice.end);
+      m2.push_back(once.m2);
+      m2_twice.push_back(twice.m2);
+      end_twice.push_back(twice.end / width);
+    }
+    std::printf("D = %d: median M2 %.3f, at 2x %.3f; worst end at 2x %.2f widths\n", dims,
+                mimic::test::ViteScores::median(m2), mimic::test::ViteScores::median(m2_twice),
+                mimic::test::ViteScores::max(end_twice));
+  }
 }
 
 // A development aid, not a check: median and worst M1 / M2 over the spread, seeds 1-8, for the
