@@ -13,3 +13,8 @@ set(MIMIC_SANITIZE ON CACHE BOOL "")
 set(MIMIC_FUZZ ON CACHE BOOL "")
 set(MIMIC_BUILD_TESTS OFF CACHE BOOL "")
 set(MIMIC_BUILD_BENCHMARKS OFF CACHE BOOL "")
+# LLVM's linker (Debian's lld, .ci/setup): the ASan binaries link about 4x faster than with GNU
+# ld, some 100 s of CI's sanitizer build (117 links).
+set(CMAKE_EXE_LINKER_FLAGS "-fuse-ld=lld" CACHE STRING "")
+set(CMAKE_SHARED_LINKER_FLAGS "-fuse-ld=lld" CACHE STRING "")
+set(CMAKE_MODULE_LINKER_FLAGS "-fuse-ld=lld" CACHE STRING "")

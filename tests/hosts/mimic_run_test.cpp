@@ -32,7 +32,7 @@ using namespace mimic::test;
 // and the plots; every covered start ends on the demonstrated path (within its width); from the
 // uncovered start the basic model drifts away and stays off the path (measured 0.35 from it,
 // width 0.23, over one demonstration's duration) while the extended model comes back onto it
-// (0.011, over two: it ends at the goal), as it does in 7-D (fig2_extended_7d.toml: 0.17 from
+// (0.012, over three: it ends at the goal), as it does in 7-D (fig2_extended_7d.toml: 0.17 from
 // the nearest demonstrated sample, width 0.42).
 TEST(MimicRun, Fig1AndFig2PipelinesShowTheBasicModelLeavingAndTheExtendedOneReturning) {
   for (const char* name : {"fig1_basic", "fig2_extended", "fig2_extended_7d"}) {
@@ -78,14 +78,12 @@ TEST(MimicRun, DefaultPipelineWritesACompleteRunFolder) {
     EXPECT_GT(a["M5"].get<double>(), 0.0);
   }
   for (const char* key : {"M1", "M2", "M3", "M5"}) EXPECT_TRUE(m["mean"][key].is_number()) << key;
-  // Issue 10, item 7: the reproductions from the demonstrations' starts end at the goal at rest
-  // (the pipeline runs two demonstration durations), and the log says so; the uncovered start
-  // ends within the goal tolerance too (it may still creep: its speed is not asserted).
+  // Issue 10, item 7: every reproduction ends at the goal at rest, the uncovered start's too
+  // (the pipeline runs three demonstration durations), and the log says so.
   EXPECT_EQ(m["train"]["reached"], 3) << m["train"].dump();
-  EXPECT_LT(m["attempts"][3]["final_distance"].get<double>(),
-            m["train"]["goal_tolerance"].get<double>());
+  EXPECT_TRUE(m["attempts"][3]["reached"].get<bool>()) << m["attempts"][3].dump();
   EXPECT_NE(r.output.find("at the goal at rest at the end: 3 of 3 rollout(s) from the "
-                          "demonstrations' starts"),
+                          "demonstrations' starts, 1 of 1 from other starts"),
             std::string::npos)
       << r.output;
   // The trajectories plot says what it shows: a title naming the pipeline, a legend.
@@ -154,13 +152,13 @@ TEST(MimicRun, SetAppliesToTheDefaultPipeline) {
   fs::remove_all(out);
 }
 
-// The default pipeline runs two demonstration durations (demo_durations = 2); a --set of steps
+// The default pipeline runs three demonstration durations (demo_durations = 3); a --set of steps
 // gives the length itself, and the run says that demo_durations is then not used.
 TEST(MimicRun, StepsGivenOverrideDemoDurationsWithAWarning) {
   const fs::path out = scratch("steps");
   const Result r = host("run -q --out " + out.string() + " --set reproduction.steps=50");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("[reproduction] steps = 50 gives the length itself: demo_durations = 2 "
+  EXPECT_NE(r.output.find("[reproduction] steps = 50 gives the length itself: demo_durations = 3 "
                           "is not used"),
             std::string::npos)
       << r.output;

@@ -101,19 +101,20 @@ inline ViteScores evaluate_on_vite(const ViteCase& c, int first_seed, int last_s
   return scores;
 }
 
-/// How many seeds the quality evaluations run: 8, and 2 in the sanitizer build (a Debug build
-/// with Eigen's assertions, 10-20 times slower), where the same code paths run under ASan and
-/// UBSan while the Release build asserts the figures over all eight.
+/// How many seeds the quality evaluations run: 8, and 1 in the sanitizer build (a Debug build
+/// with Eigen's assertions, 10-50 times slower: lwpr's 7-D fits took 234 s of CI's sanitizer
+/// suite with 2), where the same code paths run under ASan and UBSan while the Release build
+/// asserts the figures over all eight.
 #ifdef MIMIC_SANITIZE_BUILD
-inline constexpr int kViteSeeds = 2;
+inline constexpr int kViteSeeds = 1;
 #else
 inline constexpr int kViteSeeds = 8;
 #endif
 
 /// Evaluates seeds 1-8 and asserts the median and the worst attempt of M1 and M2 (relative to
 /// the demonstrations' spread) against the thresholds; prints the figures. Returns the scores.
-/// With kViteSeeds = 2 only the worst is asserted (the worst of two seeds is at most the worst
-/// of eight; their median is not the median of eight).
+/// With kViteSeeds = 1 only the worst is asserted (the worst of one seed is at most the worst
+/// of eight; its median is not the median of eight).
 inline ViteScores expect_vite_thresholds(const ViteCase& c, double median_at_most,
                                          double worst_at_most) {
   const ViteScores s = evaluate_on_vite(c, 1, kViteSeeds);

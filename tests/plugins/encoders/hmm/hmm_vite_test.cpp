@@ -46,8 +46,8 @@ void expect_rest_at_the_end(int dims) {
   c.encoder_config = "num_states = 4";
   c.dims = dims;
   c.duration_factor = 3.0;
-  const auto s = mimic::test::evaluate_on_vite(c, 1, 8);
-  ASSERT_EQ(s.end_distance.size(), 24u);
+  const auto s = mimic::test::evaluate_on_vite(c, 1, mimic::test::kViteSeeds);
+  ASSERT_EQ(s.end_distance.size(), 3u * mimic::test::kViteSeeds);
   std::printf("D = %d: end distance / extent at most %.2g, end speed / extent at most %.2g /s\n",
               dims, mimic::test::ViteScores::max(s.end_distance),
               mimic::test::ViteScores::max(s.end_speed));
