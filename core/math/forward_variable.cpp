@@ -162,7 +162,27 @@ void ForwardFilter::set_durations(const StateDurations& durations, SelfTransitio
     throw Error("ForwardFilter: durations need " + std::to_string(h_.size()) +
                     " finite means >= 0 and spreads > 0",
                 ErrorKind::argument);
-  durations_.emplace(transition_, durations, self);
+  duration_model_ = durations;
+  self_ = self;
+  make_timed_prediction();
+}
+
+void ForwardFilter::set_sample_period(double sample_period) {
+  if (!(sample_period >= 0.0) || !std::isfinite(sample_period))
+    throw Error("ForwardFilter: sample period " + std::to_string(sample_period) +
+                    " s, expected a finite number >= 0",
+                ErrorKind::argument);
+  sample_period_ = sample_period;
+  make_timed_prediction();
+}
+
+void ForwardFilter::make_timed_prediction() {
+  if (duration_model_)
+    durations_.emplace(transition_, *duration_model_, self_, sample_period_);
+  else if (sample_period_ > 0)
+    durations_.emplace(transition_, sample_period_);
+  else
+    durations_.reset();
   reset();
 }
 
@@ -198,7 +218,7 @@ ForwardFilter::Update ForwardFilter::update(const Eigen::Ref<const Eigen::Vector
   } else {
     // With durations: the transitions given how long each state has lasted. dt <= 0 (or NaN):
     // no time has passed and no state ages (with SelfTransition::replaced no mass moves; with
-    // kept, a_ii still applies, as it does at every update).
+    // kept, a_ii still applies, as it does at every update, unless it is read in seconds).
     if (durations_)
       durations_->predict(h_, dt > 0.0 ? dt : 0.0, tau_, predicted_);
     else

@@ -90,14 +90,21 @@ class ForwardFilter {
   /// `self` says whether a_ii still multiplies the duration's survival (state_duration.hpp).
   void set_durations(const StateDurations& durations, SelfTransition self = SelfTransition::kept);
 
+  /// Read a_ij in seconds (state_duration.hpp, self_transition_over): from now on an update of
+  /// dt stays in state i with a_ii^(dt / sample_period) and leaves as a_ij / (1 - a_ii) says, so
+  /// the weights move at the demonstrations' pace (sample_period: their sample interval)
+  /// whatever the update rate; dt <= 0 moves none. 0 (the default): a_ij once per update.
+  /// Throws mimic::Error (argument) on a negative or non-finite period.
+  void set_sample_period(double sample_period);
+
   /// The next update() is the initial step h_1 ∝ Π_i b_i(x_1).
   void reset() noexcept;
 
   /// Advance by one observation. log_b: K. Never leaves h non-normalised or NaN: if the HMM
   /// step fails, h ∝ fallback_prior_i b_i(x); if that fails too, h keeps its previous value
   /// (the normalised fallback priors before the first step). dt (s) is the time since the
-  /// previous observation; it matters only with durations set (without, every update applies
-  /// a_ij once, whatever dt).
+  /// previous observation; it matters only with durations or a sample period set (without,
+  /// every update applies a_ij once, whatever dt).
   Update update(const Eigen::Ref<const Eigen::VectorXd>& log_b, double dt = 0.0) noexcept;
 
   /// τ_i: the expected time spent in state i so far (s), K; zero without durations.
@@ -118,7 +125,11 @@ class ForwardFilter {
   Eigen::VectorXd scratch_;
   Eigen::VectorXd predicted_;  ///< K, the prediction of this step
   Eigen::VectorXd workspace_;
-  std::optional<DurationPrediction> durations_;
+  std::optional<StateDurations> duration_model_;  ///< set_durations'
+  SelfTransition self_ = SelfTransition::kept;
+  double sample_period_ = 0.0;
+  std::optional<DurationPrediction> durations_;  ///< the timed prediction, if either is set
+  void make_timed_prediction();
   Eigen::VectorXd tau_;  ///< K, dwell times
   double log_likelihood_ = 0.0;
   bool started_ = false;

@@ -53,10 +53,16 @@ double gaussian_hazard(double tau, double mean, double stddev) noexcept {
   return hazard(tau, mean, 1.0 / stddev);
 }
 
+double self_transition_over(double a_ii, double dt, double sample_period) noexcept {
+  // pow(a, 0) = 1 (no time, no jump) also for a_ii = 0, where exp(ln(a_ii) dt / Δt_d) is NaN.
+  return sample_period > 0 ? std::pow(a_ii, std::max(dt, 0.0) / sample_period) : a_ii;
+}
+
 void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
                          const StateDurations& durations,
                          const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
-                         Eigen::Ref<Eigen::MatrixXd> out, SelfTransition self) noexcept {
+                         Eigen::Ref<Eigen::MatrixXd> out, SelfTransition self,
+                         double sample_period) noexcept {
   const Eigen::Index K = transition.rows();
   for (Eigen::Index i = 0; i < K; ++i) {
     const double a_ii = transition(i, i);
@@ -66,7 +72,9 @@ void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
       continue;
     }
     const double eta = gaussian_hazard(tau(i), durations.mean(i), durations.stddev(i));
-    const double stay = (self == SelfTransition::kept ? a_ii : 1.0) * std::exp(-eta * dt);
+    const double stay =
+        (self == SelfTransition::kept ? self_transition_over(a_ii, dt, sample_period) : 1.0) *
+        std::exp(-eta * dt);
     for (Eigen::Index j = 0; j < K; ++j)
       out(i, j) = j == i ? stay : (1.0 - stay) * transition(i, j) / exits;
   }
@@ -84,13 +92,19 @@ void advance_dwell_times(const Eigen::Ref<const Eigen::VectorXd>& h,
 }
 
 DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
-                                       const StateDurations& durations, SelfTransition self) {
+                                       const StateDurations& durations, SelfTransition self,
+                                       double sample_period) {
   const Eigen::Index K = transition.rows();
   if (transition.cols() != K || durations.mean.size() != K || durations.stddev.size() != K)
     throw Error("DurationPrediction: " + std::to_string(transition.rows()) + " x " +
                     std::to_string(transition.cols()) + " transitions for " +
                     std::to_string(durations.mean.size()) + " durations",
                 ErrorKind::argument);
+  if (!(sample_period >= 0.0) || !std::isfinite(sample_period))
+    throw Error("DurationPrediction: sample period " + std::to_string(sample_period) +
+                    " s, expected a finite number >= 0",
+                ErrorKind::argument);
+  inverse_period_ = sample_period > 0 ? 1.0 / sample_period : 0.0;
   self_ = transition.diagonal().array();
   exits_ = (1.0 - self_ > 1e-12).cast<double>();
   exit_to_ = transition;
@@ -106,6 +120,17 @@ DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition,
   leaving_.resize(K);
 }
 
+DurationPrediction::DurationPrediction(const Eigen::MatrixXd& transition, double sample_period)
+    : DurationPrediction(transition,
+                         StateDurations{Eigen::VectorXd::Zero(transition.rows()),
+                                        Eigen::VectorXd::Ones(transition.rows())},
+                         SelfTransition::kept, sample_period) {
+  if (!(sample_period > 0.0))
+    throw Error("DurationPrediction: a chain over time needs a sample period > 0",
+                ErrorKind::argument);
+  hazards_ = false;
+}
+
 // stay_i = a_ii exp(-η_i(τ_i) Δt) (a_ii taken as 1 with SelfTransition::replaced); p = h ∘ stay +
 // eᵀ (h ∘ (1 - stay)); τ ← h ∘ stay ∘ τ / p + Δt. A state without exits keeps its row a_ij whatever
 // its dwell time: its hazard (an erfc and two exps, the costliest part of a step) is not evaluated.
@@ -117,8 +142,13 @@ void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, dou
   const Eigen::Index K = h.size();
   for (Eigen::Index i = 0; i < K; ++i) {
     if (exits_(i) != 0.0) {
-      const double eta = hazard(tau(i), mean_(i), inverse_stddev_(i));
-      stay_(i) = self_(i) * std::exp(-eta * dt);
+      // a_ii^(Δt / Δt_d) (self_transition_over, inlined; no pow where a_ii is replaced by 1),
+      // times the duration's survival.
+      const double self = inverse_period_ > 0 && self_(i) != 1.0
+                              ? std::pow(self_(i), dt * inverse_period_)
+                              : self_(i);
+      const double eta = hazards_ ? hazard(tau(i), mean_(i), inverse_stddev_(i)) : 0.0;
+      stay_(i) = self * std::exp(-eta * dt);
       leaving_(i) = h(i) * (1.0 - stay_(i));
     } else {  // no way out: the row of a_ij as it is
       stay_(i) = self_(i);

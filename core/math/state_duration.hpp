@@ -59,15 +59,30 @@ StateDurations state_durations(const std::vector<Eigen::VectorXd>& per_demo_seco
 /// inputs with stddev > 0.
 double gaussian_hazard(double tau, double mean, double stddev) noexcept;
 
+/// What a_ii stands for in time. An HMM's a_ij are per sample of the data it was fitted on;
+/// a control loop whose period Δt differs from the demonstrations' sample interval Δt_d would,
+/// applying a_ij once per update, move the forward variable Δt_d / Δt times faster or slower
+/// than the demonstrations did. With sample_period = Δt_d > 0 the chain is read in seconds, as
+/// the continuous-time chain with the same holding rate -ln(a_ii) / Δt_d and the same exits
+/// e_ij = a_ij / (1 - a_ii): over Δt the chance of staying is
+///
+///   a_ii^(Δt / Δt_d)   (at most one jump per update; exact for Δt <= Δt_d up to O((Δt/Δt_d)²)),
+///
+/// which is a_ii itself when Δt = Δt_d (the paper's chain) and 1 when no time has passed.
+/// sample_period = 0: a_ii once per update, whatever Δt.
+double self_transition_over(double a_ii, double dt, double sample_period) noexcept;
+
 /// The transition matrix of one step of dt seconds given the dwell times tau (K):
-/// out(i, i) = a_ii exp(-η_i(τ_i) dt) (exp(-η_i(τ_i) dt) with SelfTransition::replaced), out(i, j)
-/// = (1 - out(i, i)) a_ij / (1 - a_ii) for j != i (a state without exits, a_ii = 1, keeps out(i, i)
-/// = 1). transition, out: K x K. Real-time safe (out must be K x K already).
+/// out(i, i) = s_ii exp(-η_i(τ_i) dt) with s_ii = self_transition_over(a_ii, dt, sample_period)
+/// (1 with SelfTransition::replaced), out(i, j) = (1 - out(i, i)) a_ij / (1 - a_ii) for j != i
+/// (a state without exits, a_ii = 1, keeps out(i, i) = 1). transition, out: K x K. Real-time
+/// safe (out must be K x K already).
 void duration_transition(const Eigen::Ref<const Eigen::MatrixXd>& transition,
                          const StateDurations& durations,
                          const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
                          Eigen::Ref<Eigen::MatrixXd> out,
-                         SelfTransition self = SelfTransition::kept) noexcept;
+                         SelfTransition self = SelfTransition::kept,
+                         double sample_period = 0.0) noexcept;
 
 /// The dwell times after the prediction step with `step_transition` from weights h (K):
 /// τ_j ← (h_j s_jj (τ_j + dt) + (p_j - h_j s_jj) dt) / p_j, p_j = Σ_i h_i s_ij, where s is
@@ -86,12 +101,18 @@ inline constexpr Eigen::Index kProductFromStates = 8;
 /// exit distribution e_ij = a_ij / (1 - a_ii) precomputed,
 ///   p_j = h_j stay_j + Σ_i h_i (1 - stay_i) e_ij,   τ_j ← h_j stay_j τ_j / p_j + Δt,
 /// the hazards only of the states that can be left (a state without exits keeps its row a_ij).
+/// stay_j's a_jj is self_transition_over(a_jj, Δt, sample_period). Without durations (the second
+/// constructor) there is no hazard: the paper's chain, read in seconds.
 /// Construction allocates; predict() does not.
 class DurationPrediction {
  public:
-  /// transition: K x K, durations: K. Throws mimic::Error (argument) on a size mismatch.
+  /// transition: K x K, durations: K, sample_period >= 0 (s). Throws mimic::Error (argument) on
+  /// a size mismatch or a negative or non-finite sample_period.
   DurationPrediction(const Eigen::MatrixXd& transition, const StateDurations& durations,
-                     SelfTransition self = SelfTransition::kept);
+                     SelfTransition self = SelfTransition::kept, double sample_period = 0.0);
+  /// a_ij alone over time: stay_i = self_transition_over(a_ii, Δt, sample_period), sample_period
+  /// > 0. Throws mimic::Error (argument) otherwise.
+  DurationPrediction(const Eigen::MatrixXd& transition, double sample_period);
 
   /// predicted (K) = Σ_i h_i s_ij for a step of dt with dwell times tau (K, advanced in place).
   void predict(const Eigen::Ref<const Eigen::VectorXd>& h, double dt,
@@ -102,6 +123,8 @@ class DurationPrediction {
   Eigen::ArrayXd exits_;     ///< 1 where the state can be left (1 - a_ii > 1e-12), else 0
   Eigen::MatrixXd exit_to_;  ///< e_ij (zero diagonal); a_ij itself for states without exits
   Eigen::ArrayXd mean_, inverse_stddev_;
+  bool hazards_ = true;            ///< whether the durations' survival applies
+  double inverse_period_ = 0.0;    ///< 1 / sample_period (0: a_ii once per predict)
   Eigen::ArrayXd stay_, leaving_;  ///< scratch, K
 };
 

@@ -191,13 +191,9 @@ DemoSet load_demonstrations(const Pipeline& p, std::vector<std::string>* columns
 }
 
 double median_sample_interval(const DemoSet& demos) {
-  std::vector<double> dts;
-  for (const Demonstration& d : demos.demos)
-    for (Eigen::Index k = 1; k < d.length(); ++k) dts.push_back(d.t(k) - d.t(k - 1));
-  if (dts.empty()) throw Error("no sample intervals in the demonstrations");
-  std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2),
-                   dts.end());
-  return dts[dts.size() / 2];
+  const double dt = demos.median_sample_interval();
+  if (!(dt > 0)) throw Error("no sample intervals in the demonstrations");
+  return dt;
 }
 
 }  // namespace mimic

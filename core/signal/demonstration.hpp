@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,17 @@ struct DemoSet {
     double T = 0.0;
     for (const auto& d : demos) T += d.t(d.t.size() - 1) - d.t(0);
     return empty() ? 0.0 : T / static_cast<double>(size());
+  }
+  /// The median of every sample interval t_k - t_{k-1} (s), what the host's reproduction.dt =
+  /// "data" runs at; 0 when no demonstration has two samples.
+  double median_sample_interval() const {
+    std::vector<double> dts;
+    for (const auto& d : demos)
+      for (Eigen::Index k = 1; k < d.length(); ++k) dts.push_back(d.t(k) - d.t(k - 1));
+    if (dts.empty()) return 0.0;
+    const auto middle = dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2);
+    std::nth_element(dts.begin(), middle, dts.end());
+    return *middle;
   }
   /// Every demonstrated position side by side, D x N, demonstration after demonstration.
   Eigen::MatrixXd all_positions() const { return stacked(&Demonstration::position); }

@@ -208,6 +208,19 @@ const ParamTable<HmmConfig>& table() {
             "zero self-transitions, the exits shared as a_ij / (1 - a_ii)), so a state is left "
             "around μ_i ± 2σ_i after it was entered (2-D VITE data: median M1 over the spread "
             "0.76 against demonstrated's 0.95)");
+    t.choice(
+         "forward_time", &HmmConfig::forward_time, "seconds",
+         {{"seconds", HmmConfig::ForwardTime::seconds}, {"update", HmmConfig::ForwardTime::update}})
+        .doc(
+            "What one step of the forward variable is in time. seconds: one sample interval "
+            "Δt_d of the demonstrations (their median), the step a_ij and β were fitted for, so "
+            "a control period Δt stays in state i with a_ii^(Δt / Δt_d) (leaving as "
+            "a_ij / (1 - a_ii) says) and weighs the observation as N(x)^(β Δt / Δt_d): the "
+            "forward variable keeps the demonstrations' pace at any control rate, is the "
+            "paper's when Δt = Δt_d (reproduction.dt = \"data\"), and a step of no time "
+            "moves nothing; update: a_ij and N(x)^β once per control step whatever Δt, so at "
+            "Δt = Δt_d / 10 the transitions would advance ten times slower than the "
+            "demonstrations did and the position would weigh ten times more per second");
     t.include(&HmmConfig::em, sdk::em_params({3e-3, "mean_variance", 1e-2}));
     t.include(&HmmConfig::box, sdk::workspace_params());
     return t;

@@ -71,6 +71,11 @@ struct HmmConfig {
   /// demonstrations' Gaussian duration (demonstrated), or that survival alone (semi_markov)
   /// (core/math/state_duration.hpp).
   enum class Duration { geometric, demonstrated, semi_markov } duration{};
+  /// What one step of the forward variable (a_ij and the observation's β) is in time: the
+  /// demonstrations' sample interval Δt_d (seconds: a control period Δt applies a_ii^(Δt / Δt_d)
+  /// and N(x)^(β Δt / Δt_d)), or one update whatever Δt (update)
+  /// (core/math/state_duration.hpp, self_transition_over).
+  enum class ForwardTime { seconds, update } forward_time{};
   sdk::WorkspaceParams box;  ///< the box W when workspace = box
 };
 

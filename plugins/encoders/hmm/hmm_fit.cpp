@@ -117,6 +117,7 @@ HmmModel fit_model(const DemoSet& demos, const HmmConfig& config, const sdk::Hos
   m.num_demos = static_cast<int>(demos.size());
   m.goal = demos.mean_end();
   m.mean_duration = demos.mean_duration();
+  m.sample_interval = demos.median_sample_interval();
   if (config.state_regression == HmmConfig::StateRegression::held_out) {
     // Each state's A_i with its ridge chosen on held-out demonstrations, with the γ of the
     // model EM fitted (the position marginals, and so the forward variable, are kept). The

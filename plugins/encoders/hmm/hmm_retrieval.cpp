@@ -85,6 +85,10 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
     filter_.set_durations(m.durations, math::SelfTransition::kept);
   if (config.duration == HmmConfig::Duration::semi_markov)
     filter_.set_durations(m.durations, math::SelfTransition::replaced);
+  if (config.forward_time == HmmConfig::ForwardTime::seconds && m.sample_interval > 0) {
+    sample_period_ = m.sample_interval;  // Δt_d, the demonstrations' median sample interval
+    filter_.set_sample_period(sample_period_);
+  }
   centres_.resize(D_, K_);
   std::vector<math::GaussianDensity> densities;
   for (int i = 0; i < K_; ++i) {
@@ -189,10 +193,12 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   // Weights h_i on the position marginal (Sec. II-A).
   velocity_given_position_.input_log_densities(x_, log_b_, ws_v_);
   if (config_.weights == Weights::forward) {
-    // The observation term of the forward variable, scaled by β against the transitions.
+    // The observation term of the forward variable, scaled by β against the transitions, and
+    // with forward_time = "seconds" by Δt / Δt_d: β is per demonstrated sample interval.
     // (β = 0 would make 0 · (-inf) a NaN where a density underflows: the transitions alone.)
-    if (forward_likelihood_scale_ > 0)
-      log_b_scaled_ = forward_likelihood_scale_ * log_b_;
+    const double steps = sample_period_ > 0 ? (dt > 0 ? dt / sample_period_ : 0.0) : 1.0;
+    if (forward_likelihood_scale_ * steps > 0)
+      log_b_scaled_ = (forward_likelihood_scale_ * steps) * log_b_;
     else
       log_b_scaled_.setZero();
     const auto update = filter_.update(log_b_scaled_, dt);

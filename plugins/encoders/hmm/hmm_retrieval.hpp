@@ -81,7 +81,8 @@ class Retrieval {
   Eigen::MatrixXd cov_x_, cov_v_;
   int fallbacks_ = 0;
   double forward_likelihood_scale_ = 1.0;  ///< β, resolved
-  double lyapunov_rate_ = 0.0;             ///< c of convergence = "lyapunov" (1/s)
+  double sample_period_ = 0.0;  ///< Δt_d with forward_time = "seconds", else 0 (per update)
+  double lyapunov_rate_ = 0.0;  ///< c of convergence = "lyapunov" (1/s)
 };
 
 }  // namespace mimic::hmm

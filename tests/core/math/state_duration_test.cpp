@@ -124,14 +124,15 @@ TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) 
     const double dt = trial % 3 == 0 ? 0.003 : 0.05;
     const SelfTransition self =
         (trial / 2) % 2 == 0 ? SelfTransition::kept : SelfTransition::replaced;
+    const double period = trial % 7 < 3 ? 0.0 : 0.01;  // a_ij per update, or per 10 ms
 
     Eigen::MatrixXd s(K, K);
-    duration_transition(a, d, tau, dt, s, self);
+    duration_transition(a, d, tau, dt, s, self, period);
     Eigen::VectorXd expected_tau = tau;
     advance_dwell_times(h, s, dt, expected_tau);
     const Eigen::VectorXd expected = s.transpose() * h;
 
-    DurationPrediction prediction(a, d, self);
+    DurationPrediction prediction(a, d, self, period);
     Eigen::VectorXd predicted(K);
     prediction.predict(h, dt, tau, predicted);
     for (int j = 0; j < K; ++j) {
@@ -143,6 +144,63 @@ TEST(StateDuration, PredictionEqualsTheStepTransitionsAndDwellTimesItStandsFor) 
   EXPECT_THROW(DurationPrediction(Eigen::MatrixXd::Identity(2, 2),
                                   {Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(3)}),
                mimic::Error);
+  for (const double bad : {-0.01, std::nan(""), double{INFINITY}})
+    EXPECT_THROW(DurationPrediction(Eigen::MatrixXd::Identity(2, 2),
+                                    {Eigen::VectorXd::Ones(2), Eigen::VectorXd::Ones(2)},
+                                    SelfTransition::kept, bad),
+                 mimic::Error)
+        << bad;
+  EXPECT_THROW(DurationPrediction(Eigen::MatrixXd::Identity(2, 2), 0.0), mimic::Error);
+}
+
+// a_ij read in seconds (self_transition_over): the paper's chain at its own sample interval
+// Δt_d, and the same pace at ten times the rate. With no position evidence the mass left in
+// state 1 of a two-state left-right chain is Π_t a_11^(Δt_t / Δt_d) = a_11^(t / Δt_d) whatever
+// the steps; applied once per update (the default of ForwardFilter), ten times faster at a
+// tenth of Δt_d. A step of Δt_d is a_ij itself on an ergodic chain, and no time moves nothing.
+TEST(StateDuration, ReadInSecondsTheChainKeepsTheDemonstrationsPaceAtAnyControlRate) {
+  Eigen::Matrix2d a;
+  a << 0.9, 0.1, 0.0, 1.0;
+  const double period = 0.01;
+  ForwardFilter at_period(Eigen::Vector2d(1, 0), a), faster(Eigen::Vector2d(1, 0), a),
+      per_update(Eigen::Vector2d(1, 0), a);
+  at_period.set_sample_period(period);
+  faster.set_sample_period(period);
+  const Eigen::Vector2d no_evidence = Eigen::Vector2d::Zero();
+  for (ForwardFilter* f : {&at_period, &faster, &per_update}) f->update(no_evidence, period);
+  for (int step = 0; step < 20; ++step) at_period.update(no_evidence, period);
+  for (int step = 0; step < 200; ++step) {
+    faster.update(no_evidence, period / 10);
+    per_update.update(no_evidence, period / 10);
+  }
+  EXPECT_NEAR(at_period.h()(0), std::pow(0.9, 20), 1e-12);  // the paper's 20 steps
+  EXPECT_NEAR(faster.h()(0), std::pow(0.9, 20), 1e-12);     // 200 steps of a tenth
+  EXPECT_NEAR(per_update.h()(0), std::pow(0.9, 200), 1e-12);
+  for (const double none : {0.0, -1.0, std::nan("")}) faster.update(no_evidence, none);
+  EXPECT_NEAR(faster.h()(0), std::pow(0.9, 20), 1e-12);
+
+  Eigen::Matrix3d ergodic;
+  ergodic << 0.7, 0.2, 0.1, 0.3, 0.5, 0.2, 0.25, 0.25, 0.5;
+  DurationPrediction timed(ergodic, period);
+  const Eigen::Vector3d h(0.2, 0.5, 0.3);
+  Eigen::Vector3d tau = Eigen::Vector3d::Zero(), predicted;
+  timed.predict(h, period, tau, predicted);
+  const Eigen::Vector3d paper = ergodic.transpose() * h;
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(predicted(j), paper(j), 1e-15) << j;
+  EXPECT_EQ(self_transition_over(0.0, 0.0, period), 1.0);  // a state always left, no time
+  EXPECT_EQ(self_transition_over(0.0, 0.001, period), 0.0);
+  EXPECT_EQ(self_transition_over(0.9, 0.02, 0.0), 0.9);  // per update
+
+  // With the durations' survival too: a_11 over time times Q, so the kept chain leaks at 10 %
+  // per 10 ms at any rate (here 5 ms steps: 0.9^(t / Δt_d) before the survival falls).
+  const StateDurations d{Eigen::Vector2d(5.0, 5.0), Eigen::Vector2d(1.25, 1.25)};
+  ForwardFilter kept(Eigen::Vector2d(1, 0), a);
+  kept.set_durations(d, SelfTransition::kept);
+  kept.set_sample_period(period);
+  kept.update(no_evidence, 0.005);
+  for (int step = 0; step < 40; ++step) kept.update(no_evidence, 0.005);
+  EXPECT_NEAR(kept.h()(0), std::pow(0.9, 20), 2e-5);  // survival Q((0.2 - 5) / 1.25) = 1 - 6e-5
+  EXPECT_THROW(kept.set_sample_period(-1.0), mimic::Error);
 }
 
 // Without position evidence, the semi-Markov forward variable leaves state 1 when the

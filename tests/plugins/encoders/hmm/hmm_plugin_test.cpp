@@ -117,6 +117,18 @@ TEST(HmmPlugin, AModelFilesStateRegressionRecordIsChecked) {
   j = original;
   j["model"]["state_regression"]["ridge_of_em"][1] = -1.0;
   EXPECT_NE(error_of(j).find("ridge_of_em must be >= 0"), std::string::npos) << error_of(j);
+  // Δt_d, forward_time's step: the demonstrations' median sample interval; a file written before
+  // it was recorded reads their mean interval and loads.
+  EXPECT_NEAR(original["model"]["end"]["sample_interval"].get<double>(), 0.003, 1e-12);
+  j = original;
+  j["model"]["end"].erase("sample_interval");
+  EXPECT_EQ(error_of(j), "");
+  for (const nlohmann::json& bad : {nlohmann::json(-0.003), nlohmann::json("3 ms")}) {
+    j = original;
+    j["model"]["end"]["sample_interval"] = bad;
+    EXPECT_NE(error_of(j).find("end.sample_interval must be a number >= 0 (s)"), std::string::npos)
+        << error_of(j);
+  }
   j = original;
   j["version"] = 2;
   j["model"].erase("state_regression");
@@ -275,4 +287,50 @@ TEST(HmmPlugin, TheGoalIsAnEquilibriumOfTheTarget) {
   EXPECT_GT(b.h[3], 0.999);  // the last state
   EXPECT_LT(b.v_hat.norm(), 1e-9);
   EXPECT_LT((b.x_hat - goal).norm(), 1e-9);
+}
+
+// forward_time = "seconds" (the default): a_ij and β are per demonstrated sample interval Δt_d,
+// so the forward variable moves at the demonstrations' pace whatever the control period. Played
+// back along demonstration 1 (its positions, linearly interpolated) at Δt_d and at Δt_d / 4,
+// the weights at the same instants differ by the discretisation only; with "update" (a_ij and
+// N(x)^β once per step) the quarter-period run applies four times the transitions' steps and
+// four times the evidence per second. Measured on 2-D VITE data (K = 4), the largest L1 gap
+// between the two runs' weights over the motion (of at most 2): geometric 0.027 in seconds
+// against 1.19 per update, demonstrated 0.024 against 0.99, semi_markov 0.011 against 0.48 (its
+// durations' survival was in seconds already; its β was not).
+TEST(HmmPlugin, TheForwardVariableKeepsTheDemonstrationsPaceAtAnyControlRate) {
+  const auto demos = vite(2);
+  const auto& d = demos.demos.front();
+  const double dt = d.t(1) - d.t(0);
+  auto gap = [&](const std::string& config) {
+    auto enc = make("num_states = 4\n" + config);
+    enc.fit(demos);
+    auto weights_along = [&](int substeps) {
+      enc.reset(d.position.col(0), Eigen::VectorXd(), dt / substeps);
+      StepBuffers b(2, 4);
+      b.v.setZero();
+      std::vector<Eigen::Vector4d> at_samples;
+      for (Eigen::Index k = 0; k + 1 < d.length(); ++k)
+        for (int s = 0; s < substeps; ++s) {
+          const double f = static_cast<double>(s) / substeps;
+          b.x = (1 - f) * d.position.col(k) + f * d.position.col(k + 1);
+          EXPECT_EQ(enc.step(b.now, dt / substeps, b.target, b.err), MIMIC_OK) << b.err.message;
+          if (s == 0) at_samples.push_back(Eigen::Map<Eigen::Vector4d>(b.h.data()));
+        }
+      return at_samples;
+    };
+    const auto full = weights_along(1), quarter = weights_along(4);
+    double worst = 0;
+    for (std::size_t k = 0; k < full.size(); ++k)
+      worst = std::max(worst, (full[k] - quarter[k]).lpNorm<1>());
+    return worst;
+  };
+  for (const std::string duration : {"geometric", "demonstrated", "semi_markov"}) {
+    const double seconds = gap("duration = \"" + duration + "\"");
+    const double update = gap("duration = \"" + duration + "\"\nforward_time = \"update\"");
+    std::printf("%s: largest L1 gap %.4f in seconds, %.4f per update\n", duration.c_str(), seconds,
+                update);
+    EXPECT_LT(seconds, 0.1) << duration;  // 5 % of the weights' L1 range
+    EXPECT_GT(update, 5 * seconds) << duration;
+  }
 }
