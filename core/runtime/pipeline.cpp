@@ -16,6 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The [data] keys only the VITE generator reads, and those only a file source reads.
+const std::set<std::string> kViteOnlyDataKeys = {"dims", "keypoints", "noise", "seed", "dt"};
+const std::set<std::string> kFileOnlyDataKeys = {"path", "subsample", "velocity"};
 const std::set<std::string> kSections = {"data",         "encoder",      "controller", "robot",
                                          "reproduction", "perturbation", "metrics",    "output"};
 
@@ -198,17 +201,25 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
   p.data = std::move(data_settings);
   p.resolved_host.insert_or_assign("data", std::move(data_resolved));
   // A key the source does not read is said, not silently ignored (dims with a CSV file).
+  const bool vite = p.data.source == DataSettings::Source::vite;
+  const std::set<std::string>& not_read = vite ? kFileOnlyDataKeys : kViteOnlyDataKeys;
   if (data) {
-    const bool vite = p.data.source == DataSettings::Source::vite;
-    const std::set<std::string> vite_only = {"dims", "keypoints", "noise", "seed", "dt"};
-    const std::set<std::string> file_only = {"path", "subsample", "velocity"};
     for (const auto& [key, node] : *data) {
       const std::string k(key.str());
-      const bool ignored = vite ? file_only.count(k) > 0 : vite_only.count(k) > 0;
+      const bool ignored = not_read.count(k) > 0;
       if (ignored)
         p.warnings.push_back(where(node, origin, "data." + k, &key) + ": [data] " + k +
                              " is ignored with source = \"" + p.data.source_name + "\"");
     }
+  }
+  {
+    // The resolved pipeline (a run folder's pipeline.toml) holds what this source reads, its file
+    // as an absolute path: run again from anywhere, it loads the same data without a warning.
+    toml::table& resolved = *p.resolved_host["data"].as_table();
+    for (const std::string& k : not_read) resolved.erase(k);
+    if (!vite && !p.data.path.empty())
+      resolved.insert_or_assign(
+          "path", fs::absolute(resolve_data_path(p, p.data.path)).lexically_normal().string());
   }
   auto [rep_resolved, rep_settings] =
       host_section(reproduction_table(), section_of(doc, "reproduction", origin), "reproduction");
@@ -272,7 +283,9 @@ std::string Pipeline::to_toml() const {
   toml::table doc = resolved_host;
   toml::table e = encoder;
   e.insert_or_assign("plugin", encoder_plugin);
-  if (!encoder_model.empty()) e.insert_or_assign("model", encoder_model);
+  if (!encoder_model.empty())  // absolute, as the data's file (resolve_pipeline)
+    e.insert_or_assign(
+        "model", fs::absolute(resolve_data_path(*this, encoder_model)).lexically_normal().string());
   doc.insert_or_assign("encoder", e);
   toml::table c = controller;
   c.insert_or_assign("plugin", controller_plugin);

@@ -191,6 +191,18 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   EXPECT_NE(cr.output.find("mimic: error: "), std::string::npos) << cr.output;
   EXPECT_NE(cr.output.find("cr.csv:1: bad header: column 3 is 'x1\\r1'"), std::string::npos)
       << cr.output;
+  // A data file that is not there is named with the key and pipeline that asked for it, not
+  // with the held-out selection (it was "file not found ([data] test asks for [5, 6, 7])").
+  std::ofstream(dir / "absent.toml")
+      << "[data]\nsource = \"lasa\"\npath = \"absent.mat\"\ntest = [5, 6, 7]\n";
+  const Result absent = host("-q run " + (dir / "absent.toml").string());
+  EXPECT_EQ(absent.code, 1);
+  EXPECT_NE(absent.output.find("absent.mat: no such file ([data] path of " +
+                               (dir / "absent.toml").string() +
+                               ", relative to the pipeline's folder or the working directory)"),
+            std::string::npos)
+      << absent.output;
+  EXPECT_EQ(absent.output.find("asks for"), std::string::npos) << absent.output;
   // Bytes that are not UTF-8 and control bytes in a value are escapes in the message.
   std::ofstream(dir / "bytes.csv", std::ios::binary) << "demo,t,x1\n1,0,\xff\x01\n";
   std::ofstream(dir / "bytes.toml") << "[data]\nsource = \"csv\"\npath = \"bytes.csv\"\n";
@@ -332,6 +344,47 @@ TEST(MimicRun, Fig3PipelinesRunOnVITEAndOnACsvOfAnotherDimension) {
   }
   EXPECT_EQ(count, 5);  // hmm, tgmr, lwr, lwpr, dmp
   fs::remove_all(source);
+}
+
+// A run folder's pipeline.toml runs again from any working directory and gives the same
+// reproductions, without a warning: its data file and model are absolute paths (they were
+// relative to the pipeline file), and it holds only the [data] keys its source reads (a file
+// source read none of the VITE generator's seed, noise, dims).
+TEST(MimicRun, ARunFoldersPipelineRunsAgainFromAnotherFolderWithTheSameResult) {
+  const fs::path source = scratch("rerun_source"), first = scratch("rerun_first"),
+                 again = scratch("rerun_again"), elsewhere = scratch("rerun_elsewhere");
+  ASSERT_EQ(host("run -q --out " + source.string()).code, 0);  // demos.csv and model.json
+  fs::create_directories(source / "pipelines");
+  {
+    std::ofstream p(source / "pipelines" / "csv.toml");
+    p << "[data]\nsource = \"csv\"\npath = \"../demos.csv\"\n"
+      << "[encoder]\nplugin = \"hmm\"\nmodel = \"../model.json\"\n"
+      << "[reproduction]\nextra_starts = []\n";
+  }
+  Result r =
+      host("run -q " + (source / "pipelines" / "csv.toml").string() + " --out " + first.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string resolved = slurp(first / "pipeline.toml");
+  EXPECT_NE(resolved.find("path = '" + (source / "demos.csv").string() + "'"), std::string::npos)
+      << resolved;
+  EXPECT_NE(resolved.find("model = '" + (source / "model.json").string() + "'"), std::string::npos)
+      << resolved;
+  for (const char* vite_only : {"seed = ", "noise = ", "keypoints = "})
+    EXPECT_EQ(
+        resolved
+            .substr(resolved.find("[data]"), resolved.find("[encoder]") - resolved.find("[data]"))
+            .find(vite_only),
+        std::string::npos)
+        << vite_only;
+  fs::create_directories(elsewhere);
+  const fs::path cwd = fs::current_path();
+  fs::current_path(elsewhere);
+  r = host("run -q " + (first / "pipeline.toml").string() + " --out " + again.string());
+  fs::current_path(cwd);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(first / "reproductions.csv"), slurp(again / "reproductions.csv"));
+  for (const fs::path& d : {source, first, again, elsewhere}) fs::remove_all(d);
 }
 
 // ABI 2.0: a plugin the host knows nothing of gets the stability report and the field plot
