@@ -45,6 +45,19 @@ std::string shown(const nlohmann::json& v) {
   return v.is_number() ? short_number(v.get<double>()) : "-";
 }
 
+/// A table cell: as comparison.md shows it (4 significant digits, "-" where there is none) and
+/// as comparison.csv holds it (the value itself, to the last digit; empty where there is none).
+struct TableCell {
+  std::string shown, exact;
+};
+
+TableCell cell(const nlohmann::json& v) {
+  if (!v.is_number()) return {"-", ""};
+  return {shown(v), v.dump()};  // the shortest text that reads back as the same double
+}
+
+TableCell text_cell(const std::string& s) { return {s, s}; }
+
 std::vector<std::string> split_csv(const std::string& line, const std::string& where) {
   std::string text = line;
   if (!text.empty() && text.back() == '\r') text.pop_back();
@@ -195,33 +208,55 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
     return b;
   }();
 
-  // The table.
+  // The table. A run is named by its folder, or by the path given where two folders share a
+  // name (runs/a/x and runs/b/x).
+  for (const auto& r : runs)
+    if (std::count_if(runs.begin(), runs.end(), [&](const Run& o) { return o.name == r.name; }) >
+        1) {
+      for (auto& each : runs) each.name = each.dir.lexically_normal().string();
+      break;
+    }
   std::vector<std::string> header = {"run", "encoder", "controller", "M4"};
   for (const char* m : kMeanMetrics) header.push_back(std::string(m) + " (mean)");
+  std::vector<std::string> csv_header = header;
   for (const auto& b : blocks) {
-    for (const char* m : kBlockMetrics) header.push_back(b + " " + m);
-    header.push_back(b + " reached");
+    for (const char* m : kBlockMetrics) {
+      header.push_back(b + " " + m);
+      csv_header.push_back(b + " " + m);
+    }
+    header.push_back(b + " reached");  // "3/3" in the table, two columns in the CSV
+    csv_header.push_back(b + " reached");
+    csv_header.push_back(b + " completed");
   }
-  std::vector<std::vector<std::string>> rows;
+  std::vector<std::vector<TableCell>> rows;
   for (const auto& r : runs) {
-    std::vector<std::string> row = {r.name, r.encoder, r.controller, shown(r.metrics["M4"])};
+    std::vector<TableCell> row = {text_cell(r.name), text_cell(r.encoder), text_cell(r.controller),
+                                  cell(r.metrics["M4"])};
     for (const char* m : kMeanMetrics)
-      row.push_back(r.metrics.contains("mean") ? shown(r.metrics["mean"][m]) : "-");
+      row.push_back(r.metrics.contains("mean") ? cell(r.metrics["mean"][m]) : TableCell{"-", ""});
     for (const auto& b : blocks) {
       const nlohmann::json block = r.metrics.contains(b) ? r.metrics[b] : nlohmann::json::object();
-      for (const char* m : kBlockMetrics) row.push_back(block.contains(m) ? shown(block[m]) : "-");
-      row.push_back(block.contains("reached") ? std::to_string(block["reached"].get<int>()) + "/" +
-                                                    std::to_string(block.value("completed", 0))
-                                              : "-");
+      for (const char* m : kBlockMetrics)
+        row.push_back(block.contains(m) ? cell(block[m]) : TableCell{"-", ""});
+      if (block.contains("reached")) {
+        const std::string reached = std::to_string(block["reached"].get<int>()),
+                          completed = std::to_string(block.value("completed", 0));
+        row.push_back({reached + "/" + completed, reached});
+        row.push_back({"", completed});  // CSV only
+      } else {
+        row.push_back({"-", ""});
+        row.push_back({"", ""});
+      }
     }
     rows.push_back(std::move(row));
   }
   files.csv = out / "comparison.csv";
   write_file_atomically(files.csv, [&](std::ostream& os) {
-    for (std::size_t i = 0; i < header.size(); ++i) os << (i ? "," : "") << csv_field(header[i]);
+    for (std::size_t i = 0; i < csv_header.size(); ++i)
+      os << (i ? "," : "") << csv_field(csv_header[i]);
     os << "\n";
     for (const auto& row : rows) {
-      for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << csv_field(row[i]);
+      for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << csv_field(row[i].exact);
       os << "\n";
     }
   });
@@ -239,7 +274,9 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
     os << "\n";
     for (const auto& row : rows) {
       os << "|";
-      for (const auto& f : row) os << " " << markdown_cell(f) << " |";
+      for (std::size_t i = 0; i < row.size(); ++i)
+        if (!csv_header[i].ends_with(" completed"))  // shown with "reached"
+          os << " " << markdown_cell(row[i].shown) << " |";
       os << "\n";
     }
   });

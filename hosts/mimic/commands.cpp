@@ -160,8 +160,17 @@ pid_t spawn_cell(const fs::path& self, const EvaluateArgs& args, const fs::path&
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  // Each cell in a process group of its own: a Ctrl-C at the terminal signals the foreground
+  // group, the sweep alone, which passes it on once (CellProcesses::interrupt). In the sweep's
+  // group a cell would get the terminal's SIGINT and the sweep's, and the second stops a mimic
+  // at once (core/runtime/cancellation.cpp) rather than cleanly.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, self.c_str(), &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0)
     throw Error("cannot start cell " + std::to_string(index) + " (" + self.string() +

@@ -38,12 +38,25 @@ TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
   EXPECT_EQ(header.rfind("run,encoder,controller,M4,M1 (mean)", 0), 0u) << header;
   EXPECT_EQ(first.rfind("hmm_run,hmm,adaptive_pd,", 0), 0u) << first;
   EXPECT_EQ(second.rfind("dmp_run,dmp,adaptive_pd,", 0), 0u) << second;
-  // The M1 shown is the run's own mean M1.
+  // The CSV holds the run's own mean M1 to the last digit, and the reached and completed counts
+  // as numbers; the table shows four digits and "reached/completed".
   const auto m = nlohmann::json::parse(slurp(hmm / "metrics.json"));
-  char m1[32];
-  std::snprintf(m1, sizeof m1, "%.4g", m["mean"]["M1"].get<double>());
-  EXPECT_NE(first.find(std::string(",") + m1 + ","), std::string::npos) << first << " " << m1;
+  const std::string m1 = m["mean"]["M1"].dump();  // reads back as the same double
+  ASSERT_EQ(std::strtod(m1.c_str(), nullptr), m["mean"]["M1"].get<double>());
+  char shown_m1[32];
+  std::snprintf(shown_m1, sizeof shown_m1, "%.4g", m["mean"]["M1"].get<double>());
+  EXPECT_NE(first.find("," + m1 + ","), std::string::npos) << first << " " << m1;
+  EXPECT_NE(header.find(",train reached,train completed"), std::string::npos) << header;
+  const std::string reached = std::to_string(m["train"]["reached"].get<int>()) + "," +
+                              std::to_string(m["train"]["completed"].get<int>());
+  EXPECT_NE(first.find("," + reached), std::string::npos) << first;
   const std::string md = slurp(out / "comparison.md");
+  EXPECT_NE(md.find(std::string("| ") + shown_m1 + " |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" | " + std::to_string(m["train"]["reached"].get<int>()) + "/" +
+                    std::to_string(m["train"]["completed"].get<int>()) + " |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("train completed"), std::string::npos) << md;
   EXPECT_EQ(md.find("Not the same demonstrations"), std::string::npos) << md;
   const std::string gp = slurp(out / "comparison.gp");
   EXPECT_NE(gp.find("set multiplot layout 1,2"), std::string::npos) << gp;
@@ -59,6 +72,16 @@ TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
   EXPECT_NE(r.output.find("not run on the same demonstrations"), std::string::npos) << r.output;
   EXPECT_NE(slurp(out / "comparison.md").find("**Not the same demonstrations**"),
             std::string::npos);
+  // Two run folders of one name are told apart by their paths.
+  fs::create_directories(dir / "b");
+  fs::rename(dmp, dir / "b" / "hmm_run");
+  r = host("compare " + hmm.string() + " " + (dir / "b" / "hmm_run").string() + " --out " +
+           out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string both = slurp(out / "comparison.csv");
+  EXPECT_NE(both.find("\n" + hmm.string() + ",hmm,"), std::string::npos) << both;
+  EXPECT_NE(both.find("\n" + (dir / "b" / "hmm_run").string() + ",dmp,"), std::string::npos)
+      << both;
   // A folder that is not a run is refused by name.
   r = host("compare " + (dir / "nothing").string());
   EXPECT_EQ(r.code, 1) << r.output;

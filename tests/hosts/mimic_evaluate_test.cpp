@@ -14,7 +14,10 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "host_support.hpp"
@@ -293,6 +296,81 @@ values = [2, 3]
   // A failed cell is done: a rerun does not retry it (remove its row to run it again).
   const Result again = host("evaluate " + file.string() + " --out " + out.string());
   EXPECT_NE(again.output.find("0 to run"), std::string::npos) << again.output;
+  fs::remove_all(dir);
+}
+
+// A Ctrl-C at the terminal signals its foreground process group. The sweep passes it on to
+// the cells it runs, each in a group of its own, so every cell gets one SIGINT and stops
+// cleanly ("mimic: stopped: ...", no half-written run folder left); in the sweep's group a cell
+// got the terminal's and the sweep's, and the second stopped it at once, leaving its
+// .NNNN.incomplete-* folder (when it came before the cell had stopped).
+TEST(MimicEvaluate, ACtrlCAtTheTerminalStopsEveryRunningCellCleanly) {
+  const fs::path dir = scratch("evaluate_ctrl_c");
+  const fs::path file = write_experiment(dir, R"(
+[experiment]
+set = ["output.plots = false", "output.save_model = false", "reproduction.demo_durations = 2000"]
+[[method]]
+name = "hmm"
+set = ["encoder.plugin = \"hmm\""]
+[[sweep]]
+key = "data.seed"
+values = [1, 2, 3]
+)");
+  const fs::path out = dir / "out";
+  std::vector<std::string> words = {MIMIC_HOST_BINARY, "evaluate",  file.string(), "--jobs", "2",
+                                    "--out",           out.string()};
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, 1, (dir / "sweep.log").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&io, 1, 2);
+  posix_spawnattr_t group;  // the sweep leads a group, as a shell's foreground job does
+  posix_spawnattr_init(&group);
+  posix_spawnattr_setflags(&group, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&group, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &io, &group, argv.data(), environ), 0);
+  posix_spawnattr_destroy(&group);
+  posix_spawn_file_actions_destroy(&io);
+  // Wait until both running cells are in their reproductions (at most 60 s).
+  auto reproducing = [&](const char* cell) {
+    return slurp(out / "logs" / cell).find("reproduction:") != std::string::npos;
+  };
+  for (int i = 0; i < 600 && !(reproducing("0000.log") && reproducing("0001.log")); ++i)
+    usleep(100000);
+  ASSERT_TRUE(reproducing("0000.log") && reproducing("0001.log")) << slurp(dir / "sweep.log");
+  // The cells' processes (the sweep's children, from /proc) lead groups of their own. Whether a
+  // second SIGINT reaches a cell before it has stopped is a race, so this is what decides.
+  int cells = 0;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line) || line.rfind(')') == std::string::npos) continue;
+    std::istringstream after(line.substr(line.rfind(')') + 2));
+    char state = 0;
+    pid_t parent = 0, process_group = 0;
+    after >> state >> parent >> process_group;
+    if (parent != pid) continue;
+    ++cells;
+    EXPECT_NE(process_group, pid) << "cell process " << e.path().filename() << " is in the "
+                                  << "sweep's group: the terminal's Ctrl-C reaches it twice";
+  }
+  EXPECT_EQ(cells, 2);
+  kill(-pid, SIGINT);  // the terminal's Ctrl-C: the whole foreground group
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << slurp(dir / "sweep.log");
+  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(dir / "sweep.log");
+  for (const char* cell : {"0000.log", "0001.log"})
+    EXPECT_NE(slurp(out / "logs" / cell).find("mimic: stopped: "), std::string::npos)
+        << cell << ":\n"
+        << slurp(out / "logs" / cell);
+  for (const auto& e : fs::directory_iterator(out / "cells"))
+    EXPECT_EQ(e.path().filename().string().find(".incomplete-"), std::string::npos) << e.path();
+  EXPECT_FALSE(fs::exists(out / "rows" / "0000.csv"));  // an interrupted cell runs again
   fs::remove_all(dir);
 }
 
