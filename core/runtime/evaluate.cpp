@@ -1,5 +1,6 @@
 #include "core/runtime/evaluate.hpp"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -221,9 +222,11 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base, c
   std::vector<std::vector<std::string>> rows;
   try {
     toml::table doc = base.doc;
-    apply_overrides(doc, cell.overrides);
+    // What mimic run would say of the same overrides and pipeline, in the cell's log.
+    for (const auto& notice : apply_overrides(doc, cell.overrides)) spdlog::info("{}", notice);
     const Pipeline pipeline =
         resolve_pipeline(doc, base.origin, base.base_dir, base.default_name, registry);
+    for (const auto& w : pipeline.warnings) spdlog::warn("{}", w);
     const RunResult result = run_pipeline(pipeline, cell_folder(out, cell.index));
     const auto m = nlohmann::json::parse(result.metrics_json);
     const std::string wall = number(seconds());

@@ -299,6 +299,32 @@ values = [2, 3]
   fs::remove_all(dir);
 }
 
+// A cell's log says what mimic run says of the same overrides: the keys a plugin swap dropped
+// and the keys the pipeline does not read (the cell used to drop both silently).
+TEST(MimicEvaluate, ACellsLogSaysWhatItsOverridesDroppedAndWhatIsIgnored) {
+  const fs::path dir = scratch("evaluate_notices");
+  const fs::path file = write_experiment(dir, R"(
+[experiment]
+set = ["output.plots = false", "output.save_model = false", "data.path = \"x.csv\""]
+[[method]]
+name = "dmp"
+set = ["encoder.plugin = \"dmp\"", "controller.gain = \"fixed\"", "controller.kp = 156.25"]
+[[sweep]]
+key = "data.seed"
+values = [1]
+)");
+  const fs::path out = dir / "out";
+  const Result r = host("evaluate " + file.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string log = slurp(out / "logs" / "0000.log");
+  EXPECT_NE(log.find("encoder.plugin=\"dmp\": dropped hmm's keys (num_states)"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("[warning] --set data.path: [data] path is ignored with source = \"vite\""),
+            std::string::npos)
+      << log;
+  fs::remove_all(dir);
+}
+
 // A Ctrl-C at the terminal signals its foreground process group. The sweep passes it on to
 // the cells it runs, each in a group of its own, so every cell gets one SIGINT and stops
 // cleanly ("mimic: stopped: ...", no half-written run folder left); in the sweep's group a cell
