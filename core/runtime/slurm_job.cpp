@@ -129,9 +129,19 @@ std::string array_ranges(const std::vector<int>& indices) {
 SlurmJob write_slurm_job(const Experiment& e, const SlurmSettings& settings,
                          std::vector<int> todo) {
   if (todo.empty()) throw Error("slurm: no cells to run");
-  for (const auto& o : settings.sbatch_options)
-    if (o.find_first_of("\n\r") != std::string::npos || o.empty())
-      throw Error("--sbatch '" + o + "': expected one sbatch option (no newline)");
+  for (const auto& o : settings.sbatch_options) {
+    if (o.find_first_of("\n\r") != std::string::npos || o.empty() || o.front() != '-')
+      throw Error("--sbatch '" + o +
+                  "': expected one sbatch option, as --partition=short or -p short (no newline)");
+    // The array, the environment and the tasks are what maps an array task onto its cell.
+    for (const char* ours : {"--array", "-a", "--export", "--ntasks", "-n", "--wrap"}) {
+      const std::string_view name(ours);
+      if (o.rfind(name, 0) == 0 && (o.size() == name.size() || o[name.size()] == '=' ||
+                                    o[name.size()] == ' ' || (name.size() == 2 && name[1] != '-')))
+        throw Error("--sbatch '" + o + "': mimic sets " + std::string(name) +
+                    " itself (each array task runs one cell)");
+    }
+  }
   std::sort(todo.begin(), todo.end());
   const fs::path out = fs::absolute(settings.out).lexically_normal();
   SlurmJob job;

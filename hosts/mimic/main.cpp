@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   evaluate
       ->add_option("--sbatch", evaluate_args.sbatch,
                    "With --slurm: one more #SBATCH option, e.g. --sbatch=--partition=short "
-                   "(repeatable)")
+                   "(repeatable; not --array, --export, --ntasks or --wrap, which mimic sets)")
       ->needs(slurm)
       ->allow_extra_args(false);
   list->excludes(cell)->excludes(merge)->excludes(slurm);

@@ -85,13 +85,34 @@ TEST(SlurmJob, CellsBeyondMaxArraySizeGoInChunksWithAnOffset) {
   fs::remove_all(out);
 }
 
-TEST(SlurmJob, RefusesNoCellsAndOptionsWithANewline) {
+TEST(SlurmJob, RefusesNoCellsAndOptionsThatAreNoneOrBreakTheCellMapping) {
   mimic::Experiment e;
   mimic::SlurmSettings s;
   s.out = fs::temp_directory_path() / "mimic_slurm_refused_test";
   EXPECT_THROW(mimic::write_slurm_job(e, s, {}), mimic::Error);
   s.sbatch_options = {"--time=1\n#SBATCH --wrap=rm"};
   EXPECT_THROW(mimic::write_slurm_job(e, s, {0}), mimic::Error);
+  // Not an option, or one that would break the mapping from array task to cell.
+  for (const std::string bad : {"partition=short", "--array=0-3", "-a 0-3", "-a0-3",
+                                "--export=NONE", "--ntasks 4", "--wrap=rm"}) {
+    s.sbatch_options = {bad};
+    try {
+      mimic::write_slurm_job(e, s, {0});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const mimic::Error& error) {
+      EXPECT_NE(std::string(error.what()).find("--sbatch '" + bad + "'"), std::string::npos)
+          << error.what();
+    }
+  }
+  // Options that merely look alike are kept.
+  e.name = "sweep";
+  s.mimic = "/opt/mimic/bin/mimic";
+  s.experiment = "/data/exp.toml";
+  s.sbatch_options = {"--account=lab",       "-p short",         "--nodes=1", "--exclusive",
+                      "--ntasks-per-node=1", "--export-file=env"};
+  const mimic::SlurmJob job = mimic::write_slurm_job(e, s, {0});
+  for (const auto& o : s.sbatch_options)
+    EXPECT_NE(text_of(job.cells_script).find("#SBATCH " + o + "\n"), std::string::npos) << o;
   fs::remove_all(s.out);
 }
 
