@@ -216,11 +216,12 @@ ForwardFilter::Update ForwardFilter::update(const Eigen::Ref<const Eigen::Vector
     step = spatial_weights(log_prior_, log_b, scratch_);  // h_{i,1} ∝ Π_i N(x_1)
     if (step.ok()) h_ = scratch_;
   } else {
-    // With durations: the transitions given how long each state has lasted. dt <= 0 (or NaN):
+    // With durations: the transitions given how long each state has lasted. dt <= 0 (or NaN, or
+    // an infinite step, which no chain can take):
     // no time has passed and no state ages (with SelfTransition::replaced no mass moves; with
     // kept, a_ii still applies, as it does at every update, unless it is read in seconds).
     if (durations_)
-      durations_->predict(h_, dt > 0.0 ? dt : 0.0, tau_, predicted_);
+      durations_->predict(h_, dt > 0.0 && dt < kInf ? dt : 0.0, tau_, predicted_);
     else
       forward_predict(h_, transition_, predicted_);
     step = forward_correct(h_, predicted_, log_b, workspace_);

@@ -107,9 +107,12 @@ class ForwardFilter {
   /// every update applies a_ij once, whatever dt).
   Update update(const Eigen::Ref<const Eigen::VectorXd>& log_b, double dt = 0.0) noexcept;
 
-  /// τ_i: the expected time spent in state i so far (s), K; zero without durations.
+  /// τ_i: the expected time spent in state i so far (s), K; zero without durations or a sample
+  /// period.
   const Eigen::VectorXd& dwell_times() const noexcept { return tau_; }
 
+  /// Whether the initial step h_1 ∝ Π_i b_i(x_1) has been taken since reset().
+  bool started() const noexcept { return started_; }
   /// Current h (K), sums to 1.
   const Eigen::VectorXd& h() const noexcept { return h_; }
   /// Σ of the finite log normalisers of the HMM steps since reset(): log p(x_1..x_t) while no

@@ -147,8 +147,8 @@ void DurationPrediction::predict(const Eigen::Ref<const Eigen::VectorXd>& h, dou
       const double self = inverse_period_ > 0 && self_(i) != 1.0
                               ? std::pow(self_(i), dt * inverse_period_)
                               : self_(i);
-      const double eta = hazards_ ? hazard(tau(i), mean_(i), inverse_stddev_(i)) : 0.0;
-      stay_(i) = self * std::exp(-eta * dt);
+      stay_(i) =
+          hazards_ ? self * std::exp(-hazard(tau(i), mean_(i), inverse_stddev_(i)) * dt) : self;
       leaving_(i) = h(i) * (1.0 - stay_(i));
     } else {  // no way out: the row of a_ij as it is
       stay_(i) = self_(i);

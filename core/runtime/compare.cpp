@@ -53,7 +53,7 @@ struct TableCell {
 
 TableCell cell(const nlohmann::json& v) {
   if (!v.is_number()) return {"-", ""};
-  return {shown(v), v.dump()};  // the shortest text that reads back as the same double
+  return {shown(v), exact_number(v.get<double>())};
 }
 
 TableCell text_cell(const std::string& s) { return {s, s}; }

@@ -115,7 +115,7 @@ DemoSplit load_demonstration_split(const Pipeline& p, std::vector<std::string>* 
     if (d.path.empty())
       throw Error(p.origin + ": [data] path: source = \"" + d.source_name + "\" needs a file path");
     const auto path = resolve_data_path(p, d.path);
-    if (std::error_code ec; !std::filesystem::is_regular_file(path, ec))
+    if (std::error_code ec; !std::filesystem::exists(path, ec))
       throw Error(path.string() + ": no such file ([data] path of " + p.origin +
                       (path.is_absolute() ? std::string()
                                           : ", relative to the pipeline's folder or the working "

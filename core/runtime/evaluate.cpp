@@ -31,12 +31,7 @@ std::string cell_name(int index) {
   return name;
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "";
-  char s[32];
-  std::snprintf(s, sizeof s, "%.17g", v);
-  return s;
-}
+std::string number(double v) { return std::isfinite(v) ? exact_number(v) : ""; }
 
 std::string number_of(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? number(j[key].get<double>()) : "";

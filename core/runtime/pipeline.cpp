@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // The [data] keys only the VITE generator reads, and those only a file source reads.
-const std::set<std::string> kViteOnlyDataKeys = {"dims", "keypoints", "noise", "seed", "dt"};
+const std::set<std::string> kViteOnlyDataKeys = {"dims", "keypoints", "noise", "seed",
+                                                 "dt",   "lower",     "upper"};
 const std::set<std::string> kFileOnlyDataKeys = {"path", "subsample", "velocity"};
 const std::set<std::string> kSections = {"data",         "encoder",      "controller", "robot",
                                          "reproduction", "perturbation", "metrics",    "output"};

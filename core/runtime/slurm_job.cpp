@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstring>
 #include <sstream>
+#include <string_view>
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
@@ -133,14 +134,21 @@ SlurmJob write_slurm_job(const Experiment& e, const SlurmSettings& settings,
     if (o.find_first_of("\n\r") != std::string::npos || o.empty() || o.front() != '-')
       throw Error("--sbatch '" + o +
                   "': expected one sbatch option, as --partition=short or -p short (no newline)");
-    // The array, the environment and the tasks are what maps an array task onto its cell.
-    for (const char* ours : {"--array", "-a", "--export", "--ntasks", "-n", "--wrap"}) {
-      const std::string_view name(ours);
-      if (o.rfind(name, 0) == 0 && (o.size() == name.size() || o[name.size()] == '=' ||
-                                    o[name.size()] == ' ' || (name.size() == 2 && name[1] != '-')))
-        throw Error("--sbatch '" + o + "': mimic sets " + std::string(name) +
-                    " itself (each array task runs one cell)");
+    // The array, the environment and the tasks map an array task onto its cell; the job's name
+    // and log files are what mimic prints. sbatch takes a unique prefix of a long option too.
+    const std::string name = o.substr(0, o.find_first_of("= \t"));
+    std::string ours;
+    if (name.rfind("--", 0) == 0 && name.size() >= 4) {
+      for (const char* option :
+           {"--array", "--export", "--ntasks", "--wrap", "--output", "--error", "--job-name"})
+        if (std::string_view(option).starts_with(name)) ours = option;
+    } else if (name.size() >= 2 && name[0] == '-' && name[1] != '-') {
+      for (const char* option : {"-a", "-n", "-o", "-e", "-J"})
+        if (name[1] == option[1]) ours = option;
     }
+    if (!ours.empty())
+      throw Error("--sbatch '" + o + "': mimic sets " + ours +
+                  " itself (each array task runs one cell, its log where mimic says)");
   }
   std::sort(todo.begin(), todo.end());
   const fs::path out = fs::absolute(settings.out).lexically_normal();

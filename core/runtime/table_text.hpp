@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -63,6 +64,14 @@ inline std::string short_number(double v) {
   char s[32];
   std::snprintf(s, sizeof s, "%.4g", v);
   return s;
+}
+
+/// A number for a results file: the shortest text that reads back as the same double
+/// (0.006068975, not 0.0060689749999999999).
+inline std::string exact_number(double v) {
+  char s[32];
+  const auto end = std::to_chars(s, s + sizeof s, v).ptr;
+  return std::string(s, end);
 }
 
 }  // namespace mimic

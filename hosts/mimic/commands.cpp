@@ -160,17 +160,8 @@ pid_t spawn_cell(const fs::path& self, const EvaluateArgs& args, const fs::path&
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  // Each cell in a process group of its own: a Ctrl-C at the terminal signals the foreground
-  // group, the sweep alone, which passes it on once (CellProcesses::interrupt). In the sweep's
-  // group a cell would get the terminal's SIGINT and the sweep's, and the second stops a mimic
-  // at once (core/runtime/cancellation.cpp) rather than cleanly.
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, self.c_str(), &actions, &attributes, argv.data(), environ);
-  posix_spawnattr_destroy(&attributes);
+  const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0)
     throw Error("cannot start cell " + std::to_string(index) + " (" + self.string() +
@@ -237,6 +228,9 @@ int evaluate(const EvaluateArgs& args) {
     return 0;
   }
   if (args.cell >= 0) {
+    // The sweep passes a Ctrl-C on to its cells (CellProcesses::interrupt), which the terminal's
+    // reached too when they share its process group: one Ctrl-C, not two.
+    parents_sigint_is_no_second_ctrl_c();
     if (args.cell >= static_cast<int>(cells.size()))
       throw Error(args.experiment + ": no cell " + std::to_string(args.cell) + " (it has " +
                   std::to_string(cells.size()) + ", 0 to " + std::to_string(cells.size() - 1) +

@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
   evaluate
       ->add_option("--sbatch", evaluate_args.sbatch,
                    "With --slurm: one more #SBATCH option, e.g. --sbatch=--partition=short "
-                   "(repeatable; not --array, --export, --ntasks or --wrap, which mimic sets)")
+                   "(repeatable; not --array, --export, --ntasks, --wrap, --output, --error or "
+                   "--job-name, which mimic sets)")
       ->needs(slurm)
       ->allow_extra_args(false);
   list->excludes(cell)->excludes(merge)->excludes(slurm);

@@ -325,11 +325,12 @@ values = [1]
   fs::remove_all(dir);
 }
 
-// A Ctrl-C at the terminal signals its foreground process group. The sweep passes it on to
-// the cells it runs, each in a group of its own, so every cell gets one SIGINT and stops
-// cleanly ("mimic: stopped: ...", no half-written run folder left); in the sweep's group a cell
-// got the terminal's and the sweep's, and the second stopped it at once, leaving its
-// .NNNN.incomplete-* folder (when it came before the cell had stopped).
+// A Ctrl-C at the terminal signals its foreground process group, the sweep and its cells, and
+// the sweep passes it on to its cells too (for a Ctrl-C that reached it alone). A cell takes
+// that copy for the same Ctrl-C and stops cleanly ("mimic: stopped: ...", no half-written run
+// folder left); it used to take it for a second one and stop at once, leaving its
+// .NNNN.incomplete-* folder, whenever the copy came before it had stopped (a race: this test
+// passes either way when the cells stop first; Cancellation.* decides).
 TEST(MimicEvaluate, ACtrlCAtTheTerminalStopsEveryRunningCellCleanly) {
   const fs::path dir = scratch("evaluate_ctrl_c");
   const fs::path file = write_experiment(dir, R"(
@@ -368,23 +369,6 @@ values = [1, 2, 3]
   for (int i = 0; i < 600 && !(reproducing("0000.log") && reproducing("0001.log")); ++i)
     usleep(100000);
   ASSERT_TRUE(reproducing("0000.log") && reproducing("0001.log")) << slurp(dir / "sweep.log");
-  // The cells' processes (the sweep's children, from /proc) lead groups of their own. Whether a
-  // second SIGINT reaches a cell before it has stopped is a race, so this is what decides.
-  int cells = 0;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    std::ifstream stat(e.path() / "stat");
-    std::string line;
-    if (!std::getline(stat, line) || line.rfind(')') == std::string::npos) continue;
-    std::istringstream after(line.substr(line.rfind(')') + 2));
-    char state = 0;
-    pid_t parent = 0, process_group = 0;
-    after >> state >> parent >> process_group;
-    if (parent != pid) continue;
-    ++cells;
-    EXPECT_NE(process_group, pid) << "cell process " << e.path().filename() << " is in the "
-                                  << "sweep's group: the terminal's Ctrl-C reaches it twice";
-  }
-  EXPECT_EQ(cells, 2);
   kill(-pid, SIGINT);  // the terminal's Ctrl-C: the whole foreground group
   int status = 0;
   waitpid(pid, &status, 0);

@@ -349,7 +349,8 @@ TEST(MimicRun, Fig3PipelinesRunOnVITEAndOnACsvOfAnotherDimension) {
 // A run folder's pipeline.toml runs again from any working directory and gives the same
 // reproductions, without a warning: its data file and model are absolute paths (they were
 // relative to the pipeline file), and it holds only the [data] keys its source reads (a file
-// source read none of the VITE generator's seed, noise, dims).
+// source reads none of the VITE generator's seed, noise, dims, lower, upper: a 3-D box kept
+// beside 2-D data made the rerun an error).
 TEST(MimicRun, ARunFoldersPipelineRunsAgainFromAnotherFolderWithTheSameResult) {
   const fs::path source = scratch("rerun_source"), first = scratch("rerun_first"),
                  again = scratch("rerun_again"), elsewhere = scratch("rerun_elsewhere");
@@ -358,6 +359,7 @@ TEST(MimicRun, ARunFoldersPipelineRunsAgainFromAnotherFolderWithTheSameResult) {
   {
     std::ofstream p(source / "pipelines" / "csv.toml");
     p << "[data]\nsource = \"csv\"\npath = \"../demos.csv\"\n"
+      << "dims = 3\nlower = [0, 0, 0]\nupper = [1, 1, 1]\n"  // the generator's, not read here
       << "[encoder]\nplugin = \"hmm\"\nmodel = \"../model.json\"\n"
       << "[reproduction]\nextra_starts = []\n";
   }
@@ -369,7 +371,7 @@ TEST(MimicRun, ARunFoldersPipelineRunsAgainFromAnotherFolderWithTheSameResult) {
       << resolved;
   EXPECT_NE(resolved.find("model = '" + (source / "model.json").string() + "'"), std::string::npos)
       << resolved;
-  for (const char* vite_only : {"seed = ", "noise = ", "keypoints = "})
+  for (const char* vite_only : {"seed = ", "noise = ", "keypoints = ", "dims = ", "lower = "})
     EXPECT_EQ(
         resolved
             .substr(resolved.find("[data]"), resolved.find("[encoder]") - resolved.find("[data]"))

@@ -194,9 +194,12 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
   velocity_given_position_.input_log_densities(x_, log_b_, ws_v_);
   if (config_.weights == Weights::forward) {
     // The observation term of the forward variable, scaled by β against the transitions, and
-    // with forward_time = "seconds" by Δt / Δt_d: β is per demonstrated sample interval.
+    // with forward_time = "seconds" by Δt / Δt_d: β is per demonstrated sample interval. The
+    // initial step h_1 ∝ Π_i N(x_1)^β spans no interval: the first observation weighs as one.
     // (β = 0 would make 0 · (-inf) a NaN where a density underflows: the transitions alone.)
-    const double steps = sample_period_ > 0 ? (dt > 0 ? dt / sample_period_ : 0.0) : 1.0;
+    const double steps = sample_period_ > 0 && filter_.started()
+                             ? (dt > 0 && std::isfinite(dt) ? dt / sample_period_ : 0.0)
+                             : 1.0;
     if (forward_likelihood_scale_ * steps > 0)
       log_b_scaled_ = (forward_likelihood_scale_ * steps) * log_b_;
     else

@@ -93,8 +93,10 @@ TEST(SlurmJob, RefusesNoCellsAndOptionsThatAreNoneOrBreakTheCellMapping) {
   s.sbatch_options = {"--time=1\n#SBATCH --wrap=rm"};
   EXPECT_THROW(mimic::write_slurm_job(e, s, {0}), mimic::Error);
   // Not an option, or one that would break the mapping from array task to cell.
-  for (const std::string bad : {"partition=short", "--array=0-3", "-a 0-3", "-a0-3",
-                                "--export=NONE", "--ntasks 4", "--wrap=rm"}) {
+  for (const std::string bad :
+       {"partition=short", "--array=0-3", "-a 0-3", "-a0-3", "--arr=0-3", "--export=NONE",
+        "--ntasks 4", "--ntasks\t4", "-n4", "--wrap=rm", "--wra=rm", "--output=x.log", "-o x.log",
+        "--error=e.log", "-J name", "--job-name=x"}) {
     s.sbatch_options = {bad};
     try {
       mimic::write_slurm_job(e, s, {0});

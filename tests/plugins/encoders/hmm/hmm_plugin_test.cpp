@@ -123,6 +123,13 @@ TEST(HmmPlugin, AModelFilesStateRegressionRecordIsChecked) {
   j = original;
   j["model"]["end"].erase("sample_interval");
   EXPECT_EQ(error_of(j), "");
+  {  // and saves it again: Σ_m (t_T - t_1) / Σ_m (T_m - 1), 0.003 s on VITE data
+    j["checksum"] = mimic::sdk::model_checksum(j["model"]);
+    auto old = make();
+    old.load(j.dump());
+    EXPECT_NEAR(nlohmann::json::parse(old.save())["model"]["end"]["sample_interval"].get<double>(),
+                0.003, 1e-12);
+  }
   for (const nlohmann::json& bad : {nlohmann::json(-0.003), nlohmann::json("3 ms")}) {
     j = original;
     j["model"]["end"]["sample_interval"] = bad;
@@ -320,6 +327,8 @@ TEST(HmmPlugin, TheForwardVariableKeepsTheDemonstrationsPaceAtAnyControlRate) {
       return at_samples;
     };
     const auto full = weights_along(1), quarter = weights_along(4);
+    // The initial step h_1 ∝ Π_i N(x_1)^β spans no interval: the same at either rate.
+    EXPECT_LT((full.front() - quarter.front()).lpNorm<1>(), 1e-12) << config;
     double worst = 0;
     for (std::size_t k = 0; k < full.size(); ++k)
       worst = std::max(worst, (full[k] - quarter[k]).lpNorm<1>());
