@@ -158,10 +158,16 @@ void check_rows(Run& run) {
   }
 }
 
+/// "runs/x/" as "runs/x" (lexically normal), so that its name is x.
+fs::path without_trailing_slash(const fs::path& p) {
+  const fs::path n = p.lexically_normal();
+  return n.has_filename() || !n.has_parent_path() ? n : n.parent_path();
+}
+
 Run read_run(const fs::path& dir) {
   Run run;
   run.dir = dir;
-  run.name = fs::absolute(dir).lexically_normal().filename().string();
+  run.name = without_trailing_slash(fs::absolute(dir)).filename().string();
   if (run.name.empty()) run.name = dir.string();
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
@@ -188,6 +194,11 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
   std::vector<Run> runs;
   for (const auto& d : dirs) runs.push_back(read_run(d));
   ComparisonFiles files;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::error_code same; fs::equivalent(runs[i].dir, runs[j].dir, same))
+        spdlog::warn("{} and {} are the same run folder: it is compared with itself",
+                     runs[j].dir.string(), runs[i].dir.string());
   for (const auto& r : runs)
     if (r.demos_text != runs.front().demos_text) {
       files.same_data = false;
@@ -213,7 +224,7 @@ ComparisonFiles compare_runs(const std::vector<fs::path>& dirs, const fs::path& 
   for (const auto& r : runs)
     if (std::count_if(runs.begin(), runs.end(), [&](const Run& o) { return o.name == r.name; }) >
         1) {
-      for (auto& each : runs) each.name = each.dir.lexically_normal().string();
+      for (auto& each : runs) each.name = without_trailing_slash(each.dir).string();
       break;
     }
   std::vector<std::string> header = {"run", "encoder", "controller", "M4"};

@@ -73,6 +73,16 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
   ReproductionOptions o;
   const ReproductionSettings& r = p.reproduction;
   o.dt = r.dt ? *r.dt : median_sample_interval(demos);
+  // The longest demonstration, held-out ones included (each rollout covers its demonstration).
+  double longest = 0.0;
+  for (const DemoSet* set : {&demos, &held_out})
+    for (const auto& d : set->demos) longest = std::max(longest, d.t(d.length() - 1) - d.t(0));
+  // A control period of a good part of the motion is no reproduction of it (and its metrics
+  // would resample the rollout at the data's rate over its whole, far longer, duration).
+  if (r.dt && longest > 0 && *r.dt > longest / 2)
+    throw Error("[reproduction] dt = " + std::to_string(*r.dt) +
+                " s: expected at most half the longest demonstration's duration (" +
+                std::to_string(longest) + " s), so that a reproduction takes a few steps at least");
   o.stop_at_robot_limit = r.stop_at_robot_limit;
   o.kept_samples = r.kept_samples;
   if (r.steps) {
@@ -83,11 +93,7 @@ ReproductionOptions reproduction_options(const Pipeline& p, const DemoSet& demos
           "[reproduction] steps = {} gives the length itself: demo_durations = {} is not used",
           *r.steps, r.demo_durations);
   } else {
-    // As long as the longest demonstration, in time (held-out ones included: each rollout
-    // covers its demonstration): its duration at the control rate.
-    double longest = 0.0;
-    for (const DemoSet* set : {&demos, &held_out})
-      for (const auto& d : set->demos) longest = std::max(longest, d.t(d.length() - 1) - d.t(0));
+    // As long as the longest demonstration, in time: its duration at the control rate.
     const double duration = r.demo_durations * longest;
     o.steps = std::max<int64_t>(2, static_cast<int64_t>(std::llround(duration / o.dt)) + 1);
   }
@@ -195,7 +201,12 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
     spdlog::info("{}: learned in {:.4f} s (M4)", encoder.id(), result.learning_seconds);
   } else {
     const fs::path model = resolve_data_path(p, p.encoder_model);
-    encoder.load(read_file(model));
+    try {
+      encoder.load(read_file(model));
+    } catch (const Error& e) {  // the plugin's reason, with the file it was about
+      if (std::string(e.what()).find(model.string()) != std::string::npos) throw;
+      throw Error(model.string() + " ([encoder] model): " + e.what(), e.kind());
+    }
     spdlog::info("{}: model loaded from {}", encoder.id(), model.string());
   }
   const mimic_encoder_info info = encoder.info();

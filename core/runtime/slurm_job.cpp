@@ -131,19 +131,21 @@ SlurmJob write_slurm_job(const Experiment& e, const SlurmSettings& settings,
                          std::vector<int> todo) {
   if (todo.empty()) throw Error("slurm: no cells to run");
   for (const auto& o : settings.sbatch_options) {
-    if (o.find_first_of("\n\r") != std::string::npos || o.empty() || o.front() != '-')
+    if (o.find_first_of("\n\r#") != std::string::npos || o.empty() || o.front() != '-')
       throw Error("--sbatch '" + o +
-                  "': expected one sbatch option, as --partition=short or -p short (no newline)");
-    // The array, the environment and the tasks map an array task onto its cell; the job's name
-    // and log files are what mimic prints. sbatch takes a unique prefix of a long option too.
+                  "': expected one sbatch option, as --partition=short or -p short (no newline, "
+                  "no #)");
+    // The array, the environment and the tasks (one, on one core) map an array task onto its
+    // cell; the job's name and log files are what mimic prints. sbatch takes a unique prefix of a
+    // long option too.
     const std::string name = o.substr(0, o.find_first_of("= \t"));
     std::string ours;
     if (name.rfind("--", 0) == 0 && name.size() >= 4) {
-      for (const char* option :
-           {"--array", "--export", "--ntasks", "--wrap", "--output", "--error", "--job-name"})
+      for (const char* option : {"--array", "--export", "--ntasks", "--cpus-per-task", "--wrap",
+                                 "--output", "--error", "--job-name"})
         if (std::string_view(option).starts_with(name)) ours = option;
     } else if (name.size() >= 2 && name[0] == '-' && name[1] != '-') {
-      for (const char* option : {"-a", "-n", "-o", "-e", "-J"})
+      for (const char* option : {"-a", "-n", "-c", "-o", "-e", "-J"})
         if (name[1] == option[1]) ours = option;
     }
     if (!ours.empty())

@@ -322,9 +322,8 @@ int evaluate(const EvaluateArgs& args) {
                    about(left).c_str());
     }
     if (cancel_requested())
-      throw Error("stopped after " + std::to_string(finished) + " of " +
-                      std::to_string(todo.size()) +
-                      " cells; the same command again resumes (finished cells are kept)",
+      throw Error(std::to_string(finished) + " of " + std::to_string(todo.size()) +
+                      " cells finished; the same command again resumes (finished cells are kept)",
                   ErrorKind::cancelled);
   }
   const MergeReport r = merge_rows(e, out);

@@ -136,10 +136,11 @@ int main(int argc, char** argv) {
   evaluate->add_flag("--submit", evaluate_args.submit, "With --slurm: submit both with sbatch")
       ->needs(slurm);
   evaluate
-      ->add_option("--sbatch", evaluate_args.sbatch,
-                   "With --slurm: one more #SBATCH option, e.g. --sbatch=--partition=short "
-                   "(repeatable; not --array, --export, --ntasks, --wrap, --output, --error or "
-                   "--job-name, which mimic sets)")
+      ->add_option(
+          "--sbatch", evaluate_args.sbatch,
+          "With --slurm: one more #SBATCH option, e.g. --sbatch=--partition=short "
+          "(repeatable; not --array, --export, --ntasks, --cpus-per-task, --wrap, --output, "
+          "--error or --job-name, which mimic sets)")
       ->needs(slurm)
       ->allow_extra_args(false);
   list->excludes(cell)->excludes(merge)->excludes(slurm);
@@ -173,7 +174,20 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      return app.exit(e);  // --help
+    // A command line mimic cannot read: one line, as every other error, and exit code 2.
+    std::string what = e.what(), commands;
+    bool known = false;
+    for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) {
+      commands += " " + c->get_name();
+      known = known || (argc > 1 && c->get_name() == argv[1]);
+    }
+    if (argc > 1 && argv[1][0] != '-' && !known)
+      what = std::string("unknown command '") + argv[1] + "'; the commands:" + commands;
+    std::fprintf(stderr, "mimic: error: %s (mimic --help lists the commands and options)\n",
+                 one_line(what).c_str());
+    return 2;
   }
   if (quiet) spdlog::set_level(spdlog::level::warn);
   run_args.plugin = plugin_args;

@@ -82,6 +82,13 @@ TEST(MimicCompare, RunsSideBySideWithTheirMetricsAndAWarningForOtherData) {
   EXPECT_NE(both.find("\n" + hmm.string() + ",hmm,"), std::string::npos) << both;
   EXPECT_NE(both.find("\n" + (dir / "b" / "hmm_run").string() + ",dmp,"), std::string::npos)
       << both;
+  // One folder twice is said; a trailing slash does not change its name.
+  r = host("compare " + hmm.string() + " " + hmm.string() + "/ --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("are the same run folder"), std::string::npos) << r.output;
+  const std::string twice = slurp(out / "comparison.csv");
+  EXPECT_NE(twice.find("\n" + hmm.string() + ",hmm,"), std::string::npos) << twice;
+  EXPECT_EQ(twice.find(hmm.string() + "/,"), std::string::npos) << twice;
   // A folder that is not a run is refused by name.
   r = host("compare " + (dir / "nothing").string());
   EXPECT_EQ(r.code, 1) << r.output;

@@ -132,6 +132,17 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
       host("run -q --out " + b.string() + " --set encoder.model=" + (a / "model.json").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
+  // A model file that does not load is named, with the plugin's reason.
+  std::string model = slurp(a / "model.json");
+  model[model.find("\"states\"") + 2] = 'X';  // its checksum no longer matches
+  std::ofstream(a / "edited.json") << model;
+  const Result edited =
+      host("run -q --out " + b.string() + " --set encoder.model=" + (a / "edited.json").string());
+  EXPECT_EQ(edited.code, 1);
+  EXPECT_NE(edited.output.find((a / "edited.json").string() + " ([encoder] model): "),
+            std::string::npos)
+      << edited.output;
+  EXPECT_NE(edited.output.find("checksum"), std::string::npos) << edited.output;
   fs::remove_all(a);
   fs::remove_all(b);
 }
@@ -181,6 +192,24 @@ TEST(MimicRun, ErrorsAreOneLineAndNonZero) {
   EXPECT_NE(
       host("run " + (dir / "bad.toml").string()).output.find("bad.toml:4:1: [encoder] num_states"),
       std::string::npos);
+  // A command line it cannot read: the same one line, exit code 2 (CLI11's own were 105-114).
+  for (const std::string args : {"run --bogus", "run --out", "compare", "frob", ""}) {
+    const Result usage = host(args);
+    EXPECT_EQ(usage.code, 2) << args << "\n" << usage.output;
+    EXPECT_EQ(usage.output.rfind("mimic: error: ", 0), 0u) << args << "\n" << usage.output;
+  }
+  EXPECT_NE(host("frob").output.find("mimic: error: unknown command 'frob'; the commands: run"),
+            std::string::npos)
+      << host("frob").output;
+  EXPECT_EQ(host("--help").code, 0);
+  // A control period of most of the motion: refused (at 10⁶ s the metrics resampled the 2-step
+  // rollout at the data's 3 ms and ran out of memory).
+  const Result coarse = host("run --set reproduction.dt=1e6 --out " + (dir / "coarse").string());
+  EXPECT_EQ(coarse.code, 1);
+  EXPECT_NE(coarse.output.find("mimic: error: [reproduction] dt = 1000000.000000 s: expected at "
+                               "most half the longest demonstration's duration"),
+            std::string::npos)
+      << coarse.output;
   // Issue 14: a CSV with CR-only line ends was echoed whole, raw bytes included: the error is
   // one printable line, the line ends written as escapes.
   std::ofstream(dir / "cr.csv", std::ios::binary) << "demo,t,x1\r1,0,0\r1,0.1,1\r1,0.2,2\r";

@@ -38,8 +38,8 @@ nlohmann::json model_to_json(const HmmModel& m) {
   j["end"] = {{"goal", to_json(m.goal)},
               {"end_occupancy", to_json(m.end_occupancy)},
               {"num_demos", m.num_demos},
-              {"mean_duration", m.mean_duration},
-              {"sample_interval", m.sample_interval}};
+              {"mean_duration", m.mean_duration}};
+  if (m.sample_interval > 0) j["end"]["sample_interval"] = m.sample_interval;  // else unknown
   j["durations"] = {{"mean", to_json(m.durations.mean)}, {"stddev", to_json(m.durations.stddev)}};
   nlohmann::json refitted = nlohmann::json::array();
   for (const char r : m.refitted) refitted.push_back(r != 0);
@@ -108,9 +108,10 @@ HmmModel model_from_json(const nlohmann::json& j) {
   if (m.num_samples < m.num_demos)
     throw Error("model: fit.num_samples must be an integer >= end.num_demos", ErrorKind::io);
   if (end.contains("sample_interval")) {
-    if (!end["sample_interval"].is_number() || !(end["sample_interval"].get<double>() >= 0) ||
-        !std::isfinite(end["sample_interval"].get<double>()))
-      throw Error("model: end.sample_interval must be a number >= 0 (s)", ErrorKind::io);
+    if (!end["sample_interval"].is_number() || !(end["sample_interval"].get<double>() > 0) ||
+        !(end["sample_interval"].get<double>() <= m.mean_duration))
+      throw Error("model: end.sample_interval must be a number in (0, end.mean_duration] (s)",
+                  ErrorKind::io);
     m.sample_interval = end["sample_interval"].get<double>();
   } else if (m.num_samples > m.num_demos) {  // a file from before forward_time: the mean interval
     m.sample_interval =

@@ -54,8 +54,8 @@ struct HmmModel {
   int num_demos = 0;
   double mean_duration = 0.0;  ///< of the demonstrations (s)
   /// Δt_d: their median sample interval (s), the step a_ij and β were fitted for
-  /// (forward_time = "seconds"; 0: unknown, a_ij per update). A file without it (written before
-  /// forward_time) reads their mean interval, Σ_m (t_T - t_1) / Σ_m (T_m - 1).
+  /// (forward_time = "seconds"; 0: unknown, a_ij per update, and not written). A file without
+  /// it (written before forward_time) reads their mean interval, Σ_m (t_T - t_1) / Σ_m (T_m - 1).
   double sample_interval = 0.0;
   /// How long the demonstrations stayed in each state (s): Σ_t γ_t(i) Δt, mean and spread over
   /// demonstrations (core/math/state_duration.hpp).

@@ -96,7 +96,8 @@ TEST(SlurmJob, RefusesNoCellsAndOptionsThatAreNoneOrBreakTheCellMapping) {
   for (const std::string bad :
        {"partition=short", "--array=0-3", "-a 0-3", "-a0-3", "--arr=0-3", "--export=NONE",
         "--ntasks 4", "--ntasks\t4", "-n4", "--wrap=rm", "--wra=rm", "--output=x.log", "-o x.log",
-        "--error=e.log", "-J name", "--job-name=x"}) {
+        "--error=e.log", "-J name", "--job-name=x", "--cpus-per-task=4", "-c 4",
+        "--partition=short # --array=5"}) {
     s.sbatch_options = {bad};
     try {
       mimic::write_slurm_job(e, s, {0});

@@ -130,10 +130,12 @@ TEST(HmmPlugin, AModelFilesStateRegressionRecordIsChecked) {
     EXPECT_NEAR(nlohmann::json::parse(old.save())["model"]["end"]["sample_interval"].get<double>(),
                 0.003, 1e-12);
   }
-  for (const nlohmann::json& bad : {nlohmann::json(-0.003), nlohmann::json("3 ms")}) {
+  for (const nlohmann::json& bad : {nlohmann::json(-0.003), nlohmann::json(0.0),
+                                    nlohmann::json("3 ms"), nlohmann::json(1e300)}) {
     j = original;
     j["model"]["end"]["sample_interval"] = bad;
-    EXPECT_NE(error_of(j).find("end.sample_interval must be a number >= 0 (s)"), std::string::npos)
+    EXPECT_NE(error_of(j).find("end.sample_interval must be a number in (0, end.mean_duration]"),
+              std::string::npos)
         << error_of(j);
   }
   j = original;
