@@ -58,6 +58,7 @@ mimic_add_gtest(mimic_kinematics_tests
 mimic_add_test_dir(mimic_signal_tests core/signal LIBRARIES mimic_signal)
 mimic_add_test_dir(mimic_data_tests core/data LIBRARIES mimic_data)
 mimic_add_test_dir(mimic_eval_tests core/eval LIBRARIES mimic_eval)
+mimic_add_test_dir(mimic_sdk_tests core/sdk LIBRARIES mimic_sdk)
 
 add_subdirectory(fixtures)
 

@@ -11,8 +11,13 @@ namespace mimic::sdk {
 
 namespace {
 
-std::string fnv1a64(std::string_view s) {
-  std::uint64_t h = 1469598103934665603ull;
+/// FNV-1a 64 from `basis`: the standard offset basis 14695981039346656037, or the one files
+/// before 0.2.0's end carried (1469598103934665603, a digit short), which they are read with.
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+constexpr std::uint64_t kEarlierOffsetBasis = 1469598103934665603ull;
+
+std::string fnv1a64(std::string_view s, std::uint64_t basis = kFnvOffsetBasis) {
+  std::uint64_t h = basis;
   for (unsigned char c : s) {
     h ^= c;
     h *= 1099511628211ull;
@@ -57,7 +62,8 @@ nlohmann::json read_model_file(std::string_view bytes, const std::string& format
   if (!file.contains("model") || !file["model"].is_object())
     throw Error("model file has no \"model\"", ErrorKind::io);
   if (!file.contains("checksum") || !file["checksum"].is_string() ||
-      file["checksum"] != model_checksum(file["model"]))
+      (file["checksum"] != model_checksum(file["model"]) &&
+       file["checksum"] != fnv1a64(file["model"].dump(), kEarlierOffsetBasis)))
     throw Error("model file checksum mismatch: the file was modified or damaged", ErrorKind::io);
   return file["model"];
 }
