@@ -222,6 +222,12 @@ bool run_cell(const Experiment& e, const Cell& cell, const BasePipeline& base, c
     const Pipeline pipeline =
         resolve_pipeline(doc, base.origin, base.base_dir, base.default_name, registry);
     for (const auto& w : pipeline.warnings) spdlog::warn("{}", w);
+    // A killed earlier run of this cell left its half-written folder: nothing will finish it.
+    std::string killed(".");  // appended (GCC 12 warns, wrongly, on "." + string)
+    killed.append(cell_name(cell.index)).append(".incomplete-");
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out / "cells", ec))
+      if (e.path().filename().string().rfind(killed, 0) == 0) fs::remove_all(e.path(), ec);
     const RunResult result = run_pipeline(pipeline, cell_folder(out, cell.index));
     const auto m = nlohmann::json::parse(result.metrics_json);
     const std::string wall = number(seconds());

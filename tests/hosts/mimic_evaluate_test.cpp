@@ -191,9 +191,17 @@ TEST(MimicEvaluate, ATinyExperimentRunsEveryCellAndASecondRunResumesWithoutRedoi
   EXPECT_EQ(fs::last_write_time(out / "rows" / "0002.csv"), written);
   // One cell's rows removed (as after an interrupted sweep): only that cell runs again, and
   // its results are the same (fixed seeds).
+  // An earlier run of it that was killed left its half-written folder (a SIGTERM, a SIGKILL):
+  // the cell that runs again removes it; another cell's is left alone.
   fs::remove(out / "rows" / "0001.csv");
+  for (const char* killed : {".0001.incomplete-AbC123", ".0000.incomplete-XyZ789"}) {
+    fs::create_directories(out / "cells" / killed);
+    std::ofstream(out / "cells" / killed / "reproductions.csv") << "attempt,step\n1,";
+  }
   const Result resumed = host("evaluate " + file.string() + " --out " + out.string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_FALSE(fs::exists(out / "cells" / ".0001.incomplete-AbC123"));
+  EXPECT_TRUE(fs::exists(out / "cells" / ".0000.incomplete-XyZ789"));
   EXPECT_NE(resumed.output.find("1 to run"), std::string::npos) << resumed.output;
   EXPECT_NE(resumed.output.find("[1/1] cell 1 "), std::string::npos) << resumed.output;
   EXPECT_EQ(fs::last_write_time(out / "rows" / "0002.csv"), written);
