@@ -108,10 +108,13 @@ HmmModel model_from_json(const nlohmann::json& j) {
   if (m.num_samples < m.num_demos)
     throw Error("model: fit.num_samples must be an integer >= end.num_demos", ErrorKind::io);
   if (end.contains("sample_interval")) {
+    // No interval is longer than the demonstrations' total duration, mean_duration · num_demos.
     if (!end["sample_interval"].is_number() || !(end["sample_interval"].get<double>() > 0) ||
-        !(end["sample_interval"].get<double>() <= m.mean_duration))
-      throw Error("model: end.sample_interval must be a number in (0, end.mean_duration] (s)",
-                  ErrorKind::io);
+        !(end["sample_interval"].get<double>() <= m.mean_duration * m.num_demos))
+      throw Error(
+          "model: end.sample_interval must be a number in (0, end.mean_duration · end.num_demos] "
+          "(s)",
+          ErrorKind::io);
     m.sample_interval = end["sample_interval"].get<double>();
   } else if (m.num_samples > m.num_demos) {  // a file from before forward_time: the mean interval
     m.sample_interval =

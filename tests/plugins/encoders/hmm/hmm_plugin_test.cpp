@@ -134,7 +134,8 @@ TEST(HmmPlugin, AModelFilesStateRegressionRecordIsChecked) {
                                     nlohmann::json("3 ms"), nlohmann::json(1e300)}) {
     j = original;
     j["model"]["end"]["sample_interval"] = bad;
-    EXPECT_NE(error_of(j).find("end.sample_interval must be a number in (0, end.mean_duration]"),
+    EXPECT_NE(error_of(j).find(
+                  "end.sample_interval must be a number in (0, end.mean_duration · end.num_demos]"),
               std::string::npos)
         << error_of(j);
   }
