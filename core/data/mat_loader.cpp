@@ -147,14 +147,16 @@ class MatReader {
       fail("is a directory (expected a MAT-file)", ErrorKind::io);
     }
     check_input_file(path_, kMaxDataBytes, "MAT-file");  // before opening: a FIFO would block
+    if (std::filesystem::file_size(path_, ec) == 0 && !ec)
+      fail("is empty (0 bytes; expected a MAT-file)", ErrorKind::io);
     check_mat_structure(path_);  // every size against the file's, before libmatio trusts them
     if (!std::ifstream(path_, std::ios::binary)) {
       fail("cannot open the file for reading", ErrorKind::io);
     }
     MatFile mat(Mat_Open(file_.c_str(), MAT_ACC_RDONLY));
     if (!mat) fail("not a MAT-file (libmatio cannot open it)", ErrorKind::io);
-    // matio falls back to MAT v4 for files without a v5 header (an empty or truncated file
-    // opens that way); v4 cannot hold cell arrays, so such a file is not a dataset.
+    // matio falls back to MAT v4 for files without a v5 header (a truncated file opens that
+    // way); v4 cannot hold cell arrays, so such a file is not a dataset.
     if (Mat_GetVersion(mat.get()) == MAT_FT_MAT4) {
       fail(
           "not a MATLAB 5 or 7.3 MAT-file (libmatio reads it only as MAT v4, which cannot "

@@ -220,7 +220,7 @@ TEST(LoadMat, AFileThatIsNotAMatFileIsAClearError) {
   const auto text = dir.write("text.mat", "this is a text file, not a MAT-file\n");
   expect_error([&] { load_letters(text); }, {"text.mat", "not a"});
   const auto empty = dir.write("empty.mat", "");
-  expect_error([&] { load_lasa(empty); }, {"empty.mat", "not a"});
+  expect_error([&] { load_lasa(empty); }, {"empty.mat", "is empty (0 bytes; expected a MAT-file)"});
 }
 
 TEST(LoadMat, AMissingFileIsAnIoErrorNamingIt) {
