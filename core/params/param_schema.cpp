@@ -118,6 +118,12 @@ ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& or
                     "\" (the one known length is \"dimension\")");
       spec.per_dimension = true;
     }
+    if (auto v = (*t)["stage"].value<std::string>()) {
+      if (*v != "learning")
+        throw Error(origin + ": parameter '" + name + "' has stage = \"" + *v +
+                    "\" (the one known stage is \"learning\")");
+      spec.learning_only = true;
+    }
     if (const toml::array* c = (*t)["choices"].as_array())
       for (const auto& e : *c)
         if (auto s = e.value<std::string>()) spec.choices.push_back(*s);
@@ -155,6 +161,7 @@ std::string ParamSchema::to_toml() const {
     if (p.max) t.insert("max", *p.max);
     if (p.above) t.insert("above", *p.above);
     if (p.per_dimension) t.insert("length", "dimension");
+    if (p.learning_only) t.insert("stage", "learning");
     if (!p.choices.empty()) {
       toml::array c;
       for (const auto& name : p.choices) c.push_back(name);
@@ -257,6 +264,7 @@ std::string ParamSchema::describe() const {
     if (p.max) s << ", max " << *p.max;
     if (!p.choices.empty()) s << ", one of: " << join(p.choices, ", ");
     if (p.per_dimension) s << ", one value per dimension of the data";
+    if (p.learning_only) s << "; read when learning (a loaded model keeps its own)";
     s << "\n";
     if (!p.doc.empty()) s << "      " << p.doc << "\n";
   }

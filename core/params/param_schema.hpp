@@ -25,6 +25,9 @@ struct ParamSpec {
   /// An array of one value per dimension of the data (a workspace corner, joint limits):
   /// empty or of length D, which a host checks once the data are read, before any fit.
   bool per_dimension = false;
+  /// Read when the model is learned only: an encoder that loads a saved model keeps the model's
+  /// own (its states, its fit); a host says so when one is given with a model file.
+  bool learning_only = false;
   std::string doc;
 };
 

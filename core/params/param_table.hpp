@@ -89,6 +89,11 @@ class ParamTable {
       e_->spec.per_dimension = true;
       return *this;
     }
+    /// Read when the model is learned only (ParamSpec::learning_only).
+    Entry& learning_only() {
+      e_->spec.learning_only = true;
+      return *this;
+    }
     /// The strings a custom entry accepts (checked before its reader runs).
     Entry& choices(std::vector<std::string> names) {
       for (auto& n : names) e_->spec.choices.push_back(std::move(n));
@@ -218,6 +223,12 @@ class ParamTable {
       checks_.push_back([member, c](const S& s, const std::string& section) {
         c(static_cast<const G&>(s.*member), section);
       });
+  }
+
+  /// Marks every entry declared so far as read when learning only (ParamSpec::learning_only): a
+  /// table of fitting options, or an encoder whose step reads its model alone.
+  void all_learning_only() {
+    for (Item& e : items_) e.spec.learning_only = true;
   }
 
   /// A check across entries, run after all are read (workspace_lower below workspace_upper);

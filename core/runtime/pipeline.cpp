@@ -275,6 +275,21 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
         p.given[qualified] = where(node, origin, qualified, &key);
       }
   p.encoder = resolve_plugin_section(enc, "encoder", *p.encoder_lib, origin, {"plugin", "model"});
+  if (!p.encoder_model.empty()) {
+    // A loaded model keeps its own learning (its states, its fit): a learning option given with
+    // it is said, not silently ignored, and the resolved pipeline holds what the run reads.
+    const ParamSchema schema =
+        ParamSchema::parse(p.encoder_lib->params_toml, p.encoder_lib->describe() + " params_toml");
+    for (const ParamSpec& spec : schema.params()) {
+      if (!spec.learning_only) continue;
+      if (const auto at = p.given.find("encoder." + spec.name); at != p.given.end())
+        p.warnings.push_back(at->second + ": [encoder] " + spec.name +
+                             " is ignored: it is read when learning, and the model is loaded "
+                             "from " +
+                             p.encoder_model + " ([encoder] model)");
+      p.encoder.erase(spec.name);
+    }
+  }
   p.controller = resolve_plugin_section(ctl, "controller", *p.controller_lib, origin, {"plugin"});
   p.robot = resolve_plugin_section(rob, "robot", *p.robot_lib, origin, {"plugin"});
   return p;

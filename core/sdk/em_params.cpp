@@ -35,6 +35,7 @@ ParamTable<math::EmOptions> em_params(const EmDefaults& d) {
           "state_regularization). It damps A_i = Σ^ẋx (Σ^x)⁻¹ across the state's stretch of "
           "path, where the data hardly spread, and keeps it along the path; unlike "
           "regularization it does not depend on how large the state is against all the data");
+  t.all_learning_only();
   return t;
 }
 

@@ -25,6 +25,7 @@ ParamTable<WorkspaceParams> workspace_params() {
         throw Error(section + ".workspace_lower[" + std::to_string(d) +
                     "] must be below workspace_upper[" + std::to_string(d) + "]");
   });
+  t.all_learning_only();  // the box is stored in the model
   return t;
 }
 

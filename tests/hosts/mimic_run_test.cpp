@@ -132,6 +132,14 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
       host("run -q --out " + b.string() + " --set encoder.model=" + (a / "model.json").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
+  // A learning option beside the model does not change it, and is said to be ignored.
+  const Result seven = host("run -q --out " + b.string() + " --set encoder.num_states=7" +
+                            " --set encoder.model=" + (a / "model.json").string());
+  ASSERT_EQ(seven.code, 0) << seven.output;
+  EXPECT_NE(seven.output.find("[encoder] num_states is ignored: it is read when learning"),
+            std::string::npos)
+      << seven.output;
+  EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
   // A model file that does not load is named, with the plugin's reason.
   std::string model = slurp(a / "model.json");
   model[model.find("\"states\"") + 2] = 'X';  // its checksum no longer matches

@@ -67,6 +67,7 @@ const ParamTable<DmpConfig>& table() {
         throw Error(section +
                     ".period: missing; mode = \"periodic\" needs the period T in seconds (> 0)");
     });
+    t.all_learning_only();  // a DMP's step reads its model alone
     return t;
   }();
   return t;

@@ -16,6 +16,7 @@ const ParamTable<HmmConfig>& table() {
         .min(1)
         .max(1000)
         .keyword("bic", 0)
+        .learning_only()
         .doc(
             "Number of HMM states K, or \"bic\": fit every K in bic_range and keep the lowest "
             "BIC (Sec. V)");
@@ -36,6 +37,7 @@ const ParamTable<HmmConfig>& table() {
                h.bic_max = static_cast<int>(range[1]);
              })
         .keyword("auto")
+        .learning_only()
         .doc(
             "[min, max] number of states tried when num_states = \"bic\"; auto: [2, T̄ / 25] "
             "with T̄ the demonstrations' mean sample count (each state at least 25 samples of "
@@ -49,6 +51,7 @@ const ParamTable<HmmConfig>& table() {
                h.em.standardize_kmeans = v == "kmeans_standardized";
              })
         .choices({"kmeans", "kmeans_standardized", "kbins"})
+        .learning_only()
         .doc(
             "Initialisation of Baum-Welch: k-means on [x, ẋ] (the paper), k-means on [x, ẋ] "
             "with every dimension divided by its standard deviation, or k equal time bins per "
@@ -59,6 +62,7 @@ const ParamTable<HmmConfig>& table() {
                                                                     : math::Topology::left_right;
              })
         .choices({"ergodic", "left_right"})
+        .learning_only()
         .doc(
             "Transition structure: left_right (each state goes on to the next, Π = state 1: a "
             "discrete motion from its start to its end, whose last state the forward variable "
@@ -141,6 +145,7 @@ const ParamTable<HmmConfig>& table() {
     t.choice("state_regression", &HmmConfig::state_regression, "held_out",
              {{"fitted", HmmConfig::StateRegression::fitted},
               {"held_out", HmmConfig::StateRegression::held_out}})
+        .learning_only()
         .doc(
             "Each state's linear system A_i = Σ^ẋx (Σ^x)⁻¹ of Eq. (2). fitted: as EM gives it, "
             "with the regularization ridges; held_out: refitted on the state's γ-weighted "
@@ -153,6 +158,7 @@ const ParamTable<HmmConfig>& table() {
             "EM's Gaussian)");
     t.number("max_velocity_spread", &HmmConfig::max_velocity_spread, 15.0)
         .min(1)
+        .learning_only()
         .doc(
             "With state_regression = \"held_out\": a refit is not taken if, over EM's position "
             "marginal, it would spread the state's velocities more than this many times its "

@@ -74,6 +74,7 @@ const ParamTable<LwprConfig>& table() {
             "K. 0: use w_gen as given");
     t.include(&LwprConfig::options, o);
     t.include(&LwprConfig::box, sdk::workspace_params());
+    t.all_learning_only();  // the model holds the receptive fields and their options
     return t;
   }();
   return t;

@@ -13,6 +13,7 @@ const ParamTable<LwrConfig>& table() {
         .above(0)
         .keyword("fit")
         .default_keyword("fit")
+        .learning_only()
         .doc(
             "Width of the Gaussian kernel in each position dimension, as a fraction of that "
             "dimension's standard deviation over the demonstrations (a diagonal metric), or "
@@ -20,10 +21,12 @@ const ParamTable<LwrConfig>& table() {
             "desired velocity (see cross_validation), from bandwidth_init");
     t.number("bandwidth_init", &LwrConfig::bandwidth_init, 0.3)
         .above(0)
+        .learning_only()
         .doc("Starting point of the bandwidth fit (same units as bandwidth)");
     t.choice("cross_validation", &LwrConfig::cross_validation, "leave_one_demo_out",
              {{"leave_one_demo_out", CrossValidation::leave_one_demo_out},
               {"leave_one_out", CrossValidation::leave_one_out}})
+        .learning_only()
         .doc(
             "Held-out error the bandwidth fit minimises: each sample predicted without its own "
             "demonstration (with one demonstration: without itself), or without itself only. "
@@ -32,6 +35,7 @@ const ParamTable<LwrConfig>& table() {
     t.number("cv_points", &LwrConfig::cv_points, 200)
         .min(1)
         .max(1000000)
+        .learning_only()
         .doc(
             "How many samples (evenly strided) the held-out error is evaluated on during the "
             "fit; every sample still serves as a neighbour");

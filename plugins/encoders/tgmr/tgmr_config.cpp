@@ -33,6 +33,8 @@ const ParamTable<TgmrConfig>& table() {
         .max(10000)
         .doc("Samples of the moving average that smooths each demonstration's DTW time warp");
 
+    em.all_learning_only();
+    alignment.all_learning_only();
     ParamTable<TgmrConfig> t;
     t.include(&TgmrConfig::em, em);
     t.include(&TgmrConfig::alignment, alignment);

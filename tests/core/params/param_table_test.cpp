@@ -51,7 +51,11 @@ const ParamTable<Settings>& table() {
     t.number("seed", &Settings::seed, 7).min(0).doc("Seed");
     t.number("rate", &Settings::rate, 0.5).above(0).doc("A rate, > 0");
     t.number("scale", &Settings::scale, 1.0).min(0).default_keyword("auto").doc("Or auto");
-    t.number("states", &Settings::states, 4).min(1).keyword("bic", 0).doc("K or bic");
+    t.number("states", &Settings::states, 4)
+        .min(1)
+        .keyword("bic", 0)
+        .learning_only()
+        .doc("K or bic");
     t.flag("verbose", &Settings::verbose, false).doc("Talk");
     t.text("label", &Settings::label, "none").doc("A name");
     t.choice("mode", &Settings::mode, "fast", {{"slow", Mode::slow}, {"fast", Mode::fast}})
@@ -186,10 +190,13 @@ TEST(ParamTable, TheSchemaSurvivesTheTripThroughTomlThatParamsTomlMakes) {
     EXPECT_EQ(q->choices, p.choices) << p.name;
     EXPECT_EQ(q->doc, p.doc) << p.name;
     EXPECT_EQ(q->per_dimension, p.per_dimension) << p.name;
+    EXPECT_EQ(q->learning_only, p.learning_only) << p.name;
     EXPECT_EQ(mimic::format_value(*parsed.default_of(p.name)),
               mimic::format_value(*direct.default_of(p.name)))
         << p.name;
   }
+  EXPECT_TRUE(parsed.find("states")->learning_only);
+  EXPECT_FALSE(parsed.find("count")->learning_only);
   // What the schema says is what the reader does: resolving an empty section against the
   // parsed schema and reading it gives the same settings as the defaults.
   const Settings s = table().read_resolved(parsed.resolve(nullptr, "section", "x"), "section");
@@ -199,6 +206,24 @@ TEST(ParamTable, TheSchemaSurvivesTheTripThroughTomlThatParamsTomlMakes) {
   // The exclusive bound is enforced by a host that only has the text.
   const toml::table zero = parse("rate = 0.0\n");
   EXPECT_THROW(parsed.resolve(&zero, "section", "x"), Error);
+}
+
+TEST(ParamTable, AllLearningOnlyMarksTheEntriesDeclaredSoFarAndAnUnknownStageIsRefused) {
+  ParamTable<Group> g = group_table();
+  g.all_learning_only();
+  g.number("later", &Group::lo, 0.0);
+  const ParamSchema s = g.schema();
+  EXPECT_TRUE(s.find("lo")->learning_only);
+  EXPECT_TRUE(s.find("hi")->learning_only);
+  EXPECT_FALSE(s.find("later")->learning_only);
+  try {
+    ParamSchema::parse("[k]\ntype = \"integer\"\ndefault = 1\nstage = \"replay\"\n", "p.so");
+    FAIL() << "an unknown stage was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("p.so: parameter 'k' has stage = \"replay\""),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ParamTable, ADefaultThatIsNotOfItsTypeIsAnInternalError) {

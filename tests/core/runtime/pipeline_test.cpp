@@ -267,3 +267,24 @@ TEST(Pipeline, ASetValueTomlCannotHoldIsAnErrorNamingTheKey) {
         << e.what();
   }
 }
+
+// A loaded model keeps its own learning: a learning option given with it (num_states) is said
+// to be ignored, naming where it was given, and the resolved pipeline leaves every learning
+// option out; the reproduction's options (duration) stay. Without a model nothing is said.
+TEST(Pipeline, ALearningOptionGivenWithASavedModelIsSaidToBeIgnored) {
+  const std::string text = "name = \"x\"\n[encoder]\nplugin = \"hmm\"\nmodel = \"m.json\"\n";
+  const auto p = resolve_text(text, {"encoder.num_states=7", "encoder.duration=\"geometric\""});
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings[0],
+            "--set encoder.num_states: [encoder] num_states is ignored: it is read when learning, "
+            "and the model is loaded from m.json ([encoder] model)");
+  for (const char* learning : {"num_states", "bic_range", "max_iterations", "workspace_margin"})
+    EXPECT_FALSE(p.encoder.contains(learning)) << learning;
+  EXPECT_EQ(p.encoder["duration"].value<std::string>(), "geometric");
+  EXPECT_NE(p.to_toml().find("duration = 'geometric'"), std::string::npos) << p.to_toml();
+
+  const auto fitted =
+      resolve_text("name = \"x\"\n[encoder]\nplugin = \"hmm\"\n", {"encoder.num_states=7"});
+  EXPECT_TRUE(fitted.warnings.empty());
+  EXPECT_EQ(fitted.encoder["num_states"].value<int64_t>(), 7);
+}
