@@ -227,6 +227,20 @@ const ParamTable<HmmConfig>& table() {
             "moves nothing; update: a_ij and N(x)^β once per control step whatever Δt, so at "
             "Δt = Δt_d / 10 the transitions would advance ten times slower than the "
             "demonstrations did and the position would weigh ten times more per second");
+    t.choice("observation_outside", &HmmConfig::observation_outside, "ignored_once_joined",
+             {{"ignored_once_joined", HmmConfig::ObservationOutside::ignored_once_joined},
+              {"read", HmmConfig::ObservationOutside::read},
+              {"ignored", HmmConfig::ObservationOutside::ignored}})
+        .doc(
+            "What the forward variable reads of a position outside the demonstrated region, "
+            "where the robot is less likely (for its closest state) than every demonstrated "
+            "position. read: its likelihood N(x)^β, as anywhere (the paper): far from every "
+            "state the least unlikely one holds the weights, and where the robot has left the "
+            "path mid-motion that state's linear system can carry it further away, each step "
+            "strengthening the hold. ignored_once_joined: after the robot has first been inside "
+            "the region, a step outside it reads nothing (the transitions and durations alone "
+            "move the state on): from an uncovered start the weights still follow where the "
+            "robot comes back, as the paper's. ignored: nothing outside, from the first step");
     t.include(&HmmConfig::em, sdk::em_params({3e-3, "mean_variance", 1e-2}));
     t.include(&HmmConfig::box, sdk::workspace_params());
     return t;

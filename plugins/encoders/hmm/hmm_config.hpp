@@ -76,6 +76,12 @@ struct HmmConfig {
   /// and N(x)^(β Δt / Δt_d)), or one update whatever Δt (update)
   /// (core/math/state_duration.hpp, self_transition_over).
   enum class ForwardTime { seconds, update } forward_time{};
+  /// What the forward variable reads of a position outside the demonstrated region (less likely,
+  /// for its closest state, than every demonstrated position): its likelihood, as everywhere
+  /// (read, the paper); nothing, once the robot has been inside the region (ignored_once_joined:
+  /// the transitions and durations alone move the state on); nothing, from the first step on
+  /// (ignored).
+  enum class ObservationOutside { read, ignored_once_joined, ignored } observation_outside{};
   sdk::WorkspaceParams box;  ///< the box W when workspace = box
 };
 

@@ -135,6 +135,7 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   log_b_.setZero(K_);
   log_b_scaled_.setZero(K_);
   lyapunov_rate_ = config.terminal_rate / m.mean_duration;
+  if (std::isfinite(m.demos_min_closest)) demos_floor_ = m.demos_min_closest;
   // β = (K / T̄) min(1, 2 / D) for "per_state": one state's visit weighs as one observation of
   // a 2-D position.
   forward_likelihood_scale_ =
@@ -179,6 +180,7 @@ Eigen::VectorXd Retrieval::field_velocity(const Eigen::VectorXd& x) const {
 
 void Retrieval::reset() noexcept {
   filter_.reset();
+  joined_ = false;
   fallbacks_ = 0;
 }
 
@@ -200,10 +202,19 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
     const double steps = sample_period_ > 0 && filter_.started()
                              ? (dt > 0 && std::isfinite(dt) ? dt / sample_period_ : 0.0)
                              : 1.0;
-    if (forward_likelihood_scale_ * steps > 0)
+    // observation_outside: outside the demonstrated region (L(x) below every demonstrated
+    // position's) the position tells the states apart only by how far each is, so the least
+    // unlikely state would hold the weights, and its linear system may lead further out.
+    const bool inside = log_b_.maxCoeff() >= demos_floor_;
+    joined_ = joined_ || inside;
+    const bool read =
+        inside || config_.observation_outside == HmmConfig::ObservationOutside::read ||
+        (config_.observation_outside == HmmConfig::ObservationOutside::ignored_once_joined &&
+         !joined_);
+    if (read && forward_likelihood_scale_ * steps > 0)
       log_b_scaled_ = (forward_likelihood_scale_ * steps) * log_b_;
     else
-      log_b_scaled_.setZero();
+      log_b_scaled_.setZero();  // the transitions (and durations) alone
     const auto update = filter_.update(log_b_scaled_, dt);
     if (update.used_fallback) ++fallbacks_;
     h_ = filter_.h();

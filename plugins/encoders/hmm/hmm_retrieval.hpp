@@ -12,10 +12,12 @@
 // x̂_i = g + A*_i⁻¹ u (u = ẋ̂, ẋ or 0 for the three target readings). Where the weights sit on
 // terminal states the goal is then an equilibrium with zero velocity and zero position error,
 // whatever κP: ẋ̂(g) = 0 and x̂(g) = g. (The position covariance stays the GMR's.)
-// The forward variable reads N(x)^β (forward_likelihood_scale), its spatial fallback too.
+// The forward variable reads N(x)^β (forward_likelihood_scale), its spatial fallback too, and
+// nothing outside the demonstrated region once the robot has been inside (observation_outside).
 // Everything is precomputed at construction; step() does not allocate.
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "core/math/forward_variable.hpp"
@@ -83,6 +85,11 @@ class Retrieval {
   double forward_likelihood_scale_ = 1.0;  ///< β, resolved
   double sample_period_ = 0.0;  ///< Δt_d with forward_time = "seconds", else 0 (per update)
   double lyapunov_rate_ = 0.0;  ///< c of convergence = "lyapunov" (1/s)
+  /// observation_outside: the demonstrated region is L(x) >= demos_floor_, the lowest L(x_n) of
+  /// the closest reading over the demonstrated positions (-inf: unknown, everywhere inside);
+  /// joined_: the robot has been inside since the last reset.
+  double demos_floor_ = -INFINITY;
+  bool joined_ = false;
 };
 
 }  // namespace mimic::hmm

@@ -8,8 +8,9 @@
 // - the median attempt scores at most 1.5 and no attempt above 2.5 (issue 10). An attempt that
 //   leaves the demonstrations (a state whose linear system diverges, or a forward variable that
 //   stalls in a state) scores tens to thousands.
-// Measured (seeds 1-8): D = 2 median 0.76 (M1) / 0.65 (M2), worst 1.21 / 1.24; D = 7 median 0.74
-// / 0.67, worst 0.93 / 0.91. With duration = "demonstrated" (a_ii times the durations' survival,
+// Measured (seeds 1-8): D = 2 median 0.76 (M1) / 0.65 (M2), worst 1.05 / 1.04; D = 7 median 0.74
+// / 0.67, worst 0.97 / 0.95 (with observation_outside = "read", the default before: worst
+// 1.21 / 1.24 and 0.93 / 0.91). With duration = "demonstrated" (a_ii times the durations' survival,
 // the default until the semi-Markov durations): D = 2 0.95 / 0.78, worst 1.76 / 1.14; D = 7
 // 0.79 / 0.69, worst 1.04 / 0.80. With the ridge of 10⁻² of the data's variance and no bound on
 // the states' expansion (the defaults until the per-state ridge): D = 2 1.08 / 0.79, worst
