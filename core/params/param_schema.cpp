@@ -119,10 +119,10 @@ ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& or
       spec.per_dimension = true;
     }
     if (auto v = (*t)["stage"].value<std::string>()) {
-      if (*v != "learning")
+      if (*v != "learning" && *v != "learning_and_reproduction")
         throw Error(origin + ": parameter '" + name + "' has stage = \"" + *v +
-                    "\" (the one known stage is \"learning\")");
-      spec.learning_only = true;
+                    "\" (known: \"learning\", \"learning_and_reproduction\")");
+      spec.stage = *v == "learning" ? ParamStage::learning : ParamStage::both;
     }
     if (const toml::array* c = (*t)["choices"].as_array())
       for (const auto& e : *c)
@@ -161,7 +161,8 @@ std::string ParamSchema::to_toml() const {
     if (p.max) t.insert("max", *p.max);
     if (p.above) t.insert("above", *p.above);
     if (p.per_dimension) t.insert("length", "dimension");
-    if (p.learning_only) t.insert("stage", "learning");
+    if (p.stage != ParamStage::reproduction)
+      t.insert("stage", p.stage == ParamStage::learning ? "learning" : "learning_and_reproduction");
     if (!p.choices.empty()) {
       toml::array c;
       for (const auto& name : p.choices) c.push_back(name);
@@ -264,7 +265,9 @@ std::string ParamSchema::describe() const {
     if (p.max) s << ", max " << *p.max;
     if (!p.choices.empty()) s << ", one of: " << join(p.choices, ", ");
     if (p.per_dimension) s << ", one value per dimension of the data";
-    if (p.learning_only) s << "; read when learning (a loaded model keeps its own)";
+    if (p.stage == ParamStage::learning) s << "; read when learning (a loaded model keeps its own)";
+    if (p.stage == ParamStage::both)
+      s << "; read when learning and when reproducing (a loaded model was learned with its own)";
     s << "\n";
     if (!p.doc.empty()) s << "      " << p.doc << "\n";
   }

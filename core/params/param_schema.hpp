@@ -15,6 +15,11 @@
 
 namespace mimic {
 
+/// When an encoder reads a parameter: as it reproduces (the default); when it learns only, so
+/// that a loaded model keeps its own value (its states, its fit); or both, so that a loaded model
+/// was learned with its own value and reproduces with the one given.
+enum class ParamStage { reproduction, learning, both };
+
 /// One documented parameter.
 struct ParamSpec {
   std::string name;
@@ -25,9 +30,9 @@ struct ParamSpec {
   /// An array of one value per dimension of the data (a workspace corner, joint limits):
   /// empty or of length D, which a host checks once the data are read, before any fit.
   bool per_dimension = false;
-  /// Read when the model is learned only: an encoder that loads a saved model keeps the model's
-  /// own (its states, its fit); a host says so when one is given with a model file.
-  bool learning_only = false;
+  /// A host says, when one is given beside a model file, that a learning parameter is ignored
+  /// and that a both-stage one applies to the reproduction only.
+  ParamStage stage = ParamStage::reproduction;
   std::string doc;
 };
 

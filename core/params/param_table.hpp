@@ -89,9 +89,14 @@ class ParamTable {
       e_->spec.per_dimension = true;
       return *this;
     }
-    /// Read when the model is learned only (ParamSpec::learning_only).
+    /// Read when the model is learned only (ParamStage::learning).
     Entry& learning_only() {
-      e_->spec.learning_only = true;
+      e_->spec.stage = ParamStage::learning;
+      return *this;
+    }
+    /// Read when the model is learned and when it reproduces (ParamStage::both).
+    Entry& learning_and_reproduction() {
+      e_->spec.stage = ParamStage::both;
       return *this;
     }
     /// The strings a custom entry accepts (checked before its reader runs).
@@ -225,10 +230,10 @@ class ParamTable {
       });
   }
 
-  /// Marks every entry declared so far as read when learning only (ParamSpec::learning_only): a
+  /// Marks every entry declared so far as read when learning only (ParamStage::learning): a
   /// table of fitting options, or an encoder whose step reads its model alone.
   void all_learning_only() {
-    for (Item& e : items_) e.spec.learning_only = true;
+    for (Item& e : items_) e.spec.stage = ParamStage::learning;
   }
 
   /// A check across entries, run after all are read (workspace_lower below workspace_upper);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "core/common/error.hpp"
 #include "core/common/input_file.hpp"
@@ -78,8 +79,14 @@ void apply_override(toml::table& doc, std::string_view assignment) {
   const auto eq = a.find('=');
   if (eq == std::string::npos || eq == 0)
     throw Error("--set " + a + ": expected section.key=value");
-  const std::string path = a.substr(0, eq);
-  const std::string value = a.substr(eq + 1);
+  // "encoder.num_states = 3" as an experiment's set arrays write it: blanks around '=' go.
+  const auto trimmed = [](std::string s) {
+    const auto first = s.find_first_not_of(" \t"), last = s.find_last_not_of(" \t");
+    return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+  };
+  const std::string path = trimmed(a.substr(0, eq));
+  const std::string value = trimmed(a.substr(eq + 1));
+  if (path.empty()) throw Error("--set " + a + ": expected section.key=value");
   // The value as TOML, else as a string; parsed with the source "--set <key>" so that
   // messages about it name the override.
   const std::string shown = path.size() > 80 ? path.substr(0, 80) + "..." : path;
@@ -277,18 +284,52 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
   p.encoder = resolve_plugin_section(enc, "encoder", *p.encoder_lib, origin, {"plugin", "model"});
   if (!p.encoder_model.empty()) {
     // A loaded model keeps its own learning (its states, its fit): a learning option given with
-    // it is said, not silently ignored, and the resolved pipeline holds what the run reads.
+    // it is said, not silently ignored, and the resolved pipeline holds what the run reads. An
+    // option read at both stages applies to the reproduction, not to how the model was learned.
     const ParamSchema schema =
         ParamSchema::parse(p.encoder_lib->params_toml, p.encoder_lib->describe() + " params_toml");
-    for (const ParamSpec& spec : schema.params()) {
-      if (!spec.learning_only) continue;
-      if (const auto at = p.given.find("encoder." + spec.name); at != p.given.end())
-        p.warnings.push_back(at->second + ": [encoder] " + spec.name +
-                             " is ignored: it is read when learning, and the model is loaded "
-                             "from " +
-                             p.encoder_model + " ([encoder] model)");
-      p.encoder.erase(spec.name);
+    // The given options in the order they were written: the file's by position, then --set's.
+    struct Given {
+      bool from_set;
+      std::size_t line, column;
+      std::string name;
+      const toml::node* node;
+    };
+    std::vector<Given> given;
+    for (const auto& [key, node] : *enc) {
+      const auto& from = node.source().path;  // "--set encoder.x" for an override
+      const auto& at = key.source().begin;
+      given.push_back({from && from->rfind("--set", 0) == 0, at.line, at.column,
+                       std::string(key.str()), &node});
     }
+    std::sort(given.begin(), given.end(), [](const Given& a, const Given& b) {
+      return std::tie(a.from_set, a.line, a.column) < std::tie(b.from_set, b.line, b.column);
+    });
+    const auto same = [](const toml::node& a, const toml::node& b) {
+      if (a.is_number() && b.is_number()) return *a.value<double>() == *b.value<double>();
+      return format_value(a) == format_value(b);
+    };
+    std::string ignored, reproduction_only;
+    for (const Given& g : given) {
+      const ParamSpec* spec = schema.find(g.name);
+      if (!spec || spec->stage == ParamStage::reproduction) continue;
+      // A both-stage option at its default is what a resolved pipeline.toml holds of every key:
+      // said only when set to something else.
+      if (spec->stage == ParamStage::both && same(*g.node, *schema.default_of(g.name))) continue;
+      std::string& list = spec->stage == ParamStage::learning ? ignored : reproduction_only;
+      list.append(list.empty() ? "" : ", ")
+          .append(g.name + " (" + p.given.at("encoder." + g.name) + ")");
+    }
+    for (const ParamSpec& spec : schema.params())
+      if (spec.stage == ParamStage::learning) p.encoder.erase(spec.name);
+    const std::string model = p.encoder_model + " ([encoder] model)";
+    if (!ignored.empty())
+      p.warnings.push_back("[encoder] " + ignored + ": ignored, read when learning; the model " +
+                           "is loaded from " + model);
+    if (!reproduction_only.empty())
+      p.warnings.push_back("[encoder] " + reproduction_only +
+                           ": applied to the reproduction only; the model loaded from " + model +
+                           " was learned with its own value");
   }
   p.controller = resolve_plugin_section(ctl, "controller", *p.controller_lib, origin, {"plugin"});
   p.robot = resolve_plugin_section(rob, "robot", *p.robot_lib, origin, {"plugin"});

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -434,6 +435,19 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
 }  // namespace
 
 RunResult run_pipeline(const Pipeline& p, const fs::path& target) {
+  // The folder replaced at the end must not take the model this run loads with it, unless the
+  // run writes that model again (output.save_model).
+  if (!p.encoder_model.empty() && !p.output.save_model) {
+    std::error_code ec;
+    const fs::path model = fs::weakly_canonical(resolve_data_path(p, p.encoder_model), ec);
+    fs::path folder = fs::weakly_canonical(target, ec);
+    if (folder.filename().empty()) folder = folder.parent_path();  // "runs/x/"
+    const auto [f, m] = std::mismatch(folder.begin(), folder.end(), model.begin(), model.end());
+    if (!folder.empty() && f == folder.end())
+      throw Error(model.string() + " ([encoder] model) lies in the run folder " + target.string() +
+                  ", which this run replaces, and output.save_model = false would not keep it: "
+                  "give another --out, or save the model");
+  }
   // Written whole into a private folder, put in place at the end (run_folder.hpp).
   RunFolder folder(target);
   try {

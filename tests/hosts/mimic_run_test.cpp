@@ -136,10 +136,16 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
   const Result seven = host("run -q --out " + b.string() + " --set encoder.num_states=7" +
                             " --set encoder.model=" + (a / "model.json").string());
   ASSERT_EQ(seven.code, 0) << seven.output;
-  EXPECT_NE(seven.output.find("[encoder] num_states is ignored: it is read when learning"),
+  EXPECT_NE(seven.output.find("[encoder] num_states (--set encoder.num_states): ignored"),
             std::string::npos)
       << seven.output;
   EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
+  // Replaying into the model's own folder without saving the model would delete it: refused.
+  const Result self = host("run -q --out " + a.string() + "/ --set output.save_model=false" +
+                           " --set encoder.model=" + (a / "model.json").string());
+  EXPECT_EQ(self.code, 1);
+  EXPECT_NE(self.output.find("lies in the run folder"), std::string::npos) << self.output;
+  EXPECT_TRUE(fs::exists(a / "model.json"));
   // A model file that does not load is named, with the plugin's reason.
   std::string model = slurp(a / "model.json");
   model[model.find("\"states\"") + 2] = 'X';  // its checksum no longer matches

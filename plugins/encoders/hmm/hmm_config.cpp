@@ -110,6 +110,7 @@ const ParamTable<HmmConfig>& table() {
               {"none", Convergence::none},
               {"all_states", Convergence::all_states},
               {"lyapunov", Convergence::lyapunov}})
+        .learning_and_reproduction()
         .doc(
             "How the reproduction ends. terminal: every state in which at least half a "
             "demonstration ends gets the linear system of Eq. (2) with its equilibrium at the "
@@ -135,6 +136,7 @@ const ParamTable<HmmConfig>& table() {
     t.number("max_state_expansion", &HmmConfig::max_state_expansion, 0.0)
         .min(0)
         .keyword("free", INFINITY)
+        .learning_and_reproduction()
         .doc(
             "A state's linear system ẋ = μ^ẋ + A_i (x - μ^x) may push the robot away from the "
             "state's centre at most at max_state_expansion / T (T the demonstrations' mean "
@@ -232,7 +234,8 @@ const ParamTable<HmmConfig>& table() {
               {"read", HmmConfig::ObservationOutside::read},
               {"ignored", HmmConfig::ObservationOutside::ignored}})
         .doc(
-            "What the forward variable reads of a position outside the demonstrated region, "
+            "With weights = \"forward\": what the forward variable reads of a position "
+            "outside the demonstrated region, "
             "where the robot is less likely (for its closest state) than every demonstrated "
             "position. read: its likelihood N(x)^β, as anywhere (the paper): far from every "
             "state the least unlikely one holds the weights, and where the robot has left the "

@@ -41,6 +41,7 @@ const ParamTable<LwrConfig>& table() {
             "fit; every sample still serves as a neighbour");
     t.number("ridge", &LwrConfig::ridge, 1e-6)
         .min(0)
+        .learning_and_reproduction()
         .doc(
             "Ridge on the local regression's slopes, relative to the total kernel weight at the "
             "query");

@@ -49,7 +49,7 @@ const ParamTable<Settings>& table() {
     ParamTable<Settings> t;
     t.number("count", &Settings::count, 3).min(1).max(10).doc("How many");
     t.number("seed", &Settings::seed, 7).min(0).doc("Seed");
-    t.number("rate", &Settings::rate, 0.5).above(0).doc("A rate, > 0");
+    t.number("rate", &Settings::rate, 0.5).above(0).learning_and_reproduction().doc("A rate, > 0");
     t.number("scale", &Settings::scale, 1.0).min(0).default_keyword("auto").doc("Or auto");
     t.number("states", &Settings::states, 4)
         .min(1)
@@ -190,13 +190,14 @@ TEST(ParamTable, TheSchemaSurvivesTheTripThroughTomlThatParamsTomlMakes) {
     EXPECT_EQ(q->choices, p.choices) << p.name;
     EXPECT_EQ(q->doc, p.doc) << p.name;
     EXPECT_EQ(q->per_dimension, p.per_dimension) << p.name;
-    EXPECT_EQ(q->learning_only, p.learning_only) << p.name;
+    EXPECT_EQ(q->stage, p.stage) << p.name;
     EXPECT_EQ(mimic::format_value(*parsed.default_of(p.name)),
               mimic::format_value(*direct.default_of(p.name)))
         << p.name;
   }
-  EXPECT_TRUE(parsed.find("states")->learning_only);
-  EXPECT_FALSE(parsed.find("count")->learning_only);
+  EXPECT_EQ(parsed.find("states")->stage, mimic::ParamStage::learning);
+  EXPECT_EQ(parsed.find("rate")->stage, mimic::ParamStage::both);
+  EXPECT_EQ(parsed.find("count")->stage, mimic::ParamStage::reproduction);
   // What the schema says is what the reader does: resolving an empty section against the
   // parsed schema and reading it gives the same settings as the defaults.
   const Settings s = table().read_resolved(parsed.resolve(nullptr, "section", "x"), "section");
@@ -213,9 +214,9 @@ TEST(ParamTable, AllLearningOnlyMarksTheEntriesDeclaredSoFarAndAnUnknownStageIsR
   g.all_learning_only();
   g.number("later", &Group::lo, 0.0);
   const ParamSchema s = g.schema();
-  EXPECT_TRUE(s.find("lo")->learning_only);
-  EXPECT_TRUE(s.find("hi")->learning_only);
-  EXPECT_FALSE(s.find("later")->learning_only);
+  EXPECT_EQ(s.find("lo")->stage, mimic::ParamStage::learning);
+  EXPECT_EQ(s.find("hi")->stage, mimic::ParamStage::learning);
+  EXPECT_EQ(s.find("later")->stage, mimic::ParamStage::reproduction);
   try {
     ParamSchema::parse("[k]\ntype = \"integer\"\ndefault = 1\nstage = \"replay\"\n", "p.so");
     FAIL() << "an unknown stage was accepted";

@@ -268,16 +268,28 @@ TEST(Pipeline, ASetValueTomlCannotHoldIsAnErrorNamingTheKey) {
   }
 }
 
-// A loaded model keeps its own learning: a learning option given with it (num_states) is said
-// to be ignored, naming where it was given, and the resolved pipeline leaves every learning
-// option out; the reproduction's options (duration) stay. Without a model nothing is said.
+// A loaded model keeps its own learning: the learning options given with it (num_states,
+// max_iterations) are said to be ignored, in one line naming where each was given (the file's in
+// their order, then the overrides), and the
+// resolved pipeline leaves every learning option out; one read at both stages
+// (max_state_expansion) is said to apply to the reproduction only, unless it has its default value
+// (convergence, as a run folder's pipeline.toml holds it); the reproduction's options (duration)
+// stay, without a word. Without a model nothing is said.
 TEST(Pipeline, ALearningOptionGivenWithASavedModelIsSaidToBeIgnored) {
-  const std::string text = "name = \"x\"\n[encoder]\nplugin = \"hmm\"\nmodel = \"m.json\"\n";
-  const auto p = resolve_text(text, {"encoder.num_states=7", "encoder.duration=\"geometric\""});
-  ASSERT_EQ(p.warnings.size(), 1u);
+  const std::string text =
+      "name = \"x\"\n[encoder]\nplugin = \"hmm\"\nmodel = \"m.json\"\nmax_iterations = 9\n";
+  const auto p =
+      resolve_text(text, {"encoder.num_states=7", "encoder.duration=\"geometric\"",
+                          "encoder.max_state_expansion=1.0", "encoder.convergence=\"terminal\""});
+  ASSERT_EQ(p.warnings.size(), 2u);
   EXPECT_EQ(p.warnings[0],
-            "--set encoder.num_states: [encoder] num_states is ignored: it is read when learning, "
-            "and the model is loaded from m.json ([encoder] model)");
+            "[encoder] max_iterations (test.toml:5:1), num_states (--set encoder.num_states): "
+            "ignored, read when learning; the model is loaded from m.json ([encoder] model)");
+  EXPECT_EQ(p.warnings[1],
+            "[encoder] max_state_expansion (--set encoder.max_state_expansion): applied to the "
+            "reproduction only; the model loaded from m.json ([encoder] model) was learned with "
+            "its own value");
+  EXPECT_EQ(p.encoder["max_state_expansion"].value<double>(), 1.0);
   for (const char* learning : {"num_states", "bic_range", "max_iterations", "workspace_margin"})
     EXPECT_FALSE(p.encoder.contains(learning)) << learning;
   EXPECT_EQ(p.encoder["duration"].value<std::string>(), "geometric");
@@ -287,4 +299,14 @@ TEST(Pipeline, ALearningOptionGivenWithASavedModelIsSaidToBeIgnored) {
       resolve_text("name = \"x\"\n[encoder]\nplugin = \"hmm\"\n", {"encoder.num_states=7"});
   EXPECT_TRUE(fitted.warnings.empty());
   EXPECT_EQ(fitted.encoder["num_states"].value<int64_t>(), 7);
+}
+
+// `--set` takes an assignment as an experiment's set arrays write it, blanks around '='.
+TEST(Pipeline, AnOverrideMayHaveBlanksAroundItsEqualsSign) {
+  const auto p = resolve_text("name = \"x\"\n[encoder]\nplugin = \"hmm\"\n",
+                              {"encoder.num_states = 3", "\tencoder.init =\t\"kbins\" "});
+  EXPECT_EQ(p.encoder["num_states"].value<int64_t>(), 3);
+  EXPECT_EQ(p.encoder["init"].value<std::string>(), "kbins");
+  EXPECT_NE(pipeline_error(kHostOnly, {" = 3"}).find("expected section.key=value"),
+            std::string::npos);
 }
