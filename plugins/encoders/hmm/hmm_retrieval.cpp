@@ -5,6 +5,8 @@
 #include <numeric>
 #include <string>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/common/error.hpp"
 #include "core/math/gaussian.hpp"
 #include "core/math/state_contraction.hpp"
@@ -136,6 +138,11 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
   log_b_scaled_.setZero(K_);
   lyapunov_rate_ = config.terminal_rate / m.mean_duration;
   if (std::isfinite(m.demos_min_closest)) demos_floor_ = m.demos_min_closest;
+  for (const auto& t : terminal_systems_)
+    if (t.A.size() > 0) {
+      const Eigen::VectorXcd poles = t.A.eigenvalues();
+      terminal_poles_.insert(terminal_poles_.end(), poles.data(), poles.data() + poles.size());
+    }
   // β = (K / T̄) min(1, 2 / D) for "per_state": one state's visit weighs as one observation of
   // a 2-D position.
   forward_likelihood_scale_ =
@@ -166,6 +173,18 @@ void Retrieval::lyapunov_correction() noexcept {
   if (excess > 0) v_hat_ -= (excess / ee) * u_;
 }
 
+// A step of dt follows the goal-anchored field ẋ̂ = A*(x - g) as x ← x + dt A*(x - g) (with
+// κV = 1/Δt the velocity is ẋ̂ after one step): the error shrinks only if every pole λ of A* has
+// |1 + dt λ| < 1. A terminal_rate too high for dt (e.g. 1000 with T = 0.6 s, dt = 3 ms) would
+// otherwise diverge at the goal, to "not finite" a few steps later. Checked once per dt.
+bool Retrieval::euler_stable(double dt) noexcept {
+  if (!(dt > 0) || dt == checked_dt_) return true;
+  for (const std::complex<double>& pole : terminal_poles_)
+    if (!(std::abs(1.0 + dt * pole) < 1.0)) return false;
+  checked_dt_ = dt;
+  return true;
+}
+
 Eigen::VectorXd Retrieval::field_velocity(const Eigen::VectorXd& x) const {
   if (x.size() != D_)
     throw Error("point has dimension " + std::to_string(x.size()) +
@@ -191,6 +210,11 @@ mimic_status Retrieval::step(const mimic_state& now, double dt, mimic_target& ou
     return s;
   for (int d = 0; d < D_; ++d) v_(d) = now.velocity ? now.velocity[d] : 0.0;
   if (!finite(v_)) return fail(err, MIMIC_E_NUMERIC, "hmm", "step: state is not finite");
+  if (!euler_stable(dt))
+    return fail(err, MIMIC_E_ARGUMENT, "hmm",
+                "step: the goal-anchored states contract faster than a step of this dt can "
+                "follow (|1 + dt λ| >= 1 for a pole λ of A*): lower encoder.terminal_rate or "
+                "reproduction.dt");
 
   // Weights h_i on the position marginal (Sec. II-A).
   velocity_given_position_.input_log_densities(x_, log_b_, ws_v_);

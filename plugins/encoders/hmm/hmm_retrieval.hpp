@@ -18,7 +18,9 @@
 #pragma once
 
 #include <cmath>
+#include <complex>
 #include <optional>
+#include <vector>
 
 #include "core/math/forward_variable.hpp"
 #include "core/math/gmr.hpp"
@@ -63,6 +65,7 @@ class Retrieval {
 
  private:
   void lyapunov_correction() noexcept;
+  bool euler_stable(double dt) noexcept;
 
   int D_, K_;
   HmmConfig config_;
@@ -90,6 +93,9 @@ class Retrieval {
   /// joined_: the robot has been inside since the last reset.
   double demos_floor_ = -INFINITY;
   bool joined_ = false;
+  /// The poles of every terminal state's A*, and the last step length checked against them.
+  std::vector<std::complex<double>> terminal_poles_;
+  double checked_dt_ = 0.0;
 };
 
 }  // namespace mimic::hmm

@@ -346,3 +346,27 @@ TEST(HmmPlugin, TheForwardVariableKeepsTheDemonstrationsPaceAtAnyControlRate) {
     EXPECT_GT(update, 5 * seconds) << duration;
   }
 }
+
+// A terminal_rate whose goal-anchored field is faster than a step of dt can follow (|1 + dt λ|
+// >= 1 for a pole of A*) is one error naming the key, at the first step, not a divergence to
+// "not finite" (measured on the default pipeline: terminal_rate 300 reaches the goal, 400 and
+// above diverged to M1 of 10¹⁶-10⁴⁰). The same model steps at a shorter dt.
+TEST(HmmPlugin, ATerminalRateTooFastForTheStepIsAnErrorNamingIt) {
+  auto enc = make("num_states = 4\nterminal_rate = 1000");
+  const auto demos = vite(2);
+  enc.fit(demos);
+  StepBuffers b(2, 4);
+  b.x = demos.demos[0].position.col(0);
+  b.v.setZero();
+  enc.reset(b.x, b.v, 0.003);
+  EXPECT_EQ(enc.step(b.now, 0.003, b.target, b.err), MIMIC_E_ARGUMENT);
+  EXPECT_NE(std::string(b.err.message).find("encoder.terminal_rate"), std::string::npos)
+      << b.err.message;
+  enc.reset(b.x, b.v, 1e-5);
+  EXPECT_EQ(enc.step(b.now, 1e-5, b.target, b.err), MIMIC_OK) << b.err.message;
+
+  auto fine = make("num_states = 4\nterminal_rate = 4");
+  fine.fit(demos);
+  fine.reset(b.x, b.v, 0.003);
+  EXPECT_EQ(fine.step(b.now, 0.003, b.target, b.err), MIMIC_OK) << b.err.message;
+}
