@@ -119,10 +119,12 @@ ParamSchema ParamSchema::parse(std::string_view toml_text, const std::string& or
       spec.per_dimension = true;
     }
     if (auto v = (*t)["stage"].value<std::string>()) {
-      if (*v != "learning" && *v != "learning_and_reproduction")
+      if (*v != "reproduction" && *v != "learning" && *v != "learning_and_reproduction")
         throw Error(origin + ": parameter '" + name + "' has stage = \"" + *v +
-                    "\" (known: \"learning\", \"learning_and_reproduction\")");
-      spec.stage = *v == "learning" ? ParamStage::learning : ParamStage::both;
+                    "\" (known: \"reproduction\", \"learning\", \"learning_and_reproduction\")");
+      spec.stage = *v == "learning"       ? ParamStage::learning
+                   : *v == "reproduction" ? ParamStage::reproduction
+                                          : ParamStage::both;
     }
     if (const toml::array* c = (*t)["choices"].as_array())
       for (const auto& e : *c)

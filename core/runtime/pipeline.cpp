@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -74,19 +75,28 @@ toml::table read_pipeline_file(const fs::path& file) {
                              file.string());
 }
 
-void apply_override(toml::table& doc, std::string_view assignment) {
-  const std::string a(assignment);
+namespace {
+
+/// "section.key=value" split at its first '=', with the blanks around either part removed
+/// ("encoder.num_states = 3", as an experiment's set arrays write it); no '=': nothing.
+std::optional<std::pair<std::string, std::string>> split_assignment(const std::string& a) {
   const auto eq = a.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw Error("--set " + a + ": expected section.key=value");
-  // "encoder.num_states = 3" as an experiment's set arrays write it: blanks around '=' go.
-  const auto trimmed = [](std::string s) {
+  if (eq == std::string::npos) return std::nullopt;
+  const auto trimmed = [](const std::string& s) {
     const auto first = s.find_first_not_of(" \t"), last = s.find_last_not_of(" \t");
     return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
   };
-  const std::string path = trimmed(a.substr(0, eq));
-  const std::string value = trimmed(a.substr(eq + 1));
-  if (path.empty()) throw Error("--set " + a + ": expected section.key=value");
+  return std::pair{trimmed(a.substr(0, eq)), trimmed(a.substr(eq + 1))};
+}
+
+}  // namespace
+
+void apply_override(toml::table& doc, std::string_view assignment) {
+  const std::string a(assignment);
+  const auto split = split_assignment(a);
+  if (!split || split->first.empty()) throw Error("--set " + a + ": expected section.key=value");
+  const std::string& path = split->first;
+  const std::string& value = split->second;
   // The value as TOML, else as a string; parsed with the source "--set <key>" so that
   // messages about it name the override.
   const std::string shown = path.size() > 80 ? path.substr(0, 80) + "..." : path;
@@ -136,14 +146,17 @@ std::vector<std::string> apply_overrides(toml::table& doc,
   std::vector<std::string> notices;
   for (const char* section : {"encoder", "controller", "robot"}) {
     const std::string prefix = std::string(section) + ".";
-    std::string new_plugin;
+    std::string new_plugin, as_given;
     std::vector<std::string> given;  // keys of this section the overrides set
     for (const auto& o : overrides) {
-      const auto eq = o.find('=');
-      if (eq == std::string::npos || o.compare(0, prefix.size(), prefix) != 0) continue;
-      const std::string key = o.substr(prefix.size(), eq - prefix.size());
+      const auto split = split_assignment(o);
+      if (!split || split->first.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string key = split->first.substr(prefix.size());
       given.push_back(key);
-      if (key == "plugin") new_plugin = o.substr(eq + 1);
+      if (key != "plugin") continue;
+      new_plugin = as_given = split->second;  // lwr or "lwr"
+      if (new_plugin.size() >= 2 && new_plugin.front() == '"' && new_plugin.back() == '"')
+        new_plugin = new_plugin.substr(1, new_plugin.size() - 2);
     }
     toml::table* t = doc[section].as_table();
     if (new_plugin.empty() || !t) continue;
@@ -161,7 +174,7 @@ std::vector<std::string> apply_overrides(toml::table& doc,
       list += (list.empty() ? "" : ", ") + k;
     }
     if (!dropped.empty())
-      notices.push_back("--set " + prefix + "plugin=" + new_plugin + ": dropped " + old_plugin +
+      notices.push_back("--set " + prefix + "plugin=" + as_given + ": dropped " + old_plugin +
                         "'s keys (" + list + "); give them with --set to keep them");
   }
   for (const auto& o : overrides) apply_override(doc, o);
@@ -288,34 +301,38 @@ Pipeline resolve_pipeline(const toml::table& doc, const std::string& origin,
     // option read at both stages applies to the reproduction, not to how the model was learned.
     const ParamSchema schema =
         ParamSchema::parse(p.encoder_lib->params_toml, p.encoder_lib->describe() + " params_toml");
-    // The given options in the order they were written: the file's by position, then --set's.
+    // The given options: the file's in the order written, then the overrides' by name.
     struct Given {
       bool from_set;
       std::size_t line, column;
       std::string name;
-      const toml::node* node;
     };
     std::vector<Given> given;
     for (const auto& [key, node] : *enc) {
       const auto& from = node.source().path;  // "--set encoder.x" for an override
       const auto& at = key.source().begin;
-      given.push_back({from && from->rfind("--set", 0) == 0, at.line, at.column,
-                       std::string(key.str()), &node});
+      given.push_back(
+          {from && from->rfind("--set", 0) == 0, at.line, at.column, std::string(key.str())});
     }
-    std::sort(given.begin(), given.end(), [](const Given& a, const Given& b) {
-      return std::tie(a.from_set, a.line, a.column) < std::tie(b.from_set, b.line, b.column);
+    std::stable_sort(given.begin(), given.end(), [](const Given& a, const Given& b) {
+      if (a.from_set || b.from_set)
+        return std::tie(a.from_set, a.name) < std::tie(b.from_set, b.name);
+      return std::tie(a.line, a.column) < std::tie(b.line, b.column);
     });
+    // Resolved values (an integer for a float is a double there) against the defaults.
     const auto same = [](const toml::node& a, const toml::node& b) {
-      if (a.is_number() && b.is_number()) return *a.value<double>() == *b.value<double>();
+      const auto x = a.value<double>(), y = b.value<double>();
+      if (a.is_number() && b.is_number() && x && y) return *x == *y;
       return format_value(a) == format_value(b);
     };
     std::string ignored, reproduction_only;
     for (const Given& g : given) {
       const ParamSpec* spec = schema.find(g.name);
       if (!spec || spec->stage == ParamStage::reproduction) continue;
-      // A both-stage option at its default is what a resolved pipeline.toml holds of every key:
-      // said only when set to something else.
-      if (spec->stage == ParamStage::both && same(*g.node, *schema.default_of(g.name))) continue;
+      // An option at its default is what a resolved pipeline.toml holds of every key: said only
+      // when set to something else.
+      const toml::node* resolved = p.encoder.get(g.name);
+      if (resolved && same(*resolved, *schema.default_of(g.name))) continue;
       std::string& list = spec->stage == ParamStage::learning ? ignored : reproduction_only;
       list.append(list.empty() ? "" : ", ")
           .append(g.name + " (" + p.given.at("encoder." + g.name) + ")");

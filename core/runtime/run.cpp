@@ -435,18 +435,25 @@ RunResult write_run(const Pipeline& p, const fs::path& out_dir) {
 }  // namespace
 
 RunResult run_pipeline(const Pipeline& p, const fs::path& target) {
-  // The folder replaced at the end must not take the model this run loads with it, unless the
-  // run writes that model again (output.save_model).
-  if (!p.encoder_model.empty() && !p.output.save_model) {
+  // The folder replaced at the end must not take the model this run loads with it: only its
+  // model.json is written again (output.save_model). Compared as RunFolder names the folder, and
+  // by file identity, so that "..", symlinks and trailing slashes name what is replaced.
+  if (!p.encoder_model.empty()) {
     std::error_code ec;
+    const fs::path folder = run_folder_target(target);
     const fs::path model = fs::weakly_canonical(resolve_data_path(p, p.encoder_model), ec);
-    fs::path folder = fs::weakly_canonical(target, ec);
-    if (folder.filename().empty()) folder = folder.parent_path();  // "runs/x/"
-    const auto [f, m] = std::mismatch(folder.begin(), folder.end(), model.begin(), model.end());
-    if (!folder.empty() && f == folder.end())
+    bool inside = false;
+    if (!ec && fs::is_directory(folder, ec))
+      for (fs::path a = model.parent_path(); !inside && !a.empty(); a = a.parent_path()) {
+        inside = fs::equivalent(a, folder, ec);
+        if (a == a.root_path()) break;
+      }
+    const bool written_again = p.output.save_model && model.filename() == "model.json" &&
+                               fs::equivalent(model.parent_path(), folder, ec);
+    if (inside && !written_again)
       throw Error(model.string() + " ([encoder] model) lies in the run folder " + target.string() +
-                  ", which this run replaces, and output.save_model = false would not keep it: "
-                  "give another --out, or save the model");
+                  ", which this run replaces: give another --out (only its model.json is kept, "
+                  "with output.save_model = true)");
   }
   // Written whole into a private folder, put in place at the end (run_folder.hpp).
   RunFolder folder(target);

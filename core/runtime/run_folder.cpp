@@ -48,11 +48,17 @@ bool is_run_folder(const fs::path& dir) {
   return in && std::getline(in, first) && first.rfind(kPipelineHeader, 0) == 0;
 }
 
+fs::path run_folder_target(const fs::path& target) {
+  std::error_code ec;
+  fs::path t = fs::absolute(target, ec).lexically_normal();
+  if (t.filename().empty()) t = t.parent_path();  // "runs/x/"
+  return t;
+}
+
 RunFolder::RunFolder(const fs::path& target) {
   if (target.empty()) throw Error("the run folder's path is empty", ErrorKind::io);
   std::error_code ec;
-  target_ = fs::absolute(target, ec).lexically_normal();
-  if (target_.filename().empty()) target_ = target_.parent_path();  // "runs/x/"
+  target_ = run_folder_target(target);
   // Never the working directory or a folder holding it: swapping it out would remove what the
   // user is working in.
   const fs::path cwd = fs::current_path(ec).lexically_normal();

@@ -46,4 +46,8 @@ class RunFolder {
 /// Is `dir` a folder written by `mimic run` (its pipeline.toml says so)?
 bool is_run_folder(const std::filesystem::path& dir);
 
+/// The folder a RunFolder for `target` replaces: absolute, lexically normal, without a trailing
+/// slash.
+std::filesystem::path run_folder_target(const std::filesystem::path& target);
+
 }  // namespace mimic

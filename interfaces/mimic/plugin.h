@@ -36,6 +36,10 @@ typedef struct mimic_plugin {
    *   choices = ["kmeans"]    # optional allowed strings
    *   length = "dimension"    # optional, arrays: one value per dimension of the data (or
    *                           # empty), checked by the host once the data are read
+   *   stage = "learning"      # optional, encoders: "reproduction" (the default), "learning"
+   *                           # (a loaded model keeps its own; the host warns when one is
+   *                           # given beside a model file and leaves it out of the
+   *                           # configuration) or "learning_and_reproduction"
    *   doc = "Number of HMM states K (Sec. II)"
    * The host validates pipeline sections against it before create and prints it in
    * `mimic describe`. An empty string means no parameters. */
@@ -74,7 +78,8 @@ typedef struct mimic_library {
 
   /* [main] Creates an instance of the plugin of this kind and id from its configuration: a
    * TOML document holding the pipeline's section for it, resolved against the plugin's
-   * schema (every documented key present). `host` is the host table, valid until destroy
+   * schema (every documented key present, but for an encoder's stage = "learning" keys when
+   * the pipeline loads a model file). `host` is the host table, valid until destroy
    * (see host.h). *self receives the instance, owned by the caller and released with the
    * api table's destroy. */
   mimic_status (*create)(mimic_kind kind, const char* id, const mimic_host* host,

@@ -140,12 +140,19 @@ TEST(MimicRun, ASavedModelReplaysTheSameTrajectoriesBitForBit) {
             std::string::npos)
       << seven.output;
   EXPECT_EQ(slurp(a / "reproductions.csv"), slurp(b / "reproductions.csv"));
-  // Replaying into the model's own folder without saving the model would delete it: refused.
-  const Result self = host("run -q --out " + a.string() + "/ --set output.save_model=false" +
+  // Replaying into the model's own folder would delete the model, unless it is the folder's
+  // model.json and the run saves it again: refused, however the folder is spelled.
+  const fs::path a_again = a / ".." / a.filename();
+  const Result self = host("run -q --out " + a_again.string() + "/ --set output.save_model=false" +
                            " --set encoder.model=" + (a / "model.json").string());
   EXPECT_EQ(self.code, 1);
   EXPECT_NE(self.output.find("lies in the run folder"), std::string::npos) << self.output;
   EXPECT_TRUE(fs::exists(a / "model.json"));
+  fs::copy_file(a / "model.json", a / "fit.json");
+  const Result other_name =
+      host("run -q --out " + a.string() + " --set encoder.model=" + (a / "fit.json").string());
+  EXPECT_EQ(other_name.code, 1) << other_name.output;
+  EXPECT_TRUE(fs::exists(a / "fit.json"));
   // A model file that does not load is named, with the plugin's reason.
   std::string model = slurp(a / "model.json");
   model[model.find("\"states\"") + 2] = 'X';  // its checksum no longer matches

@@ -143,6 +143,8 @@ Retrieval::Retrieval(const HmmModel& m, const HmmConfig& config)
       const Eigen::VectorXcd poles = t.A.eigenvalues();
       terminal_poles_.insert(terminal_poles_.end(), poles.data(), poles.data() + poles.size());
     }
+  // CLF-DM's correction leaves at most -c e along the error e: a pole -c for the same check.
+  if (config.convergence == Convergence::lyapunov) terminal_poles_.emplace_back(-lyapunov_rate_);
   // β = (K / T̄) min(1, 2 / D) for "per_state": one state's visit weighs as one observation of
   // a 2-D position.
   forward_likelihood_scale_ =
@@ -173,10 +175,12 @@ void Retrieval::lyapunov_correction() noexcept {
   if (excess > 0) v_hat_ -= (excess / ee) * u_;
 }
 
-// A step of dt follows the goal-anchored field ẋ̂ = A*(x - g) as x ← x + dt A*(x - g) (with
-// κV = 1/Δt the velocity is ẋ̂ after one step): the error shrinks only if every pole λ of A* has
-// |1 + dt λ| < 1. A terminal_rate too high for dt (e.g. 1000 with T = 0.6 s, dt = 3 ms) would
-// otherwise diverge at the goal, to "not finite" a few steps later. Checked once per dt.
+// A step of dt follows the goal-anchored field ẋ̂ = A*(x - g) as x ← x + dt A*(x - g) (with the
+// velocity controller, or adaptive PD at its κV = 1/Δt, the velocity is ẋ̂ after one step): the
+// error shrinks only if every pole λ of A* has |1 + dt λ| < 1. A terminal_rate too high for dt
+// (e.g. 1000 with T = 0.6 s, dt = 3 ms) would otherwise diverge at the goal, to "not finite" a
+// few steps later. Checked once per dt. (A controller with a slower fixed κV follows a
+// different loop, which such fast poles make oscillate as well.)
 bool Retrieval::euler_stable(double dt) noexcept {
   if (!(dt > 0) || dt == checked_dt_) return true;
   for (const std::complex<double>& pole : terminal_poles_)

@@ -268,28 +268,31 @@ TEST(Pipeline, ASetValueTomlCannotHoldIsAnErrorNamingTheKey) {
   }
 }
 
-// A loaded model keeps its own learning: the learning options given with it (num_states,
-// max_iterations) are said to be ignored, in one line naming where each was given (the file's in
-// their order, then the overrides), and the
-// resolved pipeline leaves every learning option out; one read at both stages
-// (max_state_expansion) is said to apply to the reproduction only, unless it has its default value
-// (convergence, as a run folder's pipeline.toml holds it); the reproduction's options (duration)
-// stay, without a word. Without a model nothing is said.
+// A loaded model keeps its own learning: the learning options given with it (max_iterations,
+// init, num_states, tolerance) are said to be ignored, in one line naming where each was given
+// (the file's in their order, then the overrides by name), and the resolved pipeline leaves
+// every learning option out; one read at both stages (max_state_expansion, here an integer
+// beyond a double's exact range) is said to apply to the reproduction only. An option at its
+// default (seed, convergence: what a run folder's pipeline.toml holds of every key) is not
+// said; the reproduction's options (duration) stay, without a word. Without a model nothing is
+// said.
 TEST(Pipeline, ALearningOptionGivenWithASavedModelIsSaidToBeIgnored) {
   const std::string text =
       "name = \"x\"\n[encoder]\nplugin = \"hmm\"\nmodel = \"m.json\"\nmax_iterations = 9\n";
-  const auto p =
-      resolve_text(text, {"encoder.num_states=7", "encoder.duration=\"geometric\"",
-                          "encoder.max_state_expansion=1.0", "encoder.convergence=\"terminal\""});
+  const auto p = resolve_text(
+      text, {"encoder.tolerance=0.01", "encoder.num_states=7", "encoder.init = \"kbins\"",
+             "encoder.seed=1", "encoder.duration=\"geometric\"",
+             "encoder.max_state_expansion=9007199254740993", "encoder.convergence=\"terminal\""});
   ASSERT_EQ(p.warnings.size(), 2u);
   EXPECT_EQ(p.warnings[0],
-            "[encoder] max_iterations (test.toml:5:1), num_states (--set encoder.num_states): "
-            "ignored, read when learning; the model is loaded from m.json ([encoder] model)");
+            "[encoder] max_iterations (test.toml:5:1), init (--set encoder.init), num_states "
+            "(--set encoder.num_states), tolerance (--set encoder.tolerance): ignored, read when "
+            "learning; the model is loaded from m.json ([encoder] model)");
   EXPECT_EQ(p.warnings[1],
             "[encoder] max_state_expansion (--set encoder.max_state_expansion): applied to the "
             "reproduction only; the model loaded from m.json ([encoder] model) was learned with "
             "its own value");
-  EXPECT_EQ(p.encoder["max_state_expansion"].value<double>(), 1.0);
+  EXPECT_GT(p.encoder["max_state_expansion"].value<double>().value_or(0), 9e15);
   for (const char* learning : {"num_states", "bic_range", "max_iterations", "workspace_margin"})
     EXPECT_FALSE(p.encoder.contains(learning)) << learning;
   EXPECT_EQ(p.encoder["duration"].value<std::string>(), "geometric");
@@ -309,4 +312,22 @@ TEST(Pipeline, AnOverrideMayHaveBlanksAroundItsEqualsSign) {
   EXPECT_EQ(p.encoder["init"].value<std::string>(), "kbins");
   EXPECT_NE(pipeline_error(kHostOnly, {" = 3"}).find("expected section.key=value"),
             std::string::npos);
+}
+
+// A plugin swap with blanks around '=' or a quoted name drops the old plugin's keys as a bare
+// one does; naming the same plugin, quoted, drops nothing.
+TEST(Pipeline, APluginSwapReadsTheOverrideAsTheAssignmentDoes) {
+  for (const char* swap : {"encoder.plugin = dmp", " encoder.plugin=\"dmp\""}) {
+    toml::table doc = mimic::parse_pipeline_text(
+        "name = \"x\"\n[encoder]\nplugin = \"hmm\"\nnum_states = 5\n", "test.toml");
+    const auto notices = mimic::apply_overrides(doc, {swap});
+    ASSERT_EQ(notices.size(), 1u) << swap;
+    EXPECT_NE(notices[0].find("dropped hmm's keys (num_states)"), std::string::npos) << swap;
+    EXPECT_EQ(doc["encoder"]["plugin"].value<std::string>(), "dmp") << swap;
+    EXPECT_FALSE(doc["encoder"]["num_states"]) << swap;
+  }
+  toml::table doc = mimic::parse_pipeline_text(
+      "name = \"x\"\n[encoder]\nplugin = \"hmm\"\nnum_states = 5\n", "test.toml");
+  EXPECT_TRUE(mimic::apply_overrides(doc, {"encoder.plugin=\"hmm\""}).empty());
+  EXPECT_EQ(doc["encoder"]["num_states"].value<int64_t>(), 5);
 }
