@@ -349,8 +349,9 @@ TEST(HmmPlugin, TheForwardVariableKeepsTheDemonstrationsPaceAtAnyControlRate) {
 
 // A terminal_rate whose goal-anchored field is faster than a step of dt can follow (|1 + dt λ|
 // >= 1 for a pole of A*) is one error naming the key, at the first step, not a divergence to
-// "not finite" (measured on the default pipeline: terminal_rate 300 reaches the goal, 400 and
-// above diverged to M1 of 10¹⁶-10⁴⁰). The same model steps at a shorter dt.
+// "not finite" (measured on the default pipeline before the check: terminal_rate 300 reached the
+// goal, 400 and 500 left every rollout off it, 600 and 900 diverged to M1 of 10¹⁶ and 10⁴⁰). The
+// same model steps at a shorter dt.
 TEST(HmmPlugin, ATerminalRateTooFastForTheStepIsAnErrorNamingIt) {
   auto enc = make("num_states = 4\nterminal_rate = 1000");
   const auto demos = vite(2);
